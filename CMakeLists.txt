@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(Kinesphere VERSION 0.1 LANGUAGES C CXX)
+
+# Kinesphere: composing dances from motion capture (see docs/ and README.md).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(KS_NATIVE "Optimise for this machine's CPU (-march=native); on for benchmarks" OFF)
+option(KS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(KS_BUILD_APP "Build the desktop app (needs GLFW, OpenGL, ImGui)" ON)
+option(KS_BUILD_TESTS "Build the test suite" ON)
+option(KS_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+# Flags for project code only: third-party headers come in as SYSTEM includes.
+add_library(ks_flags INTERFACE)
+target_compile_options(ks_flags INTERFACE -Wall -Wextra -fno-math-errno)
+if(KS_NATIVE)
+  target_compile_options(ks_flags INTERFACE -march=native)
+endif()
+if(KS_SANITIZE)
+  target_compile_options(ks_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                            -fno-sanitize-recover=undefined)
+  target_link_options(ks_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TINYGLTF REQUIRED IMPORTED_TARGET tinygltf)
+
+add_subdirectory(core)
+if(KS_BUILD_APP)
+  find_package(glm REQUIRED)
+  pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  find_package(OpenGL REQUIRED)
+  add_subdirectory(third_party)
+  add_subdirectory(shaders)
+  add_subdirectory(render)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+
+if(KS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,14 @@
+#pragma once
+// The subcommands of kinesphere-cli. Each one lives in its own <name>_command.cpp, parses its
+// own arguments and returns the process exit code (0 success, 1 error, 2 usage error).
+
+#include <string>
+#include <vector>
+
+namespace ks::cli {
+
+using Args = std::vector<std::string>;
+
+int info_command(const Args& args);
+
+}  // namespace ks::cli

@@ -1,0 +1,45 @@
+// kinesphere-cli: every non-interactive capability of Kinesphere, for scripts and tests.
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "app/cli/commands.h"
+
+namespace {
+
+struct Command {
+  const char* name;
+  const char* usage;
+  int (*run)(const ks::cli::Args&);
+};
+
+const Command kCommands[] = {
+    {"info", "info FILE... [--json] [--scale X] [--joint-map MAP.json]   skeleton, frames, units, joint map",
+     ks::cli::info_command},
+};
+
+void print_usage(std::FILE* out) {
+  std::fprintf(out, "usage: kinesphere-cli <command> [options]\n\ncommands:\n");
+  for (const Command& c : kCommands) std::fprintf(out, "  %s\n", c.usage);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    print_usage(stderr);
+    return 2;
+  }
+  std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    print_usage(stdout);
+    return 0;
+  }
+  for (const Command& c : kCommands) {
+    if (name == c.name) return c.run(ks::cli::Args(argv + 2, argv + argc));
+  }
+  std::fprintf(stderr, "kinesphere-cli: unknown command '%s'\n", name.c_str());
+  print_usage(stderr);
+  return 2;
+}

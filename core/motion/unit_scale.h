@@ -1,0 +1,20 @@
+#pragma once
+// Automatic length unit: metres per file unit, chosen from the skeleton's rest height.
+
+#include "core/motion/joint_map.h"
+#include "core/motion/skeleton.h"
+
+namespace ks {
+
+/// Rest height of a skeleton in file units: the summed bone lengths on the path from a foot
+/// over the pelvis up to the head (independent of the rest pose's orientation). Falls back to the
+/// largest root-to-joint path length when the map is incomplete. Returns 0 for a degenerate
+/// skeleton.
+double rest_height(const Skeleton& skeleton, const JointMap& map);
+
+/// Picks the unit that makes `height` closest to a human's foot-to-head-joint length (1.45 m):
+/// metres (1), centimetres (0.01), millimetres (0.001), inches (0.0254) or the CMU unit
+/// (0.0254 / 0.45). Returns 1 for a zero height.
+double detect_scale(double height);
+
+}  // namespace ks

@@ -1,0 +1,93 @@
+// BVH writing: what is written reads back to the same world positions.
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+
+#include "core/motion/bvh.h"
+#include "core/motion/clip_loader.h"
+#include "core/motion/forward_kinematics.h"
+#include "tests/test_support.h"
+
+using namespace ks;
+
+namespace {
+
+double max_position_error(const Clip& a, const Clip& b) {
+  REQUIRE(a.frame_count == b.frame_count);
+  REQUIRE(a.joint_count() == b.joint_count());
+  const std::vector<Vec3> pa = world_positions(a), pb = world_positions(b);
+  double worst = 0;
+  for (size_t i = 0; i < pa.size(); ++i) worst = std::max(worst, (pa[i] - pb[i]).norm());
+  return worst;
+}
+
+// Writes a loaded clip (metres, native rate) and reads it back with the same scale.
+void check_round_trip(const std::string& path, double units_per_metre) {
+  LoadOptions keep_rate;
+  keep_rate.fps = 0;
+  Result<LoadedClip> loaded = load_clip(path, keep_rate);
+  REQUIRE(loaded.ok());
+  const Clip& clip = loaded->clip;
+  const std::string text = write_bvh(clip, {units_per_metre});
+  Result<BvhData> back = parse_bvh(text, "written.bvh");
+  REQUIRE(back.ok());
+  Clip re = clip_from_bvh(*back, "written.bvh");
+  scale_clip(re, 1.0 / units_per_metre);
+  CHECK(re.fps == doctest::Approx(clip.fps));
+  CHECK(max_position_error(clip, re) <= 1e-4);
+  for (size_t j = 0; j < clip.skeleton.joints.size(); ++j)
+    CHECK(re.skeleton.joints[j].name == clip.skeleton.joints[j].name);
+}
+
+}  // namespace
+
+TEST_CASE("round trip of a hand-made clip with mixed channel layouts") {
+  const char* text =
+      "HIERARCHY\nROOT R\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Yrotation Xrotation Zrotation\n"
+      " JOINT A\n {\n  OFFSET 0 1 0\n  CHANNELS 1 Xrotation\n"
+      "  JOINT B\n  {\n   OFFSET 0 1 0\n   CHANNELS 3 Yposition Zrotation Yrotation\n"
+      "   End Site\n   {\n    OFFSET 0 0.5 0\n   }\n  }\n }\n"
+      " JOINT C\n {\n  OFFSET 1 0 0\n  CHANNELS 0\n }\n}\n"
+      "MOTION\nFrames: 3\nFrame Time: 0.04\n"
+      "0 0 0 0 0 0 10 1 20 30\n0.1 0 0.2 170 89 -60 45 1.5 -100 95\n0.2 0.1 0.4 -170 -89 60 90 2 179 -95\n";
+  Result<BvhData> d = parse_bvh(text, "mixed.bvh");
+  REQUIRE(d.ok());
+  Clip clip = clip_from_bvh(*d, "mixed.bvh");
+  Result<BvhData> back = parse_bvh(write_bvh(clip), "written.bvh");
+  REQUIRE(back.ok());
+  Clip re = clip_from_bvh(*back, "written.bvh");
+  CHECK(re.fps == 25.0);
+  CHECK(max_position_error(clip, re) <= 1e-5);
+  REQUIRE(re.skeleton.joints[2].end_site);
+  CHECK((*re.skeleton.joints[2].end_site - Vec3(0, 0.5, 0)).norm() < 1e-12);
+}
+
+TEST_CASE("round trip of real files (CMU, Bandai) within 0.1 mm") {
+  const std::string cmu = test::cmu_bvh("01_01.bvh");
+  if (test::exists(cmu)) check_round_trip(cmu, 1.0 / 0.0254 * 0.45);
+  const std::string boxing = test::cmu_bvh("Boxing_Toes.bvh");
+  if (test::exists(boxing)) check_round_trip(boxing, 100.0);
+  const std::string bandai = test::shared_mocap("bandai1/data/dataset-1_dance-short_normal_001.bvh");
+  KS_REQUIRE_DATA(bandai);
+  check_round_trip(bandai, 100.0);
+}
+
+TEST_CASE("save_bvh writes the file atomically and reports unwritable paths") {
+  const char* text = "HIERARCHY\nROOT R\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n}\n"
+                     "MOTION\nFrames: 1\nFrame Time: 0.1\n1 2 3\n";
+  Result<BvhData> d = parse_bvh(text, "one.bvh");
+  REQUIRE(d.ok());
+  Clip clip = clip_from_bvh(*d, "one.bvh");
+  const std::string path = (std::filesystem::temp_directory_path() / "ks_save_test.bvh").string();
+  REQUIRE(save_bvh(clip, path).ok());
+  Result<BvhData> back = read_bvh(path);
+  REQUIRE(back.ok());
+  Pose pose;
+  forward_kinematics(clip_from_bvh(*back, path), 0, pose);
+  CHECK(pose.positions[0] == Vec3(1, 2, 3));
+  std::filesystem::remove(path);
+  Status bad = save_bvh(clip, "/nonexistent-folder/x.bvh");
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.error().message.find("/nonexistent-folder/x.bvh") != std::string::npos);
+}

@@ -1,0 +1,81 @@
+#pragma once
+// Helpers shared by tests: where the real data lives, and skipping when it is absent.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+namespace ks::test {
+
+/// Path of the shared mocap folder (outside the repository; may be absent).
+inline std::string shared_mocap(const std::string& rel) { return std::string(KS_SHARED_MOCAP) + "/" + rel; }
+/// Path of a Debian assimp-testmodels CMU file.
+inline std::string cmu_bvh(const std::string& name) { return std::string(KS_CMU_BVH) + "/" + name; }
+/// Path inside tests/data.
+inline std::string test_data(const std::string& rel) { return std::string(KS_TEST_DATA) + "/" + rel; }
+inline bool exists(const std::string& path) { return std::filesystem::exists(path); }
+
+}  // namespace ks::test
+
+/// Skips the rest of a test case, with a message, when a data path is absent.
+#define KS_REQUIRE_DATA(path)                                              \
+  do {                                                                     \
+    if (!ks::test::exists(path)) {                                         \
+      MESSAGE("skipped: " << (path) << " is absent");                      \
+      return;                                                              \
+    }                                                                      \
+  } while (0)
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace ks::test {
+
+/// What a finished command printed and returned.
+struct CommandResult {
+  /// Exit status of the process (-1 if it did not exit normally).
+  int exit_code = -1;
+  /// Everything written to standard output.
+  std::string out;
+  /// Everything written to standard error.
+  std::string err;
+};
+
+/// Quotes one argument for /bin/sh.
+inline std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// Runs kinesphere-cli with `args`, capturing its output streams.
+inline CommandResult run_cli(const std::vector<std::string>& args) {
+  static int counter = 0;
+  const std::string base = (std::filesystem::temp_directory_path() /
+                            ("ks_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++)))
+                               .string();
+  std::string cmd = shell_quote(KS_CLI);
+  for (const std::string& a : args) cmd += " " + shell_quote(a);
+  cmd.append(" >").append(base).append(".out 2>").append(base).append(".err");
+  const int status = std::system(cmd.c_str());
+  CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_text(base + ".out");
+  r.err = read_text(base + ".err");
+  std::filesystem::remove(base + ".out");
+  std::filesystem::remove(base + ".err");
+  return r;
+}
+
+}  // namespace ks::test
