@@ -66,7 +66,7 @@ inline CommandResult run_cli(const std::vector<std::string>& args) {
                             ("ks_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++)))
                                .string();
   std::string cmd = shell_quote(KS_CLI);
-  for (const std::string& a : args) cmd += " " + shell_quote(a);
+  for (const std::string& a : args) cmd.append(" ").append(shell_quote(a));
   cmd.append(" >").append(base).append(".out 2>").append(base).append(".err");
   const int status = std::system(cmd.c_str());
   CommandResult r;

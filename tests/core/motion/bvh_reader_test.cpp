@@ -3,7 +3,6 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
-#include <regex>
 
 #include "core/motion/bvh.h"
 #include "tests/test_support.h"
@@ -26,6 +25,15 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
   return s;
 }
 
+// True when the message reads "<path>:<digits>: ...".
+bool has_line_number(const std::string& m, const std::string& path) {
+  size_t i = path.size();
+  if (m.compare(0, i, path) != 0 || i >= m.size() || m[i] != ':') return false;
+  size_t digits = 0;
+  while (++i < m.size() && std::isdigit(static_cast<unsigned char>(m[i]))) ++digits;
+  return digits > 0 && m.compare(i, 2, ": ") == 0;
+}
+
 }  // namespace
 
 TEST_CASE("rejects every file of the bad-input corpus with file and line") {
@@ -40,7 +48,7 @@ TEST_CASE("rejects every file of the bad-input corpus with file and line") {
     CHECK(m.find('\n') == std::string::npos);           // one line
     const bool empty = entry.path().filename().string().find("empty") != std::string::npos ||
                        entry.path().filename().string().find("whitespace") != std::string::npos;
-    if (!empty) CHECK(std::regex_search(m, std::regex("\\.bvh:[0-9]+: ")));  // and a line number
+    if (!empty) CHECK(has_line_number(m, path));
     ++checked;
   }
   CHECK(checked >= 20);

@@ -1,0 +1,32 @@
+#pragma once
+// The clips the desktop program has loaded, in the order they came, and the files that failed.
+
+#include <string>
+#include <vector>
+
+#include "core/motion/clip_loader.h"
+#include "ui/library_panel.h"
+
+namespace ks::desktop {
+
+/// Loaded clips and load failures; clips are never removed, so indices stay valid.
+class ClipLibrary {
+ public:
+  /// Loads every BVH file found in `inputs` (files or folders). Files that fail, and inputs
+  /// that do not exist, are recorded with their error. Returns the index of the first clip
+  /// added, or -1 when none was.
+  int add(const std::vector<std::string>& inputs);
+
+  /// The loaded clips.
+  const std::vector<LoadedClip>& clips() const { return clips_; }
+  /// The files that could not be loaded.
+  const std::vector<ui::FailedFile>& failed() const { return failed_; }
+
+ private:
+  void load(const std::string& path);
+
+  std::vector<LoadedClip> clips_;
+  std::vector<ui::FailedFile> failed_;
+};
+
+}  // namespace ks::desktop

@@ -1,0 +1,34 @@
+#pragma once
+// The command line of the desktop program: kinesphere [INPUT...] [--screenshot OUT.png]
+// [--frames N].
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/base/result.h"
+
+namespace ks::desktop {
+
+/// What the user asked for on the command line.
+struct DesktopOptions {
+  /// BVH files and folders to load; empty means the default library.
+  std::vector<std::string> inputs;
+  /// When set, render `frames` frames, save the window to this PNG and exit.
+  std::optional<std::string> screenshot;
+  /// Frames to render before taking the screenshot.
+  int frames = 60;
+  /// True when the user asked for the usage text.
+  bool help = false;
+};
+
+/// The clips loaded when no input is given: the CMU samples Debian ships with assimp.
+inline constexpr const char* kDefaultLibrary = "/usr/share/assimp/models/BVH";
+
+/// The usage text, ending with a newline.
+const char* usage();
+
+/// Parses argv; the error is one line naming the offending argument.
+Result<DesktopOptions> parse_options(int argc, const char* const* argv);
+
+}  // namespace ks::desktop

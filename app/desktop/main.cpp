@@ -1,0 +1,21 @@
+// kinesphere: the desktop authoring tool. Everything is in app.cpp; this only reads the command
+// line.
+
+#include <cstdio>
+
+#include "app/desktop/app.h"
+#include "app/desktop/desktop_options.h"
+
+int main(int argc, char** argv) {
+  const auto options = ks::desktop::parse_options(argc, argv);
+  if (!options) {
+    std::fprintf(stderr, "kinesphere: %s\n%s", options.error().message.c_str(),
+                 ks::desktop::usage());
+    return 2;
+  }
+  if (options->help) {
+    std::fputs(ks::desktop::usage(), stdout);
+    return 0;
+  }
+  return ks::desktop::run_desktop(*options);
+}

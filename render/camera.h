@@ -1,0 +1,54 @@
+#pragma once
+// An orbit camera around a target point: orbit, pan, zoom, and framing a bounding box.
+
+#include <glm/glm.hpp>
+
+namespace ks::render {
+
+/// What a drawer needs to know about the camera for one frame.
+struct CameraMatrices {
+  /// World to eye space.
+  glm::mat4 view{1.0f};
+  /// Eye to clip space.
+  glm::mat4 projection{1.0f};
+  /// projection * view.
+  glm::mat4 view_projection{1.0f};
+  /// The eye position in world space.
+  glm::vec3 eye{0.0f};
+};
+
+/// A camera on a sphere around a target, y up. Angles are in radians.
+class OrbitCamera {
+ public:
+  /// Turns around the target: yaw about the vertical axis, pitch up or down (kept off the poles).
+  void orbit(float yaw_delta, float pitch_delta);
+  /// Slides the target in the view plane, by fractions of the visible height at the target.
+  void pan(float right, float up);
+  /// Multiplies the distance to the target by `factor` (below 1 comes closer).
+  void zoom(float factor);
+  /// Aims at the centre of the box and backs off until the whole box fits a view of this aspect
+  /// ratio (width / height), with some margin.
+  void frame(const glm::vec3& box_min, const glm::vec3& box_max, float aspect);
+  /// Moves the point the camera looks at, keeping direction and distance.
+  void set_target(const glm::vec3& target) { target_ = target; }
+
+  /// The point the camera looks at.
+  const glm::vec3& target() const { return target_; }
+  /// Distance from the eye to the target.
+  float distance() const { return distance_; }
+  /// Vertical field of view in radians.
+  float fov_y() const { return fov_y_; }
+  /// The eye position in world space.
+  glm::vec3 eye() const;
+  /// The view and projection for a viewport of this aspect ratio (width / height).
+  CameraMatrices matrices(float aspect) const;
+
+ private:
+  glm::vec3 target_{0.0f, 1.0f, 0.0f};
+  float yaw_ = 0.6f;
+  float pitch_ = 0.22f;
+  float distance_ = 4.0f;
+  float fov_y_ = glm::radians(40.0f);
+};
+
+}  // namespace ks::render

@@ -1,0 +1,21 @@
+# Desktop app tests. Unit tests of the UI logic that needs no window:
+foreach(test_name transport_test panel_layout_test orbit_camera_test)
+  add_executable(${test_name} ${test_name}.cpp)
+  target_link_libraries(${test_name} PRIVATE ks_test_main kinesphere_ui)
+  doctest_discover_tests(${test_name} TEST_PREFIX "${test_name}: ")
+endforeach()
+
+# End to end: the real program renders under Xvfb and a checker reads the PNG.
+# Xvfb servers started by parallel tests race for display numbers, hence the resource lock.
+add_executable(desktop_screenshot_test desktop_screenshot_test.cpp)
+target_link_libraries(desktop_screenshot_test PRIVATE kinesphere_ui doctest::doctest ks_flags)
+target_compile_definitions(desktop_screenshot_test PRIVATE
+  KS_DESKTOP_APP="$<TARGET_FILE:kinesphere>"
+  KS_APP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  KS_CMU_BVH="/usr/share/assimp/models/BVH")
+add_dependencies(desktop_screenshot_test kinesphere)
+
+add_test(NAME desktop_screenshot COMMAND desktop_screenshot_test)
+# 77: xvfb-run is not installed, so nothing could be drawn (the test says so).
+set_tests_properties(desktop_screenshot PROPERTIES
+  RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77 TIMEOUT 300)

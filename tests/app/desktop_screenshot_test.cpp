@@ -1,0 +1,241 @@
+// End to end: the desktop program renders the default CMU library under Xvfb and saves a
+// screenshot; the dancer must be in it, in the bone colour, inside the viewport and well framed.
+
+#define DOCTEST_CONFIG_IMPLEMENT
+#include <doctest/doctest.h>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <stb/stb_image.h>
+
+#include "render/skeleton_drawer.h"
+#include "ui/panel_layout.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+bool have_xvfb() {
+  return std::system("command -v xvfb-run > /dev/null 2>&1") == 0;
+}
+
+std::string quoted(const std::string& s) {
+  return "'" + s + "'";
+}
+
+// Runs a shell command and returns its exit status (or -1 when it did not exit normally).
+int run(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Runs kinesphere under Xvfb with `arguments` (and `environment` assignments before the
+// command), saving the screenshot to `png` and stderr to `log`; returns the exit status.
+int run_app_under_xvfb(const std::string& arguments, const fs::path& png, const fs::path& log,
+                       const std::string& environment = "") {
+  fs::remove(png);
+  return run(environment + "xvfb-run -a -s '-screen 0 1600x900x24' " + quoted(KS_DESKTOP_APP) +
+             " " + arguments + " --screenshot " + quoted(png.string()) + " --frames 30 2> " +
+             quoted(log.string()));
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<unsigned char> rgb;
+  const unsigned char* at(int x, int y) const {
+    return &rgb[(static_cast<size_t>(y) * width + x) * 3];
+  }
+};
+
+Image load_png(const fs::path& path) {
+  Image image;
+  int channels = 0;
+  unsigned char* data = stbi_load(path.string().c_str(), &image.width, &image.height, &channels, 3);
+  if (data == nullptr) return {};
+  image.rgb.assign(data, data + static_cast<size_t>(image.width) * image.height * 3);
+  stbi_image_free(data);
+  return image;
+}
+
+// Hue in degrees, saturation and value in [0, 1].
+void hsv(float r, float g, float b, float& h, float& s, float& v) {
+  const float hi = std::max({r, g, b}), lo = std::min({r, g, b});
+  v = hi;
+  s = hi > 0.0f ? (hi - lo) / hi : 0.0f;
+  if (hi == lo) {
+    h = 0.0f;
+  } else if (hi == r) {
+    h = 60.0f * std::fmod((g - b) / (hi - lo) + 6.0f, 6.0f);
+  } else if (hi == g) {
+    h = 60.0f * ((b - r) / (hi - lo) + 2.0f);
+  } else {
+    h = 60.0f * ((r - g) / (hi - lo) + 4.0f);
+  }
+}
+
+// The lights are grey, so shading changes a bone's brightness but keeps its hue and most of
+// its saturation; nothing else in the viewport (grey floor, teal path, pale joints) shares it.
+struct BoneColour {
+  float hue, saturation;
+  BoneColour() {
+    const glm::vec3 c = ks::render::SkeletonStyle{}.bone_colour;
+    float value = 0.0f;
+    hsv(c.r, c.g, c.b, hue, saturation, value);
+  }
+  bool matches(const unsigned char* p) const {
+    float h, s, v;
+    hsv(p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f, h, s, v);
+    const float dh = std::min(std::abs(h - hue), 360.0f - std::abs(h - hue));
+    return dh < 10.0f && s > 0.6f * saturation && v > 0.12f;
+  }
+};
+
+// Where the bone-coloured pixels are.
+struct BonePixels {
+  int inside = 0;   // inside the viewport
+  int outside = 0;  // anywhere else in the window
+  float min_x = INFINITY, max_x = -INFINITY, min_y = INFINITY, max_y = -INFINITY;
+};
+
+BonePixels find_bones(const Image& image, const ks::ui::Rect& viewport) {
+  const BoneColour bone;
+  BonePixels found;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if (!bone.matches(image.at(x, y))) continue;
+      if (!viewport.contains(static_cast<float>(x), static_cast<float>(y))) {
+        ++found.outside;
+        continue;
+      }
+      ++found.inside;
+      found.min_x = std::min(found.min_x, static_cast<float>(x));
+      found.max_x = std::max(found.max_x, static_cast<float>(x));
+      found.min_y = std::min(found.min_y, static_cast<float>(y));
+      found.max_y = std::max(found.max_y, static_cast<float>(y));
+    }
+  }
+  return found;
+}
+
+// A screenshot of a dancer: many colours, bones inside the viewport and none elsewhere, the
+// figure big enough and near the middle of the viewport.
+void check_dancer_is_shown(const fs::path& png) {
+  const Image image = load_png(png);
+  REQUIRE_MESSAGE(image.width > 0, png.string() << " is missing or not a PNG");
+  REQUIRE(image.height > 0);
+
+  std::set<unsigned> colours;
+  for (size_t i = 0; i + 2 < image.rgb.size(); i += 3) {
+    colours.insert(image.rgb[i] << 16 | image.rgb[i + 1] << 8 | image.rgb[i + 2]);
+  }
+  CHECK_MESSAGE(colours.size() > 100, "the screenshot is (nearly) blank");
+
+  const ks::ui::Rect viewport = ks::ui::default_layout(static_cast<float>(image.width),
+                                                       static_cast<float>(image.height), 1.0f)
+                                    .viewport;
+  const BonePixels bones = find_bones(image, viewport);
+  MESSAGE("bone pixels: " << bones.inside << " in the viewport, " << bones.outside << " outside");
+  REQUIRE_MESSAGE(bones.inside > 2000, "the skeleton is not drawn in the viewport");
+  CHECK_MESSAGE(bones.outside < bones.inside / 100, "bone-coloured pixels outside the viewport");
+
+  const float height = bones.max_y - bones.min_y;
+  const float centre_x = (bones.min_x + bones.max_x) * 0.5f;
+  const float centre_y = (bones.min_y + bones.max_y) * 0.5f;
+  MESSAGE("dancer: " << height << " px tall, centred at (" << centre_x << ", " << centre_y
+                     << ") in a viewport at (" << viewport.x << ", " << viewport.y << ") of "
+                     << viewport.width << " x " << viewport.height);
+  CHECK_MESSAGE(height > 0.3f * viewport.height, "the dancer is too small in the viewport");
+  CHECK(std::abs(centre_x - (viewport.x + 0.5f * viewport.width)) < 0.25f * viewport.width);
+  CHECK(std::abs(centre_y - (viewport.y + 0.5f * viewport.height)) < 0.25f * viewport.height);
+}
+
+}  // namespace
+
+TEST_CASE("the default library shows a dancer in the viewport") {
+  if (!have_xvfb()) return;
+  REQUIRE_MESSAGE(fs::exists(fs::path(KS_CMU_BVH) / "01_01.bvh"),
+                  "the default library " KS_CMU_BVH " is missing (assimp-testmodels)");
+  const fs::path png = fs::path(KS_APP_TEST_DIR) / "default_library.png";
+  const fs::path log = fs::path(KS_APP_TEST_DIR) / "default_library.log";
+  const int status = run_app_under_xvfb("", png, log);
+  CHECK_MESSAGE(status == 0, "kinesphere exited with " << status << ": " << read_text(log));
+  check_dancer_is_shown(png);
+}
+
+TEST_CASE("a file that does not load is reported and the good clips still play") {
+  if (!have_xvfb()) return;
+  const fs::path folder = fs::path(KS_APP_TEST_DIR) / "bad_input";
+  fs::create_directories(folder);
+  const fs::path broken = folder / "broken.bvh";
+  std::ofstream(broken) << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n";
+  const fs::path missing = folder / "no_such_clip.bvh";
+  const fs::path png = folder / "bad_input.png";
+  const fs::path log = folder / "bad_input.log";
+
+  const int status =
+      run_app_under_xvfb(quoted(broken.string()) + " " + quoted(missing.string()) + " " +
+                             quoted((fs::path(KS_CMU_BVH) / "Boxing_Toes.bvh").string()),
+                         png, log);
+  const std::string errors = read_text(log);
+  CHECK_MESSAGE(status == 0, "kinesphere exited with " << status << ": " << errors);
+  CHECK_MESSAGE(errors.find("broken.bvh") != std::string::npos, errors);
+  CHECK_MESSAGE(errors.find("no_such_clip.bvh") != std::string::npos, errors);
+  check_dancer_is_shown(png);
+}
+
+TEST_CASE("an OpenGL older than 3.3 core is refused with a message") {
+  if (!have_xvfb()) return;
+  // Xvfb's GLX is Mesa's; this makes it offer OpenGL 2.1 only.
+  const fs::path png = fs::path(KS_APP_TEST_DIR) / "old_gl.png";
+  const fs::path log = fs::path(KS_APP_TEST_DIR) / "old_gl.log";
+  const int status = run_app_under_xvfb("", png, log, "MESA_GL_VERSION_OVERRIDE=2.1 ");
+  const std::string errors = read_text(log);
+  CHECK(status == 1);
+  CHECK_MESSAGE(errors.find("cannot create an OpenGL 3.3 core window") != std::string::npos,
+                errors);
+  CHECK_FALSE(fs::exists(png));
+}
+
+TEST_CASE("without a display the program says so and fails") {
+  const fs::path png = fs::path(KS_APP_TEST_DIR) / "no_display.png";
+  const fs::path log = fs::path(KS_APP_TEST_DIR) / "no_display.log";
+  fs::remove(png);
+  const int status = run("env -u DISPLAY -u WAYLAND_DISPLAY " + quoted(KS_DESKTOP_APP) +
+                         " --screenshot " + quoted(png.string()) + " 2> " + quoted(log.string()));
+  const std::string errors = read_text(log);
+  CHECK(status == 1);
+  CHECK_MESSAGE(errors.find("cannot open a window") != std::string::npos, errors);
+  CHECK_FALSE(fs::exists(png));
+}
+
+int main(int argc, char** argv) {
+  doctest::Context context(argc, argv);
+  const int result = context.run();
+  if (context.shouldExit() || result != 0) return result;
+  if (!have_xvfb()) {
+    std::puts(
+        "skipped: xvfb-run is not installed (Debian package xvfb), so the desktop program "
+        "cannot draw here");
+    return 77;
+  }
+  return 0;
+}

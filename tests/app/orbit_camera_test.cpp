@@ -1,0 +1,77 @@
+// The viewport camera: framing keeps a whole box in view without leaving it tiny, and orbit,
+// pan and zoom move the eye the way their names say.
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/glm.hpp>
+
+#include "render/camera.h"
+
+using ks::render::OrbitCamera;
+
+namespace {
+
+// The largest |x| or |y| of the box's corners in normalised device coordinates.
+float largest_ndc(const OrbitCamera& camera, const glm::vec3& lo, const glm::vec3& hi,
+                  float aspect) {
+  const glm::mat4 view_projection = camera.matrices(aspect).view_projection;
+  float largest = 0.0f;
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec4 p(corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y, corner & 4 ? hi.z : lo.z,
+                      1.0f);
+    const glm::vec4 clip = view_projection * p;
+    REQUIRE(clip.w > 0.0f);
+    largest = std::max({largest, std::abs(clip.x / clip.w), std::abs(clip.y / clip.w)});
+  }
+  return largest;
+}
+
+}  // namespace
+
+TEST_CASE("framing a dancer-sized box fits it snugly in wide and tall viewports") {
+  const glm::vec3 lo(2.0f, 0.0f, -1.0f), hi(2.8f, 1.8f, -0.4f);
+  for (const float aspect : {1.5f, 0.5f, 3.0f}) {
+    CAPTURE(aspect);
+    OrbitCamera camera;
+    camera.frame(lo, hi, aspect);
+    CHECK(glm::length(camera.target() - (lo + hi) * 0.5f) < 1e-5f);
+    const float largest = largest_ndc(camera, lo, hi, aspect);
+    CHECK(largest <= 1.0f);
+    CHECK(largest > 0.8f);
+  }
+}
+
+TEST_CASE("orbit keeps the distance and stops short of the poles") {
+  OrbitCamera camera;
+  camera.set_target({1.0f, 1.0f, 1.0f});
+  const float distance = camera.distance();
+  camera.orbit(1.0f, 10.0f);
+  CHECK(glm::length(camera.eye() - camera.target()) == doctest::Approx(distance));
+  const glm::vec3 up = glm::normalize(camera.eye() - camera.target());
+  CHECK(up.y < 1.0f);
+  CHECK(up.y > 0.99f);
+  const glm::mat4 view = camera.matrices(1.0f).view;
+  CHECK(std::isfinite(view[0][0]));
+}
+
+TEST_CASE("pan slides the target across the view and zoom changes only the distance") {
+  OrbitCamera camera;
+  const glm::vec3 before = camera.target();
+  const glm::vec3 direction = glm::normalize(camera.eye() - before);
+  camera.pan(0.5f, 0.0f);
+  const glm::vec3 moved = camera.target() - before;
+  CHECK(glm::length(moved) > 0.0f);
+  CHECK(std::abs(glm::dot(moved, direction)) < 1e-4f);
+  CHECK(std::abs(moved.y) < 1e-4f);
+
+  const glm::vec3 target = camera.target();
+  const float distance = camera.distance();
+  camera.zoom(0.5f);
+  CHECK(camera.distance() == doctest::Approx(distance * 0.5f));
+  CHECK(camera.target() == target);
+  camera.zoom(1e-9f);
+  CHECK(camera.distance() > 0.0f);
+}

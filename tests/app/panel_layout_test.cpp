@@ -1,0 +1,48 @@
+// The default layout tiles the window: library on the left, playback at the bottom, viewport in
+// the rest, with nothing overlapping and nothing left over.
+
+#include <doctest/doctest.h>
+
+#include <array>
+#include <utility>
+
+#include "ui/panel_layout.h"
+
+using ks::ui::default_layout;
+using ks::ui::PanelLayout;
+
+namespace {
+
+float area(const ks::ui::Rect& r) {
+  return r.width * r.height;
+}
+
+}  // namespace
+
+TEST_CASE("the panels and the viewport tile the window") {
+  const std::array<std::pair<float, float>, 3> sizes{
+      {{1280.0f, 720.0f}, {640.0f, 400.0f}, {3840.0f, 2160.0f}}};
+  for (const float scale : std::array{1.0f, 2.0f}) {
+    for (const auto& [w, h] : sizes) {
+      CAPTURE(scale);
+      CAPTURE(w);
+      const PanelLayout l = default_layout(w, h, scale);
+      CHECK(area(l.library) + area(l.playback) + area(l.viewport) == doctest::Approx(w * h));
+      CHECK(l.viewport.x == doctest::Approx(l.library.x + l.library.width));
+      CHECK(l.playback.y == doctest::Approx(l.viewport.y + l.viewport.height));
+      CHECK(l.playback.y + l.playback.height == doctest::Approx(h));
+      CHECK(l.viewport.x + l.viewport.width == doctest::Approx(w));
+      // A small window still leaves most of itself to the dancer.
+      CHECK(l.viewport.width >= 0.6f * w - 0.5f);
+      CHECK(l.viewport.height >= 0.6f * h - 0.5f);
+    }
+  }
+}
+
+TEST_CASE("panels keep their size on a big window and grow with the UI scale") {
+  const PanelLayout normal = default_layout(3840.0f, 2160.0f, 1.0f);
+  const PanelLayout hidpi = default_layout(3840.0f, 2160.0f, 2.0f);
+  CHECK(hidpi.library.width == doctest::Approx(2.0f * normal.library.width));
+  CHECK(hidpi.playback.height == doctest::Approx(2.0f * normal.playback.height));
+  CHECK(normal.library.width < 0.2f * 3840.0f);
+}

@@ -1,0 +1,87 @@
+// The playhead the playback panel and the keyboard drive: looping, stopping at the end,
+// stepping and seeking stay inside the clip.
+
+#include <doctest/doctest.h>
+
+#include "ui/transport.h"
+
+using ks::ui::Transport;
+
+TEST_CASE("a transport without a clip stays at frame 0") {
+  Transport t;
+  t.advance(1.0);
+  t.step(5);
+  t.seek(12);
+  CHECK(t.frame() == 0);
+  CHECK(t.frame_count() == 0);
+  CHECK(t.duration() == 0.0);
+  CHECK(t.phase() == 0.0f);
+}
+
+TEST_CASE("playing advances by wall time times speed") {
+  Transport t;
+  t.load(100, 30.0);
+  CHECK(t.playing());
+  t.advance(0.5);
+  CHECK(t.frame() == 15);
+  t.set_speed(2.0);
+  t.advance(0.5);
+  CHECK(t.frame() == 45);
+  CHECK(t.time() == doctest::Approx(1.5));
+}
+
+TEST_CASE("looping wraps to the start, showing the last frame for one frame's time") {
+  Transport t;
+  t.load(10, 10.0);
+  t.advance(0.95);
+  CHECK(t.frame() == 9);
+  t.advance(0.1);
+  CHECK(t.frame() == 0);
+  CHECK(t.playing());
+}
+
+TEST_CASE("without looping playback stops on the last frame and play starts over") {
+  Transport t;
+  t.load(10, 10.0);
+  t.set_loop(false);
+  t.advance(5.0);
+  CHECK(t.frame() == 9);
+  CHECK_FALSE(t.playing());
+  t.toggle_playing();
+  CHECK(t.playing());
+  CHECK(t.frame() == 0);
+}
+
+TEST_CASE("stepping pauses and stays inside the clip") {
+  Transport t;
+  t.load(5, 30.0);
+  t.step(1);
+  CHECK_FALSE(t.playing());
+  CHECK(t.frame() == 1);
+  t.step(-3);
+  CHECK(t.frame() == 0);
+  t.step(10);
+  CHECK(t.frame() == 4);
+  t.advance(1.0);
+  CHECK(t.frame() == 4);
+}
+
+TEST_CASE("seeking clamps and keeps play or pause; a new clip plays from its beginning") {
+  Transport t;
+  t.load(50, 30.0);
+  t.seek(70);
+  CHECK(t.frame() == 49);
+  CHECK(t.phase() == doctest::Approx(1.0f));
+  CHECK(t.playing());
+  t.seek(-3);
+  CHECK(t.frame() == 0);
+  t.set_speed(100.0);
+  CHECK(t.speed() == doctest::Approx(4.0));
+  t.step(20);
+  CHECK_FALSE(t.playing());
+  t.load(8, 120.0);
+  CHECK(t.playing());
+  CHECK(t.frame() == 0);
+  CHECK(t.fps() == 120.0);
+  CHECK(t.speed() == doctest::Approx(4.0));
+}

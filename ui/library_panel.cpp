@@ -1,0 +1,113 @@
+#include "ui/library_panel.h"
+
+#include <filesystem>
+
+#include <imgui.h>
+
+#include "ui/panel_placement.h"
+
+namespace ks::ui {
+namespace {
+
+const ImVec4 kErrorColour(1.0f, 0.45f, 0.40f, 1.0f);
+
+void clip_tooltip(const LoadedClip& loaded) {
+  const Clip& clip = loaded.clip;
+  ImGui::BeginTooltip();
+  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28.0f);
+  ImGui::TextUnformatted(clip.path.c_str());
+  ImGui::Text("Recorded at %.0f frames per second (%d frames).", loaded.source_fps,
+              loaded.source_frames);
+  ImGui::Text("Kinesphere plays and compares every clip at %.0f frames per second (%d frames).",
+              clip.fps, clip.frame_count);
+  ImGui::TextUnformatted("Click to watch this clip.");
+  for (const std::string& warning : loaded.warnings) {
+    ImGui::TextColored(kErrorColour, "Note: %s", warning.c_str());
+  }
+  ImGui::PopTextWrapPos();
+  ImGui::EndTooltip();
+}
+
+void clip_table(const LibraryListing& listing, int& picked) {
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
+                                ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollY;
+  // Leave room below the table for the failures and the hint.
+  const float table_height = listing.failed.empty() ? -ImGui::GetFrameHeightWithSpacing()
+                                                    : ImGui::GetContentRegionAvail().y * 0.6f;
+  if (!ImGui::BeginTable("clips", 5, flags, ImVec2(0.0f, table_height))) return;
+  ImGui::TableSetupScrollFreeze(0, 1);
+  ImGui::TableSetupColumn("Clip", ImGuiTableColumnFlags_WidthStretch);
+  ImGui::TableSetupColumn("Frames");
+  ImGui::TableSetupColumn("FPS");
+  ImGui::TableSetupColumn("Joints");
+  ImGui::TableSetupColumn("Length");
+  ImGui::TableHeadersRow();
+  for (int i = 0; i < static_cast<int>(listing.clips.size()); ++i) {
+    const LoadedClip& loaded = listing.clips[static_cast<size_t>(i)];
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::PushID(i);
+    const bool selected = i == listing.current;
+    if (ImGui::Selectable(loaded.clip.name.c_str(), selected,
+                          ImGuiSelectableFlags_SpanAllColumns)) {
+      picked = i;
+    }
+    if (ImGui::IsItemHovered()) clip_tooltip(loaded);
+    ImGui::PopID();
+    ImGui::TableNextColumn();
+    ImGui::Text("%d", loaded.source_frames);
+    ImGui::TableNextColumn();
+    ImGui::Text("%.0f", loaded.source_fps);
+    ImGui::TableNextColumn();
+    ImGui::Text("%d", loaded.clip.joint_count());
+    ImGui::TableNextColumn();
+    ImGui::Text("%.1f s", loaded.clip.duration());
+  }
+  ImGui::EndTable();
+}
+
+void failure_list(const LibraryListing& listing) {
+  ImGui::Separator();
+  ImGui::TextColored(kErrorColour, "Could not open %d file%s",
+                     static_cast<int>(listing.failed.size()),
+                     listing.failed.size() == 1 ? "" : "s");
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(
+        "These files are not in the library. Fix or replace them and drop them on "
+        "the window again.");
+  }
+  const float list_height = -ImGui::GetFrameHeightWithSpacing();
+  if (!ImGui::BeginChild("failed", ImVec2(0.0f, list_height))) {
+    ImGui::EndChild();
+    return;
+  }
+  for (const FailedFile& failed : listing.failed) {
+    const std::string name = std::filesystem::path(failed.path).filename().string();
+    ImGui::TextColored(kErrorColour, "%s", name.c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", failed.path.c_str());
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextUnformatted(failed.message.c_str());
+    ImGui::PopTextWrapPos();
+  }
+  ImGui::EndChild();
+}
+
+}  // namespace
+
+int draw_library_panel(const LibraryListing& listing, const Rect& rect, bool relayout) {
+  place_next_panel(rect, relayout);
+  int picked = -1;
+  if (ImGui::Begin("Library")) {
+    if (listing.clips.empty()) {
+      ImGui::TextWrapped("No clips yet.");
+    } else {
+      clip_table(listing, picked);
+    }
+    if (!listing.failed.empty()) failure_list(listing);
+    ImGui::TextDisabled("Drop BVH files or folders here to add them.");
+  }
+  ImGui::End();
+  return picked;
+}
+
+}  // namespace ks::ui

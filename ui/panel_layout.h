@@ -1,0 +1,38 @@
+#pragma once
+// Where the panels go by default: the library down the left, playback along the bottom, and
+// the 3D viewport in the rest. Plain arithmetic, so tests can find the viewport in a screenshot.
+
+namespace ks::ui {
+
+/// An axis-aligned rectangle in window coordinates (origin top left, y down).
+struct Rect {
+  /// Left edge.
+  float x = 0.0f;
+  /// Top edge.
+  float y = 0.0f;
+  /// Width.
+  float width = 0.0f;
+  /// Height.
+  float height = 0.0f;
+
+  /// True when the point lies inside the rectangle.
+  bool contains(float px, float py) const {
+    return px >= x && px < x + width && py >= y && py < y + height;
+  }
+};
+
+/// The default place of every part of the window.
+struct PanelLayout {
+  /// The clip library, down the left side.
+  Rect library;
+  /// Playback controls, along the bottom.
+  Rect playback;
+  /// The 3D view: what the panels leave free.
+  Rect viewport;
+};
+
+/// The default layout for a window of this size (in window coordinates) at this UI scale
+/// (1 on a standard screen, 2 on a hi-DPI one).
+PanelLayout default_layout(float width, float height, float ui_scale);
+
+}  // namespace ks::ui

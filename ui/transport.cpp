@@ -1,0 +1,57 @@
+#include "ui/transport.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ks::ui {
+
+void Transport::load(int frame_count, double fps) {
+  frame_count_ = std::max(frame_count, 0);
+  fps_ = fps > 0.0 ? fps : 30.0;
+  position_ = 0.0;
+  playing_ = true;
+}
+
+void Transport::advance(double seconds) {
+  if (!playing_ || frame_count_ == 0) return;
+  position_ += seconds * fps_ * speed_;
+  const double last = frame_count_ - 1;
+  if (position_ < last + 1.0) return;
+  if (loop_) {
+    // Each frame is shown for one frame's time, the last one included, then the start again.
+    position_ = std::fmod(position_, static_cast<double>(frame_count_));
+  } else {
+    position_ = last;
+    playing_ = false;
+  }
+}
+
+void Transport::toggle_playing() {
+  if (!playing_ && !loop_ && frame_count_ > 0 && frame() == frame_count_ - 1) position_ = 0.0;
+  playing_ = !playing_;
+}
+
+void Transport::step(int frames) {
+  playing_ = false;
+  seek(frame() + frames);
+}
+
+void Transport::seek(int frame) {
+  position_ = std::clamp(frame, 0, std::max(frame_count_ - 1, 0));
+}
+
+void Transport::set_speed(double speed) {
+  speed_ = std::clamp(speed, 0.05, 4.0);
+}
+
+int Transport::frame() const {
+  if (frame_count_ == 0) return 0;
+  return std::clamp(static_cast<int>(std::floor(position_)), 0, frame_count_ - 1);
+}
+
+float Transport::phase() const {
+  return frame_count_ > 1 ? static_cast<float>(frame()) / static_cast<float>(frame_count_ - 1)
+                          : 0.0f;
+}
+
+}  // namespace ks::ui

@@ -1,0 +1,57 @@
+#pragma once
+// The playhead of the viewport: which frame of the current clip is shown, whether it plays,
+// loops, and how fast. The playback panel and the keyboard shortcuts both drive it.
+
+namespace ks::ui {
+
+/// Playback state of one clip. Frames are those of the clip as loaded (30 fps).
+class Transport {
+ public:
+  /// Starts playing a clip of `frame_count` frames at `fps` from its first frame; looping and
+  /// speed stay as the user left them.
+  void load(int frame_count, double fps);
+  /// Moves the playhead by `seconds` of wall-clock time (times the speed) when playing; at the
+  /// end it wraps when looping and stops otherwise.
+  void advance(double seconds);
+
+  /// Plays or pauses; playing a clip stopped at its end (not looping) starts it over.
+  void toggle_playing();
+  /// Pauses and moves by `frames` (negative goes back), staying inside the clip.
+  void step(int frames);
+  /// Jumps to a frame (clamped to the clip), keeping play or pause.
+  void seek(int frame);
+
+  /// Turns looping on or off.
+  void set_loop(bool loop) { loop_ = loop; }
+  /// Sets the speed factor (1 is as recorded); clamped to [0.05, 4].
+  void set_speed(double speed);
+
+  /// The frame to show.
+  int frame() const;
+  /// Number of frames in the clip (0 when none is loaded).
+  int frame_count() const { return frame_count_; }
+  /// Frame rate of the clip.
+  double fps() const { return fps_; }
+  /// Time of the shown frame in seconds from the start.
+  double time() const { return fps_ > 0.0 ? frame() / fps_ : 0.0; }
+  /// Duration of the clip in seconds (first to last frame).
+  double duration() const { return frame_count_ > 1 ? (frame_count_ - 1) / fps_ : 0.0; }
+  /// How far along the clip the shown frame is, from 0 to 1.
+  float phase() const;
+  /// True while playing.
+  bool playing() const { return playing_; }
+  /// True when the end wraps to the start.
+  bool loop() const { return loop_; }
+  /// Speed factor, 1 as recorded.
+  double speed() const { return speed_; }
+
+ private:
+  int frame_count_ = 0;
+  double fps_ = 30.0;
+  double position_ = 0.0;  // in frames, fractional between displayed frames
+  bool playing_ = true;
+  bool loop_ = true;
+  double speed_ = 1.0;
+};
+
+}  // namespace ks::ui
