@@ -10,22 +10,30 @@
 namespace ks::test {
 
 /// Path of the shared mocap folder (outside the repository; may be absent).
-inline std::string shared_mocap(const std::string& rel) { return std::string(KS_SHARED_MOCAP) + "/" + rel; }
+inline std::string shared_mocap(const std::string& rel) {
+  return std::string(KS_SHARED_MOCAP) + "/" + rel;
+}
 /// Path of a Debian assimp-testmodels CMU file.
-inline std::string cmu_bvh(const std::string& name) { return std::string(KS_CMU_BVH) + "/" + name; }
+inline std::string cmu_bvh(const std::string& name) {
+  return std::string(KS_CMU_BVH) + "/" + name;
+}
 /// Path inside tests/data.
-inline std::string test_data(const std::string& rel) { return std::string(KS_TEST_DATA) + "/" + rel; }
-inline bool exists(const std::string& path) { return std::filesystem::exists(path); }
+inline std::string test_data(const std::string& rel) {
+  return std::string(KS_TEST_DATA) + "/" + rel;
+}
+inline bool exists(const std::string& path) {
+  return std::filesystem::exists(path);
+}
 
 }  // namespace ks::test
 
 /// Skips the rest of a test case, with a message, when a data path is absent.
-#define KS_REQUIRE_DATA(path)                                              \
-  do {                                                                     \
-    if (!ks::test::exists(path)) {                                         \
-      MESSAGE("skipped: " << (path) << " is absent");                      \
-      return;                                                              \
-    }                                                                      \
+#define KS_REQUIRE_DATA(path)                         \
+  do {                                                \
+    if (!ks::test::exists(path)) {                    \
+      MESSAGE("skipped: " << (path) << " is absent"); \
+      return;                                         \
+    }                                                 \
   } while (0)
 
 #include <cstdlib>
@@ -62,9 +70,10 @@ inline std::string read_text(const std::string& path) {
 /// Runs kinesphere-cli with `args`, capturing its output streams.
 inline CommandResult run_cli(const std::vector<std::string>& args) {
   static int counter = 0;
-  const std::string base = (std::filesystem::temp_directory_path() /
-                            ("ks_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++)))
-                               .string();
+  const std::string base =
+      (std::filesystem::temp_directory_path() /
+       ("ks_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++)))
+          .string();
   std::string cmd = shell_quote(KS_CLI);
   for (const std::string& a : args) cmd.append(" ").append(shell_quote(a));
   cmd.append(" >").append(base).append(".out 2>").append(base).append(".err");

@@ -1,5 +1,5 @@
 // kinesphere-cli info: what Kinesphere reads from each BVH file (skeleton, frames, frame rate,
-// channels, unit scale, canonical joint map).
+// channels, unit scale, canonical joint map). Folders are searched recursively.
 
 #include <cstdio>
 
@@ -7,6 +7,7 @@
 
 #include "app/cli/args.h"
 #include "core/motion/bvh.h"
+#include "core/motion/clip_loader.h"
 #include "core/motion/joint_map.h"
 #include "core/motion/unit_scale.h"
 
@@ -40,7 +41,11 @@ int info_command(const Args& args) {
   const bool json = parsed->has("--json");
   nlohmann::ordered_json files = nlohmann::ordered_json::array();
   int status = 0;
-  for (const std::string& path : parsed->positional) {
+  std::vector<std::string> missing;
+  const std::vector<std::string> paths = find_bvh_files(parsed->positional, missing);
+  for (const std::string& m : missing) std::fprintf(stderr, "%s\n", m.c_str());
+  if (!missing.empty()) status = 1;
+  for (const std::string& path : paths) {
     Result<BvhData> data = read_bvh(path);
     if (!data) {
       std::fprintf(stderr, "%s\n", data.error().message.c_str());
@@ -55,21 +60,20 @@ int info_command(const Args& args) {
       std::fprintf(stderr, "%s: %s\n", path.c_str(), mapped.error().message.c_str());
       status = 1;
     }
-    const double scale = scale_override > 0 ? scale_override : detect_scale(rest_height(skeleton, map));
+    const double scale =
+        scale_override > 0 ? scale_override : detect_scale(rest_height(skeleton, map));
     const double fps = data->fps();
 
     nlohmann::ordered_json roles = nlohmann::ordered_json::object();
     for (int r = 0; r < kRoleCount; ++r) {
       const int j = map.joint[r];
-      roles[role_name(static_cast<Role>(r))] = j >= 0 ? nlohmann::ordered_json(skeleton.joints[j].name) : nullptr;
+      roles[role_name(static_cast<Role>(r))] =
+          j >= 0 ? nlohmann::ordered_json(skeleton.joints[j].name) : nullptr;
     }
-    nlohmann::ordered_json file = {{"path", path},
-                                   {"joints", skeleton.joints.size()},
-                                   {"frames", data->frame_count},
-                                   {"fps", fps},
-                                   {"channels", skeleton.channel_count()},
-                                   {"scale", scale},
-                                   {"mapping", roles}};
+    nlohmann::ordered_json file = {
+        {"path", path},    {"joints", skeleton.joints.size()},     {"frames", data->frame_count},
+        {"fps", fps},      {"channels", skeleton.channel_count()}, {"scale", scale},
+        {"mapping", roles}};
     if (!data->warnings.empty()) file["warnings"] = data->warnings;
     if (json) {
       files.push_back(std::move(file));

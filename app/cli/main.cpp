@@ -15,8 +15,16 @@ struct Command {
 };
 
 const Command kCommands[] = {
-    {"info", "info FILE... [--json] [--scale X] [--joint-map MAP.json]   skeleton, frames, units, joint map",
+    {"info",
+     "info INPUT... [--json] [--scale X] [--joint-map MAP.json]   skeleton, frames, units, joint "
+     "map",
      ks::cli::info_command},
+    {"distance",
+     "distance A.bvh B.bvh -o OUT.csv   Kovar window distance and alignment of every window pair",
+     ks::cli::distance_command},
+    {"features",
+     "features FILE.bvh -o OUT.csv   raw LMA measurements phi1..phi114 of every valid window",
+     ks::cli::features_command},
 };
 
 void print_usage(std::FILE* out) {

@@ -6,6 +6,7 @@
 // and a header frame count that disagrees with the data lines (the data wins, with a warning).
 // Anything else is an Error naming the file and line.
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,6 +24,8 @@ struct BvhLimits {
   int max_joints = 1024;
   /// Most frames accepted (10 hours at 120 fps).
   int max_frames = 4'320'000;
+  /// Largest file read from disk (the whole file is held in memory while parsing).
+  std::uintmax_t max_file_bytes = std::uintmax_t{2} << 30;
 };
 
 /// A parsed BVH file: hierarchy and raw channel values, in the file's own units.

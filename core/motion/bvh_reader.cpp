@@ -5,6 +5,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -15,7 +16,9 @@ namespace ks {
 
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
+}
 
 bool iequals(std::string_view a, std::string_view b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
@@ -67,7 +70,8 @@ class Parser {
     if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;  // UTF-8 byte order mark
     if (text_.find_first_not_of(" \t\r\n", pos_) == std::string_view::npos)
       return Error{file_ + ": empty file"};
-    if (text_.find('\0') != std::string_view::npos) return fail("binary data (NUL byte), not a BVH text file", line_of(text_.find('\0')));
+    if (text_.find('\0') != std::string_view::npos)
+      return fail("binary data (NUL byte), not a BVH text file", line_of(text_.find('\0')));
     if (auto e = hierarchy()) return *e;
     if (auto e = motion()) return *e;
     return std::move(data_);
@@ -101,7 +105,8 @@ class Parser {
     if (text_[pos_] == '{' || text_[pos_] == '}') {
       ++pos_;
     } else {
-      while (pos_ < text_.size() && !is_space(text_[pos_]) && text_[pos_] != '{' && text_[pos_] != '}')
+      while (pos_ < text_.size() && !is_space(text_[pos_]) && text_[pos_] != '{' &&
+             text_[pos_] != '}')
         ++pos_;
     }
     t.text = text_.substr(start, pos_ - start);
@@ -124,9 +129,11 @@ class Parser {
 
   std::optional<Error> expect(std::string_view keyword) {
     Token t = next();
-    if (t.eof()) return fail("unexpected end of file, expected '" + std::string(keyword) + "'", t.line);
+    if (t.eof())
+      return fail("unexpected end of file, expected '" + std::string(keyword) + "'", t.line);
     if (!iequals(t.text, keyword))
-      return fail("expected '" + std::string(keyword) + "', found '" + printable(t.text) + "'", t.line);
+      return fail("expected '" + std::string(keyword) + "', found '" + printable(t.text) + "'",
+                  t.line);
     return std::nullopt;
   }
 
@@ -148,7 +155,8 @@ class Parser {
     j.name = std::string(name.text);
     j.parent = parent;
     if (data_.skeleton.find(j.name) >= 0)
-      data_.warnings.push_back(file_ + ":" + std::to_string(name.line) + ": duplicate joint name '" + j.name + "'");
+      data_.warnings.push_back(file_ + ":" + std::to_string(name.line) +
+                               ": duplicate joint name '" + j.name + "'");
     data_.skeleton.joints.push_back(std::move(j));
     stack_.push_back(static_cast<int>(data_.skeleton.joints.size()) - 1);
     if (static_cast<int>(stack_.size()) > limits_.max_depth)
@@ -172,8 +180,10 @@ class Parser {
         Vec3 v;
         for (int k = 0; k < 3; ++k)
           if (auto e = number(v[k], "OFFSET")) return e;
-        if (in_end_site) joint.end_site = v;
-        else joint.offset = v;
+        if (in_end_site)
+          joint.end_site = v;
+        else
+          joint.offset = v;
       } else if (iequals(t.text, "CHANNELS")) {
         if (in_end_site) return fail("CHANNELS inside an End Site", t.line);
         if (auto e = channels(joint, t.line)) return e;
@@ -186,8 +196,10 @@ class Parser {
         if (auto e = expect("{")) return e;
         in_end_site = true;
       } else if (t.text == "}") {
-        if (in_end_site) in_end_site = false;
-        else stack_.pop_back();
+        if (in_end_site)
+          in_end_site = false;
+        else
+          stack_.pop_back();
       } else if (iequals(t.text, "ROOT")) {
         return fail("a second ROOT inside the hierarchy", t.line);
       } else if (iequals(t.text, "MOTION")) {
@@ -204,12 +216,14 @@ class Parser {
     long long n = 0;
     if (!parse_int(t.text, n) || n < 0 || n > 6)
       return fail("CHANNELS count must be 0 to 6, found '" + printable(t.text) + "'", line);
-    if (!joint.channels.empty()) return fail("second CHANNELS line for joint '" + joint.name + "'", line);
+    if (!joint.channels.empty())
+      return fail("second CHANNELS line for joint '" + joint.name + "'", line);
     for (long long k = 0; k < n; ++k) {
       Token c = next();
       Channel ch;
       if (c.eof()) return fail("unexpected end of file in CHANNELS", c.line);
-      if (!parse_channel(c.text, ch)) return fail("unknown channel '" + printable(c.text) + "'", c.line);
+      if (!parse_channel(c.text, ch))
+        return fail("unknown channel '" + printable(c.text) + "'", c.line);
       if (std::find(joint.channels.begin(), joint.channels.end(), ch) != joint.channels.end())
         return fail(std::string("channel ") + channel_name(ch) + " listed twice", c.line);
       joint.channels.push_back(ch);
@@ -222,32 +236,41 @@ class Parser {
     if (t.eof()) return fail("unexpected end of file, expected 'MOTION'", t.line);
     if (iequals(t.text, "ROOT")) return fail("more than one ROOT is not supported", t.line);
     if (t.text == "}") return fail("unbalanced '}' after the hierarchy", t.line);
-    if (!iequals(t.text, "MOTION")) return fail("expected 'MOTION', found '" + printable(t.text) + "'", t.line);
+    if (!iequals(t.text, "MOTION"))
+      return fail("expected 'MOTION', found '" + printable(t.text) + "'", t.line);
 
     // "Frames: N" (also "Frames:N").
     t = next();
     std::string_view count_text;
-    if (t.text.size() > 7 && iequals(t.text.substr(0, 7), "Frames:")) count_text = t.text.substr(7);
-    else if (iequals(t.text, "Frames:")) count_text = next().text;
-    else return fail("expected 'Frames:', found '" + printable(t.text) + "'", t.line);
+    if (t.text.size() > 7 && iequals(t.text.substr(0, 7), "Frames:"))
+      count_text = t.text.substr(7);
+    else if (iequals(t.text, "Frames:"))
+      count_text = next().text;
+    else
+      return fail("expected 'Frames:', found '" + printable(t.text) + "'", t.line);
     long long declared = 0;
     if (!parse_int(count_text, declared) || declared < 0)
       return fail("bad frame count '" + printable(count_text) + "'", t.line);
     if (declared > limits_.max_frames)
       return fail("declares " + std::to_string(declared) + " frames, more than the limit of " +
-                  std::to_string(limits_.max_frames), t.line);
+                      std::to_string(limits_.max_frames),
+                  t.line);
     data_.declared_frames = static_cast<int>(declared);
 
     if (auto e = expect("Frame")) return e;
     t = next();
     std::string_view time_text;
-    if (t.text.size() > 5 && iequals(t.text.substr(0, 5), "Time:")) time_text = t.text.substr(5);
-    else if (iequals(t.text, "Time:")) time_text = next().text;
-    else return fail("expected 'Time:', found '" + printable(t.text) + "'", t.line);
+    if (t.text.size() > 5 && iequals(t.text.substr(0, 5), "Time:"))
+      time_text = t.text.substr(5);
+    else if (iequals(t.text, "Time:"))
+      time_text = next().text;
+    else
+      return fail("expected 'Time:', found '" + printable(t.text) + "'", t.line);
     double dt = 0;
     if (!parse_double(time_text, dt) || dt < 1e-5 || dt > 10.0)
       return fail("frame time must be a number between 0.00001 and 10 seconds, found '" +
-                  printable(time_text) + "'", t.line);
+                      printable(time_text) + "'",
+                  t.line);
     data_.frame_time = dt;
     return frames();
   }
@@ -278,15 +301,18 @@ class Parser {
         std::string_view tok = line.substr(s, k - s);
         double v;
         if (!parse_double(tok, v))
-          return fail("bad value '" + printable(tok) + "' (value " + std::to_string(found + 1) + " of frame " +
-                      std::to_string(frames + 1) + ")", line_);
+          return fail("bad value '" + printable(tok) + "' (value " + std::to_string(found + 1) +
+                          " of frame " + std::to_string(frames + 1) + ")",
+                      line_);
         if (found < channels) data_.values.push_back(v);
         ++found;
       }
       if (found == 0) continue;
       if (found != channels) {
-        return fail("expected " + std::to_string(channels) + " values, found " + std::to_string(found) +
-                    (found < channels && pos_ >= text_.size() ? " (truncated file?)" : ""), line_);
+        return fail("expected " + std::to_string(channels) + " values, found " +
+                        std::to_string(found) +
+                        (found < channels && pos_ >= text_.size() ? " (truncated file?)" : ""),
+                    line_);
       }
       if (++frames > limits_.max_frames)
         return fail("more than " + std::to_string(limits_.max_frames) + " frames", line_);
@@ -294,9 +320,9 @@ class Parser {
     if (frames == 0) return fail("no frames of motion data", line_);
     data_.frame_count = frames;
     if (frames != data_.declared_frames)
-      data_.warnings.push_back(file_ + ": header declares " + std::to_string(data_.declared_frames) +
-                               " frames but the data holds " + std::to_string(frames) +
-                               "; using the data");
+      data_.warnings.push_back(
+          file_ + ": header declares " + std::to_string(data_.declared_frames) +
+          " frames but the data holds " + std::to_string(frames) + "; using the data");
     return std::nullopt;
   }
 
@@ -317,11 +343,19 @@ double BvhData::fps() const {
   return std::abs(raw - rounded) < 1e-4 * raw ? rounded : raw;
 }
 
-Result<BvhData> parse_bvh(std::string_view text, const std::string& file_name, const BvhLimits& limits) {
+Result<BvhData> parse_bvh(std::string_view text, const std::string& file_name,
+                          const BvhLimits& limits) {
   return Parser(text, file_name, limits).run();
 }
 
 Result<BvhData> read_bvh(const std::string& path, const BvhLimits& limits) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return Error{path + ": is a folder, not a BVH file"};
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > limits.max_file_bytes)
+    return Error{path + ": file of " + std::to_string(size >> 20) +
+                 " MiB is larger than the limit of " + std::to_string(limits.max_file_bytes >> 20) +
+                 " MiB"};
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{path + ": cannot open file"};
   std::ostringstream buffer;
@@ -350,8 +384,10 @@ Clip clip_from_bvh(const BvhData& data, const std::string& path) {
       Quat r = Quat::Identity();
       for (Channel c : joint.channels) {
         const double x = *v++;
-        if (is_rotation(c)) r = r * axis_rotation(channel_axis(c), x);
-        else t[channel_axis(c)] = x;  // a position channel replaces the OFFSET component
+        if (is_rotation(c))
+          r = r * axis_rotation(channel_axis(c), x);
+        else
+          t[channel_axis(c)] = x;  // a position channel replaces the OFFSET component
       }
       clip.translations[static_cast<size_t>(f) * joints + j] = t;
       clip.rotations[static_cast<size_t>(f) * joints + j] = r.normalized();

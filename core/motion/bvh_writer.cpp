@@ -21,8 +21,8 @@ void append_number(std::string& out, double v, int decimals) {
 
 // How one joint is written.
 struct JointLayout {
-  bool positions = false;   // Xposition Yposition Zposition
-  bool rotations = false;   // three rotation channels in `axes` order
+  bool positions = false;  // Xposition Yposition Zposition
+  bool rotations = false;  // three rotation channels in `axes` order
   std::array<int, 3> axes{2, 0, 1};
 };
 

@@ -16,7 +16,8 @@ CanonicalMotion canonical_motion(const Clip& clip, const JointMap& map) {
     forward_kinematics(clip, f, pose);
     for (int r = 0; r < kRoleCount; ++r) {
       const int j = map.joint[r];
-      out.positions[static_cast<size_t>(f) * kRoleCount + r] = j >= 0 ? pose.positions[j] : Vec3::Zero();
+      out.positions[static_cast<size_t>(f) * kRoleCount + r] =
+          j >= 0 ? pose.positions[j] : Vec3::Zero();
     }
     const int head = map[Role::head], pelvis = map[Role::pelvis];
     out.head_rotations[f] = head >= 0 ? pose.rotations[head] : Quat::Identity();

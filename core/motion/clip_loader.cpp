@@ -37,7 +37,8 @@ std::vector<std::string> find_bvh_files(const std::vector<std::string>& inputs,
   namespace fs = std::filesystem;
   auto is_bvh = [](const fs::path& p) {
     std::string ext = p.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     return ext == ".bvh";
   };
   std::vector<std::string> out;
@@ -45,7 +46,9 @@ std::vector<std::string> find_bvh_files(const std::vector<std::string>& inputs,
     std::error_code ec;
     if (fs::is_directory(input, ec)) {
       std::vector<std::string> found;
-      for (fs::recursive_directory_iterator it(input, fs::directory_options::skip_permission_denied, ec), end;
+      for (fs::recursive_directory_iterator
+               it(input, fs::directory_options::skip_permission_denied, ec),
+           end;
            !ec && it != end; it.increment(ec)) {
         if (it->is_regular_file(ec) && is_bvh(it->path())) found.push_back(it->path().string());
       }

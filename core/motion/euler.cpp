@@ -9,7 +9,9 @@ namespace {
 constexpr double kDeg = 180.0 / EIGEN_PI;
 
 // The equivalent of `angle` (degrees) closest to `near`, by whole turns.
-double unwrap(double angle, double near) { return angle + 360.0 * std::round((near - angle) / 360.0); }
+double unwrap(double angle, double near) {
+  return angle + 360.0 * std::round((near - angle) / 360.0);
+}
 
 double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
   return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);

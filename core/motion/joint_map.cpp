@@ -12,8 +12,8 @@ namespace ks {
 namespace {
 
 constexpr const char* kRoleNames[kRoleCount] = {
-    "pelvis", "chest", "neck", "head", "l_shoulder", "r_shoulder", "l_elbow", "r_elbow",
-    "l_hand", "r_hand", "l_hip", "r_hip", "l_knee", "r_knee", "l_foot", "r_foot"};
+    "pelvis", "chest",  "neck",  "head",  "l_shoulder", "r_shoulder", "l_elbow", "r_elbow",
+    "l_hand", "r_hand", "l_hip", "r_hip", "l_knee",     "r_knee",     "l_foot",  "r_foot"};
 
 enum class Side { none, left, right };
 
@@ -33,7 +33,8 @@ std::vector<std::string> words(const std::string& name) {
       continue;
     }
     const bool upper = std::isupper(c);
-    const bool next_lower = i + 1 < name.size() && std::islower(static_cast<unsigned char>(name[i + 1]));
+    const bool next_lower =
+        i + 1 < name.size() && std::islower(static_cast<unsigned char>(name[i + 1]));
     const bool prev_lower = i > 0 && std::islower(static_cast<unsigned char>(name[i - 1]));
     const bool prev_upper = i > 0 && std::isupper(static_cast<unsigned char>(name[i - 1]));
     if (upper && (prev_lower || (prev_upper && next_lower))) flush();
@@ -57,7 +58,9 @@ Side side_of(const std::vector<std::string>& w) {
 }
 
 // Twist, roll and helper joints sit between the real ones in some rigs; chains skip them.
-bool is_helper(const std::vector<std::string>& w) { return has_word(w, {"twist", "roll", "helper", "nub", "end"}); }
+bool is_helper(const std::vector<std::string>& w) {
+  return has_word(w, {"twist", "roll", "helper", "nub", "end"});
+}
 
 struct Named {
   const Skeleton& skeleton;
@@ -105,11 +108,15 @@ int common_ancestor(const Skeleton& s, int a, int b) {
   return -1;
 }
 
-void set(JointMap& m, Role r, int j) { m.joint[static_cast<int>(r)] = j; }
+void set(JointMap& m, Role r, int j) {
+  m.joint[static_cast<int>(r)] = j;
+}
 
 }  // namespace
 
-const char* role_name(Role role) { return kRoleNames[static_cast<int>(role)]; }
+const char* role_name(Role role) {
+  return kRoleNames[static_cast<int>(role)];
+}
 
 bool parse_role(const std::string& name, Role& out) {
   for (int i = 0; i < kRoleCount; ++i) {
@@ -126,15 +133,17 @@ bool JointMap::complete() const {
 }
 
 Result<JointMapOverrides> parse_joint_map_overrides(const std::string& json_text,
-                                                     const std::string& file_name) {
+                                                    const std::string& file_name) {
   nlohmann::json j = nlohmann::json::parse(json_text, nullptr, false);
   if (j.is_discarded() || !j.is_object())
-    return Error{file_name + ": a joint map must be a JSON object like {\"l_hand\": \"LeftWrist\"}"};
+    return Error{file_name +
+                 ": a joint map must be a JSON object like {\"l_hand\": \"LeftWrist\"}"};
   JointMapOverrides out;
   for (auto it = j.begin(); it != j.end(); ++it) {
     Role role;
     if (!parse_role(it.key(), role))
-      return Error{file_name + ": unknown role '" + it.key() + "' (roles: pelvis, chest, neck, head, "
+      return Error{file_name + ": unknown role '" + it.key() +
+                   "' (roles: pelvis, chest, neck, head, "
                    "l_/r_shoulder, l_/r_elbow, l_/r_hand, l_/r_hip, l_/r_knee, l_/r_foot)"};
     if (!it.value().is_string())
       return Error{file_name + ": the joint for role '" + it.key() + "' must be a string"};
@@ -168,11 +177,15 @@ JointMap guess_joint_map(const Skeleton& skeleton, const JointMapOverrides& over
   for (Side side : {Side::left, Side::right}) {
     const bool l = side == Side::left;
     pick(l ? Role::l_hand : Role::r_hand, [&] { return n.shallowest(side, {"hand", "wrist"}); });
-    pick(l ? Role::l_elbow : Role::r_elbow, [&] { return n.real_parent(m[l ? Role::l_hand : Role::r_hand]); });
-    pick(l ? Role::l_shoulder : Role::r_shoulder, [&] { return n.real_parent(m[l ? Role::l_elbow : Role::r_elbow]); });
+    pick(l ? Role::l_elbow : Role::r_elbow,
+         [&] { return n.real_parent(m[l ? Role::l_hand : Role::r_hand]); });
+    pick(l ? Role::l_shoulder : Role::r_shoulder,
+         [&] { return n.real_parent(m[l ? Role::l_elbow : Role::r_elbow]); });
     pick(l ? Role::l_foot : Role::r_foot, [&] { return n.shallowest(side, {"foot", "ankle"}); });
-    pick(l ? Role::l_knee : Role::r_knee, [&] { return n.real_parent(m[l ? Role::l_foot : Role::r_foot]); });
-    pick(l ? Role::l_hip : Role::r_hip, [&] { return n.real_parent(m[l ? Role::l_knee : Role::r_knee]); });
+    pick(l ? Role::l_knee : Role::r_knee,
+         [&] { return n.real_parent(m[l ? Role::l_foot : Role::r_foot]); });
+    pick(l ? Role::l_hip : Role::r_hip,
+         [&] { return n.real_parent(m[l ? Role::l_knee : Role::r_knee]); });
   }
   pick(Role::pelvis, [&] { return common_ancestor(skeleton, m[Role::l_hip], m[Role::r_hip]); });
   pick(Role::head, [&] { return n.shallowest(Side::none, {"head"}); });
@@ -187,7 +200,8 @@ JointMap guess_joint_map(const Skeleton& skeleton, const JointMapOverrides& over
   // A role may not reuse a joint already given to another (e.g. a chain too short).
   for (int a = 0; a < kRoleCount; ++a)
     for (int b = a + 1; b < kRoleCount; ++b)
-      if (m.joint[a] >= 0 && m.joint[a] == m.joint[b] && !overrides.joints.count(static_cast<Role>(b)))
+      if (m.joint[a] >= 0 && m.joint[a] == m.joint[b] &&
+          !overrides.joints.count(static_cast<Role>(b)))
         m.joint[b] = -1;
   return m;
 }

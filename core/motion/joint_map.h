@@ -13,9 +13,22 @@ namespace ks {
 
 /// The 16 canonical roles, in the order of LMA_SPEC §1.1 (analysis arrays use this order).
 enum class Role : int {
-  pelvis, chest, neck, head,
-  l_shoulder, r_shoulder, l_elbow, r_elbow, l_hand, r_hand,
-  l_hip, r_hip, l_knee, r_knee, l_foot, r_foot,
+  pelvis,
+  chest,
+  neck,
+  head,
+  l_shoulder,
+  r_shoulder,
+  l_elbow,
+  r_elbow,
+  l_hand,
+  r_hand,
+  l_hip,
+  r_hip,
+  l_knee,
+  r_knee,
+  l_foot,
+  r_foot,
 };
 inline constexpr int kRoleCount = 16;
 
@@ -43,7 +56,7 @@ struct JointMapOverrides {
 
 /// Reads overrides from JSON text of the form {"l_hand": "LeftWrist", ...}.
 Result<JointMapOverrides> parse_joint_map_overrides(const std::string& json_text,
-                                                     const std::string& file_name);
+                                                    const std::string& file_name);
 /// Reads an overrides file from disk.
 Result<JointMapOverrides> read_joint_map_overrides(const std::string& path);
 

@@ -14,7 +14,8 @@ Clip low_pass(const Clip& clip, double sigma) {
   const int radius = static_cast<int>(std::ceil(3 * sigma));
   std::vector<double> taps(2 * radius + 1);
   double sum = 0;
-  for (int k = -radius; k <= radius; ++k) sum += taps[k + radius] = std::exp(-0.5 * k * k / (sigma * sigma));
+  for (int k = -radius; k <= radius; ++k)
+    sum += taps[k + radius] = std::exp(-0.5 * k * k / (sigma * sigma));
   for (double& t : taps) t /= sum;
 
   Clip out = clip;

@@ -11,12 +11,23 @@
 namespace ks {
 
 /// One animated value of a joint, in the order a BVH CHANNELS line lists them.
-enum class Channel : std::uint8_t { Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation };
+enum class Channel : std::uint8_t {
+  Xposition,
+  Yposition,
+  Zposition,
+  Xrotation,
+  Yrotation,
+  Zrotation
+};
 
 /// True for the three rotation channels.
-inline bool is_rotation(Channel c) { return c >= Channel::Xrotation; }
+inline bool is_rotation(Channel c) {
+  return c >= Channel::Xrotation;
+}
 /// The axis (0 = x, 1 = y, 2 = z) a channel acts on.
-inline int channel_axis(Channel c) { return static_cast<int>(c) % 3; }
+inline int channel_axis(Channel c) {
+  return static_cast<int>(c) % 3;
+}
 /// The BVH spelling of a channel ("Xposition", ...).
 const char* channel_name(Channel c);
 

@@ -36,6 +36,18 @@ TEST_CASE("usage errors exit 2") {
   CHECK(test::run_cli({"nonsense"}).exit_code == 2);
 }
 
+TEST_CASE("a folder is searched: good files reported, bad ones named on stderr, exit 1") {
+  test::CommandResult r = test::run_cli({"info", "--json", test::test_data("")});
+  CHECK(r.exit_code == 1);
+  json j = json::parse(r.out);
+  REQUIRE(j["files"].size() == 1);  // tests/data/good/two_joints.bvh parses (its map is partial)
+  CHECK(j["files"][0]["mapping"]["head"].is_null());
+  // One line per bad file, plus one for the unmappable good file.
+  const auto bad = std::distance(std::filesystem::directory_iterator(test::test_data("bad")),
+                                 std::filesystem::directory_iterator());
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == bad + 1);
+}
+
 TEST_CASE("every malformed file: exit 1 and one line on stderr naming the file") {
   for (const auto& entry : std::filesystem::directory_iterator(test::test_data("bad"))) {
     const std::string path = entry.path().string();
@@ -49,8 +61,9 @@ TEST_CASE("every malformed file: exit 1 and one line on stderr naming the file")
 
 TEST_CASE("the CMU files: joints, frames from the data, fps, channels, CMU scale, all roles") {
   KS_REQUIRE_DATA(test::cmu_bvh("01_01.bvh"));
-  test::CommandResult r = test::run_cli({"info", "--json", test::cmu_bvh("01_01.bvh"), test::cmu_bvh("01_03.bvh"),
-                                         test::cmu_bvh("Boxing_Toes.bvh")});
+  test::CommandResult r =
+      test::run_cli({"info", "--json", test::cmu_bvh("01_01.bvh"), test::cmu_bvh("01_03.bvh"),
+                     test::cmu_bvh("Boxing_Toes.bvh")});
   CHECK(r.exit_code == 0);
   json j = json::parse(r.out);
   REQUIRE(j["files"].size() == 3);
@@ -111,10 +124,13 @@ TEST_CASE("a Mixamo-named file in metres, and a joint map override file") {
   const std::string dir = (std::filesystem::temp_directory_path() / "ks_info_test").string();
   std::filesystem::create_directories(dir);
   // A 1.45 m tall chain of Mixamo names (bones along y).
-  std::string bvh = "HIERARCHY\nROOT mixamorig:Hips\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
+  std::string bvh =
+      "HIERARCHY\nROOT mixamorig:Hips\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition "
+      "Zrotation Xrotation Yrotation\n";
   int channels = 6, open = 1;
   auto joint = [&](const std::string& name, double dy) {
-    bvh += "JOINT mixamorig:" + name + "\n{\nOFFSET 0 " + std::to_string(dy) + " 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n";
+    bvh += "JOINT mixamorig:" + name + "\n{\nOFFSET 0 " + std::to_string(dy) +
+           " 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n";
     channels += 3;
     ++open;
   };
@@ -122,16 +138,26 @@ TEST_CASE("a Mixamo-named file in metres, and a joint map override file") {
     for (int k = 0; k < n; ++k) bvh += "}\n";
     open -= n;
   };
-  joint("Spine", 0.2); joint("Spine1", 0.1); joint("Spine2", 0.1); joint("Neck", 0.1); joint("Head", 0.05); close(1);
+  joint("Spine", 0.2);
+  joint("Spine1", 0.1);
+  joint("Spine2", 0.1);
+  joint("Neck", 0.1);
+  joint("Head", 0.05);
+  close(1);
   close(1);  // Neck
   for (const char* side : {"Left", "Right"}) {
-    joint(std::string(side) + "Shoulder", 0.05); joint(std::string(side) + "Arm", 0.1);
-    joint(std::string(side) + "ForeArm", -0.3); joint(std::string(side) + "Hand", -0.25); close(4);
+    joint(std::string(side) + "Shoulder", 0.05);
+    joint(std::string(side) + "Arm", 0.1);
+    joint(std::string(side) + "ForeArm", -0.3);
+    joint(std::string(side) + "Hand", -0.25);
+    close(4);
   }
   close(3);  // Spine2, Spine1, Spine
   for (const char* side : {"Left", "Right"}) {
-    joint(std::string(side) + "UpLeg", -0.1); joint(std::string(side) + "Leg", -0.4);
-    joint(std::string(side) + "Foot", -0.4); close(3);
+    joint(std::string(side) + "UpLeg", -0.1);
+    joint(std::string(side) + "Leg", -0.4);
+    joint(std::string(side) + "Foot", -0.4);
+    close(3);
   }
   close(open);
   bvh += "MOTION\nFrames: 1\nFrame Time: 0.0166667\n";

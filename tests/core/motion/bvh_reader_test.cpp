@@ -44,8 +44,8 @@ TEST_CASE("rejects every file of the bad-input corpus with file and line") {
     Result<BvhData> r = read_bvh(path);
     REQUIRE_FALSE(r.ok());
     const std::string& m = r.error().message;
-    CHECK(m.rfind(path, 0) == 0);                       // starts with the file name
-    CHECK(m.find('\n') == std::string::npos);           // one line
+    CHECK(m.rfind(path, 0) == 0);              // starts with the file name
+    CHECK(m.find('\n') == std::string::npos);  // one line
     const bool empty = entry.path().filename().string().find("empty") != std::string::npos ||
                        entry.path().filename().string().find("whitespace") != std::string::npos;
     if (!empty) CHECK(has_line_number(m, path));
@@ -88,7 +88,8 @@ TEST_CASE("accepts CRLF, tabs, repeated spaces, a byte order mark and case varia
 TEST_CASE("accepts position-only and partial channel sets on any joint") {
   std::string text = replace_all(kTwoJoints, "CHANNELS 3 Zrotation Xrotation Yrotation",
                                  "CHANNELS 2 Yposition Xrotation");
-  text = replace_all(text, "0 90 0 0 0 0 0 0 0\n1 90 0 10 0 0 0 0 30\n", "0 90 0 0 0 0 7 1\n1 90 0 10 0 0 8 2\n");
+  text = replace_all(text, "0 90 0 0 0 0 0 0 0\n1 90 0 10 0 0 0 0 30\n",
+                     "0 90 0 0 0 0 7 1\n1 90 0 10 0 0 8 2\n");
   Result<BvhData> r = parse_bvh(text, "partial.bvh");
   REQUIRE(r.ok());
   CHECK(r->skeleton.channel_count() == 8);
@@ -128,6 +129,16 @@ TEST_CASE("joint and frame limits are enforced") {
   tight = BvhLimits{};
   tight.max_depth = 1;
   CHECK_FALSE(parse_bvh(kTwoJoints, "x.bvh", tight).ok());
+  tight = BvhLimits{};
+  tight.max_file_bytes = 100;
+  const std::string good = test::test_data("good/two_joints.bvh");
+  CHECK(read_bvh(good).ok());
+  Result<BvhData> big = read_bvh(good, tight);
+  REQUIRE_FALSE(big.ok());
+  CHECK(big.error().message.find("larger than the limit") != std::string::npos);
+  Result<BvhData> folder = read_bvh(test::test_data("good"));
+  REQUIRE_FALSE(folder.ok());
+  CHECK(folder.error().message.find("folder") != std::string::npos);
 }
 
 TEST_CASE("reads the real files: Bandai (6 channels everywhere, ZXY) and CMU") {

@@ -44,13 +44,15 @@ void check_round_trip(const std::string& path, double units_per_metre) {
 
 TEST_CASE("round trip of a hand-made clip with mixed channel layouts") {
   const char* text =
-      "HIERARCHY\nROOT R\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Yrotation Xrotation Zrotation\n"
+      "HIERARCHY\nROOT R\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Yrotation "
+      "Xrotation Zrotation\n"
       " JOINT A\n {\n  OFFSET 0 1 0\n  CHANNELS 1 Xrotation\n"
       "  JOINT B\n  {\n   OFFSET 0 1 0\n   CHANNELS 3 Yposition Zrotation Yrotation\n"
       "   End Site\n   {\n    OFFSET 0 0.5 0\n   }\n  }\n }\n"
       " JOINT C\n {\n  OFFSET 1 0 0\n  CHANNELS 0\n }\n}\n"
       "MOTION\nFrames: 3\nFrame Time: 0.04\n"
-      "0 0 0 0 0 0 10 1 20 30\n0.1 0 0.2 170 89 -60 45 1.5 -100 95\n0.2 0.1 0.4 -170 -89 60 90 2 179 -95\n";
+      "0 0 0 0 0 0 10 1 20 30\n0.1 0 0.2 170 89 -60 45 1.5 -100 95\n0.2 0.1 0.4 -170 -89 60 90 2 "
+      "179 -95\n";
   Result<BvhData> d = parse_bvh(text, "mixed.bvh");
   REQUIRE(d.ok());
   Clip clip = clip_from_bvh(*d, "mixed.bvh");
@@ -68,14 +70,16 @@ TEST_CASE("round trip of real files (CMU, Bandai) within 0.1 mm") {
   if (test::exists(cmu)) check_round_trip(cmu, 1.0 / 0.0254 * 0.45);
   const std::string boxing = test::cmu_bvh("Boxing_Toes.bvh");
   if (test::exists(boxing)) check_round_trip(boxing, 100.0);
-  const std::string bandai = test::shared_mocap("bandai1/data/dataset-1_dance-short_normal_001.bvh");
+  const std::string bandai =
+      test::shared_mocap("bandai1/data/dataset-1_dance-short_normal_001.bvh");
   KS_REQUIRE_DATA(bandai);
   check_round_trip(bandai, 100.0);
 }
 
 TEST_CASE("save_bvh writes the file atomically and reports unwritable paths") {
-  const char* text = "HIERARCHY\nROOT R\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n}\n"
-                     "MOTION\nFrames: 1\nFrame Time: 0.1\n1 2 3\n";
+  const char* text =
+      "HIERARCHY\nROOT R\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n}\n"
+      "MOTION\nFrames: 1\nFrame Time: 0.1\n1 2 3\n";
   Result<BvhData> d = parse_bvh(text, "one.bvh");
   REQUIRE(d.ok());
   Clip clip = clip_from_bvh(*d, "one.bvh");

@@ -14,9 +14,14 @@ namespace {
 std::string chain(const std::string& order, const std::string& frame) {
   std::string rot;
   for (char axis : order) rot += std::string(" ") + axis + "rotation";
-  return "HIERARCHY\nROOT Root\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-         " JOINT A\n {\n  OFFSET 0 0 0\n  CHANNELS 3" + rot + "\n"
-         "  JOINT B\n  {\n   OFFSET 1 2 3\n   CHANNELS 0\n  }\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n" + frame + "\n";
+  return "HIERARCHY\nROOT Root\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition "
+         "Zrotation Xrotation Yrotation\n"
+         " JOINT A\n {\n  OFFSET 0 0 0\n  CHANNELS 3" +
+         rot +
+         "\n"
+         "  JOINT B\n  {\n   OFFSET 1 2 3\n   CHANNELS 0\n  }\n }\n}\nMOTION\nFrames: 1\nFrame "
+         "Time: 0.1\n" +
+         frame + "\n";
 }
 
 Vec3 joint_b(const std::string& order, const std::string& frame) {
@@ -33,7 +38,10 @@ Vec3 joint_b(const std::string& order, const std::string& frame) {
 TEST_CASE("each rotation order composes intrinsically in the listed order") {
   // With 90 degrees on all three channels: Rx90 (x,y,z)->(x,-z,y), Ry90 (x,y,z)->(z,y,-x),
   // Rz90 (x,y,z)->(-y,x,z), applied right to left to (1,2,3).
-  struct Case { const char* order; Vec3 expected; };
+  struct Case {
+    const char* order;
+    Vec3 expected;
+  };
   const Case cases[] = {
       {"XYZ", {3, -2, 1}}, {"XZY", {-2, 1, 3}}, {"YXZ", {1, -3, 2}},
       {"YZX", {2, 1, -3}}, {"ZXY", {-1, 3, 2}}, {"ZYX", {3, 2, -1}},
@@ -53,8 +61,10 @@ TEST_CASE("root translation and rotation carry the children; positions replace o
   // A 6-channel child: its position channels replace its OFFSET (here 5 5 5 -> 0 1 0).
   const char* text =
       "HIERARCHY\nROOT R\n{\n OFFSET 7 7 7\n CHANNELS 3 Xposition Yposition Zposition\n"
-      " JOINT C\n {\n  OFFSET 5 5 5\n  CHANNELS 6 Xposition Yposition Zposition Yrotation Xrotation Zrotation\n"
-      "  End Site\n  {\n   OFFSET 0 0 1\n  }\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.5\n1 2 3 0 1 0 90 0 0\n";
+      " JOINT C\n {\n  OFFSET 5 5 5\n  CHANNELS 6 Xposition Yposition Zposition Yrotation "
+      "Xrotation Zrotation\n"
+      "  End Site\n  {\n   OFFSET 0 0 1\n  }\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.5\n1 2 3 0 1 "
+      "0 90 0 0\n";
   Result<BvhData> d = parse_bvh(text, "six.bvh");
   REQUIRE(d.ok());
   Clip clip = clip_from_bvh(*d, "six.bvh");

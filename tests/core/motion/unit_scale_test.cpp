@@ -20,7 +20,8 @@ TEST_CASE("a 1.45 m foot-to-head length is recognised in every unit") {
   CHECK(detect_scale(1450) == 0.001);
   CHECK(detect_scale(1.45 / 0.0254) == 0.0254);
   CHECK(detect_scale(1.45 / (0.0254 / 0.45)) == doctest::Approx(0.0254 / 0.45));
-  // People are not all the same size: a 1.1 m child in cm, a 1.9 m (2.0 m joint path) adult in inches.
+  // People are not all the same size: a 1.1 m child in cm, a 1.9 m (2.0 m joint path) adult in
+  // inches.
   CHECK(detect_scale(110) == 0.01);
   CHECK(detect_scale(2.0 / 0.0254) == 0.0254);
 }
