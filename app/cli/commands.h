@@ -10,5 +10,9 @@ namespace ks::cli {
 using Args = std::vector<std::string>;
 
 int info_command(const Args& args);
+int analyze_command(const Args& args);
+int candidates_command(const Args& args);
+int distance_command(const Args& args);
+int features_command(const Args& args);
 
 }  // namespace ks::cli

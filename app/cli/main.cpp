@@ -19,6 +19,10 @@ const Command kCommands[] = {
      "info INPUT... [--json] [--scale X] [--joint-map MAP.json]   skeleton, frames, units, joint "
      "map",
      ks::cli::info_command},
+    {"analyze", "analyze INPUT... -o LIB.ksa [--threads N] [--min-posture X] [--no-style] [--json]   whole analysis into a cache",
+     ks::cli::analyze_command},
+    {"candidates", "candidates LIB.ksa -o OUT.csv   the candidate transition table",
+     ks::cli::candidates_command},
     {"distance",
      "distance A.bvh B.bvh -o OUT.csv   Kovar window distance and alignment of every window pair",
      ks::cli::distance_command},

@@ -1,0 +1,69 @@
+// kinesphere-cli features: the raw LMA measurements phi1..phi114 (LMA_SPEC §5) of every valid
+// 35-frame window of one clip at 30 fps, as CSV, before any z-scoring.
+
+#include <charconv>
+#include <cstdio>
+#include <string>
+
+#include "app/cli/args.h"
+#include "core/analysis/lma_features.h"
+#include "core/io/atomic_file.h"
+#include "core/motion/clip_loader.h"
+
+namespace ks::cli {
+
+namespace {
+
+// Appends a number in its shortest round-trip form.
+template <class T>
+void append_number(std::string& out, T value) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  out.append(buffer, r.ptr);
+}
+
+}  // namespace
+
+int features_command(const Args& args) {
+  auto parsed = parse_args("features", args, {}, {"-o"});
+  if (!parsed) return 2;
+  const auto output = parsed->get("-o");
+  if (parsed->positional.size() != 1 || !output) {
+    std::fprintf(stderr, "kinesphere-cli features: usage: features FILE.bvh -o OUT.csv\n");
+    return 2;
+  }
+  const std::string& path = parsed->positional[0];
+  Result<LoadedClip> loaded = load_clip(path);
+  if (!loaded) {
+    std::fprintf(stderr, "%s\n", loaded.error().message.c_str());
+    return 1;
+  }
+  for (const std::string& w : loaded->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  Result<LmaFeatures> f = compute_lma_features(canonical_motion(loaded->clip, loaded->map));
+  if (!f) {
+    std::fprintf(stderr, "%s: %s\n", path.c_str(), f.error().message.c_str());
+    return 1;
+  }
+  std::string csv = "frame";
+  for (int k = 0; k < kLmaFeatureCount; ++k) {
+    csv += ',';
+    csv += lma_feature_name(k);
+  }
+  csv += '\n';
+  csv.reserve(csv.size() + static_cast<size_t>(f->rows()) * kLmaFeatureCount * 24);
+  for (int r = 0; r < f->rows(); ++r) {
+    append_number(csv, f->anchors[r]);
+    for (int k = 0; k < kLmaFeatureCount; ++k) {
+      csv += ',';
+      append_number(csv, f->at(r, k));
+    }
+    csv += '\n';
+  }
+  if (Status s = write_file_atomically(*output, csv); !s) {
+    std::fprintf(stderr, "%s\n", s.error().message.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace ks::cli

@@ -1,0 +1,193 @@
+#pragma once
+// Style correlation between LMA windows (LMA_SPEC §6, §8): per-component Pearson r of scaled
+// measurement vectors, mapped to [0, 1] and smoothed along the transition diagonal.
+//
+// Sections: options, per-clip style vectors, similarities for window pairs (candidates and the
+// by-example policy), dense blocks (the heatmap), smoothing, weighting.
+
+#include <array>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/analysis/style_scaling.h"
+
+namespace ks {
+
+/// Number of LMA components.
+inline constexpr int kStyleComponentCount = 4;
+
+/// The four LMA components, in the order every per-component array uses.
+enum class StyleComponent { body = 0, effort = 1, shape = 2, space = 3 };
+
+/// Column ranges of the components over phi (C-30): component c covers 0-based columns
+/// begin[c] .. begin[c + 1] - 1.
+struct ComponentLayout {
+  /// Start column of each component, then the end; the default is LMA_SPEC §6 (BODY phi1-44,
+  /// EFFORT phi45-80, SHAPE phi81-107, SPACE phi108-114). {0, 48, 80, 107, 114} is [A15']'s.
+  std::array<int, kStyleComponentCount + 1> begin = {0, 44, 80, 107, 114};
+};
+
+/// How a correlation r in [-1, 1] becomes a similarity s in [0, 1] (C-32).
+enum class SimilarityMapping {
+  /// s = (r + 1) / 2 (the default).
+  half_plus_one,
+  /// s = (r - r_min) / (r_max - r_min) over a fitted range, clamped to [0, 1].
+  minmax,
+  /// s = max(r, 0).
+  clip,
+};
+
+/// Along which axis of the (i, j) grid the similarities are smoothed (C-34).
+enum class StyleSmoothing {
+  /// Along the transition diagonal (i + k, j + k) (the default).
+  diagonal,
+  /// Along j for a fixed i.
+  row,
+  /// No smoothing.
+  none,
+};
+
+/// Per-component correlation range of a dataset, for SimilarityMapping::minmax.
+struct CorrelationRange {
+  /// Smallest r of each component over the computed pairs.
+  std::array<double, kStyleComponentCount> min = {1.0, 1.0, 1.0, 1.0};
+  /// Largest r of each component over the computed pairs.
+  std::array<double, kStyleComponentCount> max = {-1.0, -1.0, -1.0, -1.0};
+};
+
+/// Choices of the correlation stage; every default is LMA_SPEC's.
+struct StyleOptions {
+  /// Component boundaries (C-30).
+  ComponentLayout layout;
+  /// r -> s mapping (C-32).
+  SimilarityMapping mapping = SimilarityMapping::half_plus_one;
+  /// Fitted range for the minmax mapping (ignored otherwise).
+  CorrelationRange range;
+  /// Smoothing axis (C-34).
+  StyleSmoothing smoothing = StyleSmoothing::diagonal;
+  /// Gaussian sigma in windows (sigma^2 = 1 in [S17]; fps/30 in C-04's no-resampling mode); taps
+  /// reach +-ceil(3 sigma).
+  double sigma = 1.0;
+};
+
+/// Centred, unit-norm scaled measurement vectors of every window of one clip, per component,
+/// so that a Pearson r is one dot product. A constant sub-vector is stored as zeros, which gives
+/// r = 0 against anything (C-33).
+struct StyleVectors {
+  /// Anchor frame of each row (as in LmaFeatures).
+  std::vector<int> anchors;
+  /// unit[c] is rows x N_c, one window per row.
+  std::array<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>,
+             kStyleComponentCount>
+      unit;
+
+  /// Number of windows.
+  int rows() const { return static_cast<int>(anchors.size()); }
+  /// Row of an anchor frame, or -1 when that frame has no valid window.
+  int row_of_frame(int frame) const {
+    if (anchors.empty() || frame < anchors.front() || frame > anchors.back()) return -1;
+    return frame - anchors.front();
+  }
+};
+
+/// Checks a layout, mapping range and sigma.
+Status validate_style_options(const StyleOptions& options);
+
+/// Scales a clip's features with frozen statistics and builds its style vectors.
+Result<StyleVectors> style_vectors(const LmaFeatures& features, const ZScoreStats& stats,
+                                   const StyleOptions& options = {});
+
+/// A transition between the window anchored at frame_a of clip A and frame_b of clip B.
+struct WindowPair {
+  /// Anchor frame in clip A.
+  int frame_a = 0;
+  /// Anchor frame in clip B.
+  int frame_b = 0;
+};
+
+/// Per-component values for a list of window pairs (structure of arrays).
+struct PairSimilarities {
+  /// s[c][p] is component c of pair p.
+  std::array<std::vector<double>, kStyleComponentCount> s;
+};
+
+/// Raw, unsmoothed Pearson r per component for each pair (to fit a minmax range). Fails when a
+/// frame has no valid window.
+Result<PairSimilarities> pair_correlations(const StyleVectors& a, const StyleVectors& b,
+                                           std::span<const WindowPair> pairs);
+
+/// Widens `range` to cover the correlations of `r` (from pair_correlations).
+void extend_correlation_range(CorrelationRange& range, const PairSimilarities& r);
+
+/// The four component similarities of each pair, mapped (C-32) and smoothed (C-34); taps that
+/// fall outside either clip's valid windows are dropped and the rest renormalised. This is how
+/// candidates get s_body, s_effort, s_shape, s_space.
+Result<PairSimilarities> pair_similarities(const StyleVectors& a, const StyleVectors& b,
+                                           std::span<const WindowPair> pairs,
+                                           const StyleOptions& options = {});
+
+/// The four component similarities of one window pair, e.g. an example clip's window (scored
+/// with the library's frozen statistics) against a library window.
+Result<std::array<double, kStyleComponentCount>> window_similarity(
+    const StyleVectors& a, int frame_a, const StyleVectors& b, int frame_b,
+    const StyleOptions& options = {});
+
+/// Row-major matrix of doubles.
+using StyleMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// Similarities of every window pair of two clips, per component: s[c](i, j) for row i of A and
+/// row j of B, computed by one matrix product per component, then mapped and smoothed.
+struct DenseStyleBlock {
+  /// Anchor frames of the rows (clip A).
+  std::vector<int> anchors_a;
+  /// Anchor frames of the columns (clip B).
+  std::vector<int> anchors_b;
+  /// One rows_a x rows_b matrix per component.
+  std::array<StyleMatrix, kStyleComponentCount> s;
+};
+
+/// A rectangle of anchor frames (inclusive); -1 means the clip's first or last valid anchor.
+/// A heatmap of two long clips asks for the part on screen: the whole block of two 3,600-frame
+/// clips would take 4 x 3,566^2 doubles (400 MB).
+struct StyleBlockRange {
+  /// First anchor frame of clip A.
+  int a_first = -1;
+  /// Last anchor frame of clip A.
+  int a_last = -1;
+  /// First anchor frame of clip B.
+  int b_first = -1;
+  /// Last anchor frame of clip B.
+  int b_last = -1;
+};
+
+/// The dense block of two clips, or of a rectangle of it. Smoothing reads the taps outside the
+/// rectangle, so a rectangle equals the same cells of the whole block. Fails for an empty or
+/// out-of-range rectangle.
+Result<DenseStyleBlock> dense_similarity(const StyleVectors& a, const StyleVectors& b,
+                                         const StyleOptions& options = {},
+                                         const StyleBlockRange& range = {});
+
+/// Normalised Gaussian taps g_-T..g_T for sigma (T = ceil(3 sigma)).
+std::vector<double> gaussian_taps(double sigma);
+
+/// Smooths a similarity matrix along the chosen axis; NaN cells are invalid taps, skipped and
+/// renormalised over (and stay NaN themselves).
+StyleMatrix smooth_similarity(const StyleMatrix& s, StyleSmoothing axis, double sigma);
+
+/// User weights of the four components (default equal).
+struct StyleWeights {
+  /// Weight of BODY, EFFORT, SHAPE, SPACE.
+  std::array<double, kStyleComponentCount> w = {0.25, 0.25, 0.25, 0.25};
+  /// The paper's 27-feature ablation "LMA MG*" (C-35): f28 and f29 are dropped, which leaves
+  /// SPACE with two entries whose Pearson r is always +-1, so SPACE is dropped entirely and the
+  /// other weights renormalised.
+  bool ablation_27 = false;
+};
+
+/// S = sum_c w_c s_c / sum_c w_c (0 when every used weight is 0).
+double combined_similarity(const std::array<double, kStyleComponentCount>& s,
+                           const StyleWeights& weights);
+
+}  // namespace ks
