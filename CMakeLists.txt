@@ -15,7 +15,7 @@ option(KS_NATIVE "Optimise for this machine's CPU (-march=native); on for benchm
 option(KS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KS_BUILD_APP "Build the desktop app (needs GLFW, OpenGL, ImGui)" ON)
 option(KS_BUILD_TESTS "Build the test suite" ON)
-option(KS_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(KS_BUILD_BENCHMARKS "Build the benchmark programs (see docs/PERFORMANCE.md)" OFF)
 
 # Flags for project code only: third-party headers come in as SYSTEM includes.
 add_library(ks_flags INTERFACE)
@@ -51,4 +51,7 @@ add_subdirectory(app)
 if(KS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(KS_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
 endif()

@@ -17,7 +17,7 @@ run_suite() {  # build dir, extra CMake arguments...
 }
 
 echo "== Release build and tests"
-run_suite build/release -DCMAKE_BUILD_TYPE=Release
+run_suite build/release -DCMAKE_BUILD_TYPE=Release -DKS_BUILD_BENCHMARKS=ON
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   run_suite build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKS_SANITIZE=ON
@@ -30,7 +30,7 @@ if [ "$seconds" -gt 0 ]; then
   corpus="build/fuzz/corpus"
   mkdir -p "$corpus"
   cp tests/data/good/* tests/data/bad/* "$corpus"/
-  build/fuzz/bvh_fuzzer -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+  build/fuzz/bvh_fuzzer -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=512 \
     -artifact_prefix=build/fuzz/ "$corpus" 2>build/fuzz/fuzz.log ||
     { tail -40 build/fuzz/fuzz.log; echo "fuzzer found a failure (see build/fuzz/)"; exit 1; }
   tail -1 build/fuzz/fuzz.log

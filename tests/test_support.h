@@ -24,8 +24,20 @@ inline std::string test_data(const std::string& rel) {
 inline bool exists(const std::string& path) {
   return std::filesystem::exists(path);
 }
+/// A path in the temporary folder unique to this test process (parallel test runs of several
+/// build folders must not share files).
+inline std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("ks_" + std::to_string(::getpid()) + "_" + name))
+      .string();
+}
 
 }  // namespace ks::test
+
+/// The CMU files come with the project's set-up (assimp-testmodels): their absence is a failure.
+#define KS_REQUIRE_CMU()                                            \
+  REQUIRE_MESSAGE(ks::test::exists(ks::test::cmu_bvh("01_01.bvh")), \
+                  "Debian's assimp-testmodels is missing: run scripts/setup.sh")
 
 /// Skips the rest of a test case, with a message, when a data path is absent.
 #define KS_REQUIRE_DATA(path)                         \

@@ -57,6 +57,9 @@ int analyze_command(const Args& args) {
   }
   const bool json = parsed->has("--json");
 
+  // The key is taken before analysing: a file edited during the run leaves a stale cache.
+  const AnalysisRecipe recipe = make_recipe(parsed->positional, options);
+  const uint64_t key = analysis_key(recipe);
   AnalysisProgress progress;
   options.progress = &progress;
   Result<LibraryAnalysis> analysis = [&] {
@@ -68,12 +71,7 @@ int analyze_command(const Args& args) {
     return 1;
   }
   for (const std::string& w : analysis->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  Result<uint64_t> key = analysis_key(parsed->positional, options);
-  if (!key) {
-    std::fprintf(stderr, "%s\n", key.error().message.c_str());
-    return 1;
-  }
-  Status saved = save_analysis(*out_path, *analysis, *key);
+  Status saved = save_analysis(*out_path, *analysis, recipe, key);
   if (!saved) {
     std::fprintf(stderr, "%s\n", saved.error().message.c_str());
     return 1;
@@ -96,7 +94,7 @@ int analyze_command(const Args& args) {
         {"gemm_gflops", ps.gemm_thread_seconds > 0 ? ps.gemm_flops / ps.gemm_thread_seconds * 1e-9 : 0.0},
         {"skipped_or_warnings", a.warnings.size()},
         {"output", *out_path}};
-    std::printf("%s\n", j.dump().c_str());
+    std::printf("%s\n", j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else {
     std::printf("%zu clips, %lld frames, %zu candidates -> %s\n", a.clips.size(),
                 static_cast<long long>(a.frame_count()), a.candidates.size(), out_path->c_str());

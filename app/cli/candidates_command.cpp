@@ -29,7 +29,7 @@ int candidates_command(const Args& args) {
     std::fprintf(stderr, "kinesphere-cli candidates: usage: candidates LIB.ksa -o OUT.csv\n");
     return 2;
   }
-  Result<CachedAnalysis> a = load_analysis(parsed->positional[0]);
+  Result<CachedAnalysis> a = load_fresh_analysis(parsed->positional[0]);
   if (!a) {
     std::fprintf(stderr, "%s\n", a.error().message.c_str());
     return 1;

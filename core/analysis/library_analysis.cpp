@@ -1,6 +1,7 @@
 #include "core/analysis/library_analysis.h"
 
 #include <chrono>
+#include <exception>
 #include <optional>
 
 namespace ks {
@@ -38,8 +39,13 @@ Result<LibraryAnalysis> analyze_library(const std::vector<std::string>& inputs,
   const bool finished = pool.parallel_for(
       static_cast<int64_t>(paths.size()),
       [&](int64_t i, int) {
-        loaded[i] = load_clip(paths[i], load);
-        if (loaded[i]->ok()) canonical[i] = canonical_motion((*loaded[i])->clip, (*loaded[i])->map);
+        // One file must never stop the others: even an exception becomes that file's error.
+        try {
+          loaded[i] = load_clip(paths[i], load);
+          if (loaded[i]->ok()) canonical[i] = canonical_motion((*loaded[i])->clip, (*loaded[i])->map);
+        } catch (const std::exception& e) {
+          loaded[i] = Result<LoadedClip>(Error{paths[i] + ": " + e.what()});
+        }
       },
       options.cancel, options.progress ? &options.progress->load : nullptr);
   if (!finished) return Error{"analysis cancelled"};

@@ -1,26 +1,19 @@
 #include "core/io/analysis_cache.h"
 
-#include <fstream>
 #include <sstream>
 
 #include "core/io/atomic_file.h"
 #include "core/io/byte_stream.h"
+#include "core/io/read_file.h"
 
 namespace ks {
 
 namespace {
 
 constexpr char kMagic[8] = {'K', 'S', 'A', 'N', 'A', 'L', 'Y', 'Z'};
+constexpr std::uintmax_t kMaxCacheBytes = std::uintmax_t{8} << 30;
 constexpr size_t kHeaderSize = sizeof(kMagic) + 4 + 8 + 8 + 8;
 
-Result<std::string> read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot open file"};
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return Error{path + ": read error"};
-  return ss.str();
-}
 
 // Columns in a fixed order, shared by the writer and the reader.
 template <class Table, class F>
@@ -35,27 +28,69 @@ void for_each_float_column(Table& t, F f) {
 
 }  // namespace
 
-Result<uint64_t> analysis_key(const std::vector<std::string>& inputs, const LibraryAnalysisOptions& options) {
-  std::vector<std::string> errors;
-  const std::vector<std::string> paths = find_bvh_files(inputs, errors);
-  if (!errors.empty()) return Error{errors.front()};
-  uint64_t h = fnv1a64("kinesphere analysis " + std::to_string(kAnalysisCacheVersion));
+AnalysisRecipe make_recipe(const std::vector<std::string>& inputs, const LibraryAnalysisOptions& options) {
+  AnalysisRecipe r;
+  r.inputs = inputs;
+  r.min_posture = options.min_posture;
+  r.style = options.style;
+  r.scale = options.load.scale;
+  r.up = options.load.up;
+  r.overrides = options.load.overrides;
+  return r;
+}
+
+LibraryAnalysisOptions recipe_options(const AnalysisRecipe& r) {
+  LibraryAnalysisOptions o;
+  o.min_posture = r.min_posture;
+  o.style = r.style;
+  o.load.scale = r.scale;
+  o.load.up = r.up;
+  o.load.overrides = r.overrides;
+  return o;
+}
+
+namespace {
+
+// Hashes a length before its bytes, so ("a", "bc") and ("ab", "c") differ.
+uint64_t hash_piece(std::string_view bytes, uint64_t h) {
+  const uint64_t n = bytes.size();
+  h = fnv1a64(std::string_view(reinterpret_cast<const char*>(&n), sizeof n), h);
+  return fnv1a64(bytes, h);
+}
+
+}  // namespace
+
+uint64_t analysis_key(const AnalysisRecipe& recipe) {
+  std::vector<std::string> missing;
+  const std::vector<std::string> paths = find_bvh_files(recipe.inputs, missing);
+  uint64_t h = hash_piece("kinesphere analysis " + std::to_string(kAnalysisCacheVersion), fnv1a64(""));
+  for (const std::string& m : missing) h = hash_piece("missing " + m, h);
   for (const std::string& p : paths) {
-    Result<std::string> bytes = read_file(p);
-    if (!bytes) return bytes.error();
-    h = fnv1a64(p, h);
-    h = fnv1a64(*bytes, h);
+    h = hash_piece(p, h);
+    Result<std::string> bytes = read_file(p, BvhLimits{}.max_file_bytes);
+    h = hash_piece(bytes ? *bytes : "unreadable " + bytes.error().message, h);
   }
   std::ostringstream params;
   params.precision(17);
-  params << "scale=" << options.load.scale << " up=" << static_cast<int>(options.load.up)
-         << " min_posture=" << options.min_posture << " style=" << options.style;
-  for (const auto& [role, joint] : options.load.overrides.joints) params << ' ' << role_name(role) << '=' << joint;
-  return fnv1a64(params.str(), h);
+  params << "scale=" << recipe.scale << " up=" << static_cast<int>(recipe.up) << " min_posture=" << recipe.min_posture
+         << " style=" << recipe.style;
+  for (const auto& [role, joint] : recipe.overrides.joints) params << ' ' << role_name(role) << '=' << joint;
+  return hash_piece(params.str(), h);
 }
 
-std::string encode_analysis(const LibraryAnalysis& a, uint64_t key) {
+std::string encode_analysis(const LibraryAnalysis& a, const AnalysisRecipe& recipe, uint64_t key) {
   ByteWriter w;
+  w.put<uint64_t>(recipe.inputs.size());
+  for (const std::string& in : recipe.inputs) w.put_string(in);
+  w.put<double>(recipe.min_posture);
+  w.put<uint8_t>(recipe.style);
+  w.put<double>(recipe.scale);
+  w.put<int32_t>(static_cast<int32_t>(recipe.up));
+  w.put<uint64_t>(recipe.overrides.joints.size());
+  for (const auto& [role, joint] : recipe.overrides.joints) {
+    w.put<int32_t>(static_cast<int32_t>(role));
+    w.put_string(joint);
+  }
   w.put<uint64_t>(a.clips.size());
   for (const LibraryClip& c : a.clips) {
     w.put_string(c.path);
@@ -73,7 +108,6 @@ std::string encode_analysis(const LibraryAnalysis& a, uint64_t key) {
   w.put<double>(a.distance_min);
   w.put<double>(a.distance_max);
   w.put<int64_t>(a.window_pairs);
-  w.put(a.seconds);
   w.put<uint64_t>(a.warnings.size());
   for (const std::string& s : a.warnings) w.put_string(s);
 
@@ -105,6 +139,21 @@ Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string
   if (fnv1a64(payload) != checksum) return Error{name + ": corrupt analysis file (checksum mismatch)"};
 
   ByteReader r(payload);
+  const uint64_t inputs = r.get<uint64_t>();
+  for (uint64_t i = 0; i < inputs && r.ok(); ++i) out.recipe.inputs.push_back(r.get_string());
+  out.recipe.min_posture = r.get<double>();
+  out.recipe.style = r.get<uint8_t>() != 0;
+  out.recipe.scale = r.get<double>();
+  const int32_t up = r.get<int32_t>();
+  out.recipe.up = up == 1 ? UpAxis::z : UpAxis::y;
+  const uint64_t overrides = r.get<uint64_t>();
+  for (uint64_t i = 0; i < overrides && r.ok(); ++i) {
+    const int32_t role = r.get<int32_t>();
+    std::string joint = r.get_string();
+    if (role < 0 || role >= kRoleCount) return Error{name + ": corrupt analysis file (joint map)"};
+    out.recipe.overrides.joints[static_cast<Role>(role)] = std::move(joint);
+  }
+  if (up != 0 && up != 1) return Error{name + ": corrupt analysis file (up axis)"};
   const uint64_t clips = r.get<uint64_t>();
   if (clips > r.remaining()) return Error{name + ": corrupt analysis file (clip count)"};
   for (uint64_t i = 0; i < clips && r.ok(); ++i) {
@@ -118,14 +167,16 @@ Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string
   }
   for_each_int_column(out.candidates, [&](auto& col) { col = r.get_array<int32_t>(); });
   for_each_float_column(out.candidates, [&](auto& col) { col = r.get_array<float>(); });
-  out.style_stats.scaling = static_cast<FeatureScaling>(r.get<int32_t>());
+  const int32_t scaling = r.get<int32_t>();
+  if (scaling < 0 || scaling > static_cast<int32_t>(FeatureScaling::raw))
+    return Error{name + ": corrupt analysis file (feature scaling)"};
+  out.style_stats.scaling = static_cast<FeatureScaling>(scaling);
   out.style_stats.mean = r.get<decltype(out.style_stats.mean)>();
   out.style_stats.stddev = r.get<decltype(out.style_stats.stddev)>();
   out.style_stats.window_count = r.get<int64_t>();
   out.distance_min = r.get<double>();
   out.distance_max = r.get<double>();
   out.window_pairs = r.get<int64_t>();
-  out.seconds = r.get<AnalysisTimings>();
   const uint64_t warnings = r.get<uint64_t>();
   for (uint64_t i = 0; i < warnings && r.ok(); ++i) out.warnings.push_back(r.get_string());
   if (!r.ok() || !r.at_end()) return Error{name + ": corrupt analysis file (layout)"};
@@ -145,14 +196,29 @@ Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string
   return out;
 }
 
-Status save_analysis(const std::string& path, const LibraryAnalysis& analysis, uint64_t key) {
-  return write_file_atomically(path, encode_analysis(analysis, key));
+Status save_analysis(const std::string& path, const LibraryAnalysis& analysis, const AnalysisRecipe& recipe,
+                     uint64_t key) {
+  return write_file_atomically(path, encode_analysis(analysis, recipe, key));
 }
 
 Result<CachedAnalysis> load_analysis(const std::string& path) {
-  Result<std::string> bytes = read_file(path);
+  Result<std::string> bytes = read_file(path, kMaxCacheBytes);
   if (!bytes) return bytes.error();
   return decode_analysis(*bytes, path);
+}
+
+}  // namespace ks
+
+namespace ks {
+
+bool is_fresh(const CachedAnalysis& cached) { return analysis_key(cached.recipe) == cached.key; }
+
+Result<CachedAnalysis> load_fresh_analysis(const std::string& path) {
+  Result<CachedAnalysis> cached = load_analysis(path);
+  if (!cached) return cached;
+  if (!is_fresh(*cached))
+    return Error{path + ": stale analysis: its BVH files or folders changed since it was made (run analyze again)"};
+  return cached;
 }
 
 }  // namespace ks

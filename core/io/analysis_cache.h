@@ -12,10 +12,33 @@
 
 namespace ks {
 
+/// What an analysis was made from: the inputs as given and every parameter that changes results.
+struct AnalysisRecipe {
+  /// BVH files and folders, as given.
+  std::vector<std::string> inputs;
+  /// Posture floor.
+  double min_posture = 0.5;
+  /// Whether the style stage ran.
+  bool style = true;
+  /// Metres per file unit, 0 for automatic.
+  double scale = 0.0;
+  /// Up axis of the files.
+  UpAxis up = UpAxis::y;
+  /// Joint map corrections.
+  JointMapOverrides overrides;
+};
+
+/// The recipe of analysing `inputs` with `options`.
+AnalysisRecipe make_recipe(const std::vector<std::string>& inputs, const LibraryAnalysisOptions& options);
+/// The analysis options a recipe stands for (no pool, progress or cancel flag).
+LibraryAnalysisOptions recipe_options(const AnalysisRecipe& recipe);
+
 /// The cached part of a LibraryAnalysis (clips are re-read from their files when needed).
 struct CachedAnalysis {
   /// Key of the inputs and parameters this analysis was made from (see analysis_key).
   uint64_t key = 0;
+  /// The inputs and parameters themselves, so freshness can be checked later.
+  AnalysisRecipe recipe;
   /// The analysed clips, in candidate index order.
   std::vector<LibraryClip> clips;
   /// The candidate table.
@@ -26,8 +49,6 @@ struct CachedAnalysis {
   double distance_min = 0.0, distance_max = 0.0;
   /// Ordered window pairs compared.
   int64_t window_pairs = 0;
-  /// Stage timings of the run that made it.
-  AnalysisTimings seconds;
   /// Per-file problems reported by that run.
   std::vector<std::string> warnings;
 };
@@ -35,22 +56,30 @@ struct CachedAnalysis {
 /// Version of the file layout and of the analysis maths; bump it when either changes.
 inline constexpr uint32_t kAnalysisCacheVersion = 1;
 
-/// The key of an analysis: hashes the contents of every file `inputs` expand to (in order) and
-/// the parameters that change results. Fails when an input cannot be read.
-Result<uint64_t> analysis_key(const std::vector<std::string>& inputs,
-                              const LibraryAnalysisOptions& options);
+/// The key of an analysis: hashes the recipe's parameters and the contents of every file its
+/// inputs expand to, in order (a missing or unreadable input is hashed as such, so it changes the
+/// key too). Computed before analysing, so a file edited during the run makes the cache stale.
+uint64_t analysis_key(const AnalysisRecipe& recipe);
 
-/// Serialises an analysis with its key.
-std::string encode_analysis(const LibraryAnalysis& analysis, uint64_t key);
+/// Serialises an analysis with its recipe and key. Deterministic: the same analysis gives the
+/// same bytes (timings are not stored).
+std::string encode_analysis(const LibraryAnalysis& analysis, const AnalysisRecipe& recipe, uint64_t key);
 
 /// Parses a cache file's bytes; an Error says what is wrong (not a cache, other version,
 /// truncated, corrupt). `name` is used in messages.
 Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string& name);
 
 /// Writes the cache atomically.
-Status save_analysis(const std::string& path, const LibraryAnalysis& analysis, uint64_t key);
+Status save_analysis(const std::string& path, const LibraryAnalysis& analysis, const AnalysisRecipe& recipe,
+                     uint64_t key);
 
-/// Reads and checks a cache file.
+/// Reads and checks a cache file (layout and checksum; see is_fresh for staleness).
 Result<CachedAnalysis> load_analysis(const std::string& path);
+
+/// True when the files the cache was made from are unchanged (its key matches its recipe now).
+bool is_fresh(const CachedAnalysis& cached);
+
+/// load_analysis, then an Error when the cache is stale ("re-run the analysis").
+Result<CachedAnalysis> load_fresh_analysis(const std::string& path);
 
 }  // namespace ks

@@ -9,7 +9,8 @@
 namespace ks {
 
 /// Writes `bytes` to a temporary file beside `path`, flushes it to disk (fsync), then renames it
-/// over `path` and syncs the folder.
+/// over `path` and syncs the folder. Temporary files of earlier saves of `path` whose process
+/// was killed midway ("<path>.tmp-<pid>-<n>", pid no longer running) are removed first.
 Status write_file_atomically(const std::string& path, std::string_view bytes);
 
 }  // namespace ks

@@ -24,8 +24,11 @@ struct BvhLimits {
   int max_joints = 1024;
   /// Most frames accepted (10 hours at 120 fps).
   int max_frames = 4'320'000;
+  /// Most joint samples (frames x joints) accepted: each costs 56 bytes as a clip, and joints
+  /// without channels cost nothing in the file, so the file size alone does not bound memory.
+  std::int64_t max_samples = 40'000'000;
   /// Largest file read from disk (the whole file is held in memory while parsing).
-  std::uintmax_t max_file_bytes = std::uintmax_t{2} << 30;
+  std::uintmax_t max_file_bytes = std::uintmax_t{1} << 30;
 };
 
 /// A parsed BVH file: hierarchy and raw channel values, in the file's own units.
@@ -66,7 +69,8 @@ struct BvhWriteOptions {
 
 /// Writes a clip as BVH text. Every joint keeps its rotation order when it has three rotation
 /// channels (else ZXY is used); joints whose translation changes over time get position channels.
-std::string write_bvh(const Clip& clip, const BvhWriteOptions& options = {});
+/// Fails for an invalid skeleton (validate_skeleton) or a non-positive unit.
+Result<std::string> write_bvh(const Clip& clip, const BvhWriteOptions& options = {});
 
 /// Writes a clip to a BVH file atomically (temporary file, then rename).
 Status save_bvh(const Clip& clip, const std::string& path, const BvhWriteOptions& options = {});

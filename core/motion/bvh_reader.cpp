@@ -5,10 +5,8 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
+#include "core/io/read_file.h"
 #include "core/motion/bvh.h"
 #include "core/motion/euler.h"
 
@@ -267,8 +265,8 @@ class Parser {
     else
       return fail("expected 'Time:', found '" + printable(t.text) + "'", t.line);
     double dt = 0;
-    if (!parse_double(time_text, dt) || dt < 1e-5 || dt > 10.0)
-      return fail("frame time must be a number between 0.00001 and 10 seconds, found '" +
+    if (!parse_double(time_text, dt) || dt < 1e-4 || dt > 1.0)
+      return fail("frame time must be a number between 0.0001 and 1 second, found '" +
                       printable(time_text) + "'",
                   t.line);
     data_.frame_time = dt;
@@ -278,6 +276,7 @@ class Parser {
   // Data lines: one frame per line, exactly channel_count numbers each; blank lines are skipped.
   std::optional<Error> frames() {
     const int channels = data_.skeleton.channel_count();
+    const std::int64_t joints = static_cast<std::int64_t>(data_.skeleton.joints.size());
     if (channels == 0) return fail("the skeleton has no channels to animate", line_);
     while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;  // rest of the Frame Time line
     const size_t remaining = text_.size() - pos_;
@@ -316,6 +315,10 @@ class Parser {
       }
       if (++frames > limits_.max_frames)
         return fail("more than " + std::to_string(limits_.max_frames) + " frames", line_);
+      if (static_cast<std::int64_t>(frames) * joints > limits_.max_samples)
+        return fail(std::to_string(frames) + " frames of " + std::to_string(joints) + " joints: more than the limit of " +
+                        std::to_string(limits_.max_samples) + " joint samples",
+                    line_);
     }
     if (frames == 0) return fail("no frames of motion data", line_);
     data_.frame_count = frames;
@@ -349,19 +352,9 @@ Result<BvhData> parse_bvh(std::string_view text, const std::string& file_name,
 }
 
 Result<BvhData> read_bvh(const std::string& path, const BvhLimits& limits) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return Error{path + ": is a folder, not a BVH file"};
-  const auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > limits.max_file_bytes)
-    return Error{path + ": file of " + std::to_string(size >> 20) +
-                 " MiB is larger than the limit of " + std::to_string(limits.max_file_bytes >> 20) +
-                 " MiB"};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot open file"};
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) return Error{path + ": read error"};
-  return parse_bvh(buffer.str(), path, limits);
+  Result<std::string> text = read_file(path, limits.max_file_bytes);
+  if (!text) return text.error();
+  return parse_bvh(*text, path, limits);
 }
 
 Clip clip_from_bvh(const BvhData& data, const std::string& path) {

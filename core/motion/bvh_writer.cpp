@@ -63,8 +63,10 @@ void write_hierarchy(std::string& out, const Clip& clip, const std::vector<Joint
     out += '\n';
   };
   out += "HIERARCHY\n";
+  const std::vector<int> order = clip.skeleton.depth_first_order();
   std::vector<int> depth(n, 0);
-  for (int j = 0; j < n; ++j) {
+  for (int k = 0; k < n; ++k) {
+    const int j = order[k];
     const Joint& joint = joints[j];
     depth[j] = joint.parent < 0 ? 0 : depth[joint.parent] + 1;
     indent(depth[j]);
@@ -91,9 +93,9 @@ void write_hierarchy(std::string& out, const Clip& clip, const std::vector<Joint
       indent(depth[j] + 1);
       out += "}\n";
     }
-    // Close this joint and every ancestor whose subtree ends here. Joints are stored depth
-    // first, so the next joint's depth says how many scopes end.
-    const int next_depth = j + 1 < n ? depth[joints[j + 1].parent] + 1 : 0;
+    // Close this joint and every ancestor whose subtree ends here: the next joint in depth-first
+    // order says how many scopes end.
+    const int next_depth = k + 1 < n ? depth[joints[order[k + 1]].parent] + 1 : 0;
     for (int d = depth[j]; d >= next_depth; --d) {
       indent(d);
       out += "}\n";
@@ -103,8 +105,11 @@ void write_hierarchy(std::string& out, const Clip& clip, const std::vector<Joint
 
 }  // namespace
 
-std::string write_bvh(const Clip& clip, const BvhWriteOptions& options) {
+Result<std::string> write_bvh(const Clip& clip, const BvhWriteOptions& options) {
+  if (Status valid = validate_skeleton(clip.skeleton); !valid) return Error{"cannot write BVH: " + valid.error().message};
+  if (!(options.units_per_metre > 0)) return Error{"cannot write BVH: units per metre must be positive"};
   const double scale = options.units_per_metre;
+  const std::vector<int> order = clip.skeleton.depth_first_order();
   const std::vector<JointLayout> lay = layout(clip);
   std::string out;
   write_hierarchy(out, clip, lay, scale);
@@ -115,7 +120,7 @@ std::string write_bvh(const Clip& clip, const BvhWriteOptions& options) {
   std::vector<std::optional<std::array<double, 3>>> previous(joints);
   for (int f = 0; f < clip.frame_count; ++f) {
     bool first = true;
-    for (int j = 0; j < joints; ++j) {
+    for (const int j : order) {
       const JointLayout& l = lay[j];
       if (l.positions) {
         const Vec3& t = clip.translation(f, j);
@@ -140,7 +145,9 @@ std::string write_bvh(const Clip& clip, const BvhWriteOptions& options) {
 }
 
 Status save_bvh(const Clip& clip, const std::string& path, const BvhWriteOptions& options) {
-  return write_file_atomically(path, write_bvh(clip, options));
+  Result<std::string> text = write_bvh(clip, options);
+  if (!text) return Error{path + ": " + text.error().message};
+  return write_file_atomically(path, *text);
 }
 
 }  // namespace ks

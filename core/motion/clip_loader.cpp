@@ -23,12 +23,18 @@ Result<LoadedClip> load_clip(const std::string& path, const LoadOptions& options
   out.map = *map;
 
   Clip clip = clip_from_bvh(*data, path);
-  const double scale =
-      options.scale > 0 ? options.scale : detect_scale(rest_height(clip.skeleton, out.map));
+  const double scale = options.scale > 0 ? options.scale : automatic_scale(clip, out.map);
   scale_clip(clip, scale);
   clip.source_scale = scale;
   if (options.up == UpAxis::z) z_up_to_y_up(clip);
-  out.clip = options.fps > 0 ? resample(clip, options.fps) : std::move(clip);
+  if (options.fps > 0) {
+    const int64_t frames = resampled_frame_count(clip, options.fps);
+    if (frames * clip.joint_count() > options.limits.max_samples)
+      return Error{path + ": " + std::to_string(frames) + " frames at " + std::to_string(options.fps) +
+                   " fps would exceed the limit of " + std::to_string(options.limits.max_samples) + " joint samples"};
+    clip = resample(clip, options.fps);
+  }
+  out.clip = std::move(clip);
   return out;
 }
 

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
+
+#include "core/io/read_file.h"
 
 namespace ks {
 
@@ -153,11 +153,9 @@ Result<JointMapOverrides> parse_joint_map_overrides(const std::string& json_text
 }
 
 Result<JointMapOverrides> read_joint_map_overrides(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return Error{path + ": cannot open joint map file"};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_joint_map_overrides(ss.str(), path);
+  Result<std::string> text = read_file(path, 1 << 20);
+  if (!text) return text.error();
+  return parse_joint_map_overrides(*text, path);
 }
 
 JointMap guess_joint_map(const Skeleton& skeleton, const JointMapOverrides& overrides) {

@@ -1,69 +1,77 @@
 #include "core/motion/resample.h"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace ks {
 
 namespace {
 
-// Gaussian low-pass along time of every joint's translation and rotation, with point reflection
-// past the ends (x[-k] = 2 x[0] - x[k]) so constant and linear motion stay exact. Rotations are
-// filtered as quaternion components, each aligned to the centre sample's hemisphere, then
-// renormalised: fine for the small sigma used before downsampling.
-Clip low_pass(const Clip& clip, double sigma) {
-  const int radius = static_cast<int>(std::ceil(3 * sigma));
-  std::vector<double> taps(2 * radius + 1);
-  double sum = 0;
-  for (int k = -radius; k <= radius; ++k)
-    sum += taps[k + radius] = std::exp(-0.5 * k * k / (sigma * sigma));
-  for (double& t : taps) t /= sum;
-
-  Clip out = clip;
-  const int n = clip.frame_count, joints = clip.joint_count();
-  auto at = [&](int f, int j) { return static_cast<size_t>(f) * joints + j; };
-  for (int j = 0; j < joints; ++j) {
-    for (int f = 0; f < n; ++f) {
-      Vec3 t = Vec3::Zero();
-      Eigen::Vector4d q = Eigen::Vector4d::Zero();
-      const Eigen::Vector4d centre = clip.rotations[at(f, j)].coeffs();
-      for (int k = -radius; k <= radius; ++k) {
-        const int g = f + k;
-        Vec3 tk;
-        Eigen::Vector4d qk;
-        auto sample = [&](int i) {
-          Eigen::Vector4d c = clip.rotations[at(i, j)].coeffs();
-          return c.dot(centre) < 0 ? Eigen::Vector4d(-c) : c;
-        };
-        if (g < 0) {
-          const int m = std::min(-g, n - 1);
-          tk = 2 * clip.translations[at(0, j)] - clip.translations[at(m, j)];
-          qk = 2 * sample(0) - sample(m);
-        } else if (g >= n) {
-          const int m = std::max(2 * (n - 1) - g, 0);
-          tk = 2 * clip.translations[at(n - 1, j)] - clip.translations[at(m, j)];
-          qk = 2 * sample(n - 1) - sample(m);
-        } else {
-          tk = clip.translations[at(g, j)];
-          qk = sample(g);
-        }
-        t += taps[k + radius] * tk;
-        q += taps[k + radius] * qk;
-      }
-      out.translations[at(f, j)] = t;
-      out.rotations[at(f, j)] = Quat(q.normalized());
-    }
+// Gaussian low-pass along time, evaluated only at the source frames an output sample needs (so
+// the cost follows the output length, not the source's). Past the ends the track is extended by
+// point reflection (x[-k] = 2 x[0] - x[k]), which keeps constant and linear motion exact.
+// Rotations are filtered as quaternion components aligned to the centre sample's hemisphere,
+// then renormalised: fine for the small sigma used before downsampling.
+class LowPass {
+ public:
+  LowPass(const Clip& clip, double sigma) : clip_(clip), radius_(static_cast<int>(std::ceil(3 * sigma))) {
+    double sum = 0;
+    for (int k = -radius_; k <= radius_; ++k) sum += taps_.emplace_back(std::exp(-0.5 * k * k / (sigma * sigma)));
+    for (double& t : taps_) t /= sum;
   }
-  return out;
-}
+
+  // Filtered local translation and rotation of joint j at source frame f.
+  void sample(int f, int j, Vec3& t, Quat& q) const {
+    const int n = clip_.frame_count;
+    const Eigen::Vector4d centre = clip_.rotation(f, j).coeffs();
+    auto rot = [&](int i) {
+      Eigen::Vector4d c = clip_.rotation(i, j).coeffs();
+      return c.dot(centre) < 0 ? Eigen::Vector4d(-c) : c;
+    };
+    Vec3 ts = Vec3::Zero();
+    Eigen::Vector4d qs = Eigen::Vector4d::Zero();
+    for (int k = -radius_; k <= radius_; ++k) {
+      const int g = f + k;
+      Vec3 tk;
+      Eigen::Vector4d qk;
+      if (g < 0) {
+        const int m = std::min(-g, n - 1);
+        tk = 2 * clip_.translation(0, j) - clip_.translation(m, j);
+        qk = 2 * rot(0) - rot(m);
+      } else if (g >= n) {
+        const int m = std::max(2 * (n - 1) - g, 0);
+        tk = 2 * clip_.translation(n - 1, j) - clip_.translation(m, j);
+        qk = 2 * rot(n - 1) - rot(m);
+      } else {
+        tk = clip_.translation(g, j);
+        qk = rot(g);
+      }
+      ts += taps_[k + radius_] * tk;
+      qs += taps_[k + radius_] * qk;
+    }
+    t = ts;
+    q = Quat(qs.normalized());
+  }
+
+ private:
+  const Clip& clip_;
+  int radius_;
+  std::vector<double> taps_;
+};
 
 }  // namespace
+
+int resampled_frame_count(const Clip& clip, double fps) {
+  if (clip.frame_count == 0) return 0;
+  return static_cast<int>(std::floor(clip.duration() * fps + 1e-9)) + 1;
+}
 
 Clip resample(const Clip& clip, double fps) {
   if (clip.frame_count == 0 || !(fps > 0) || std::abs(clip.fps - fps) < 1e-9 * fps) return clip;
   const double ratio = clip.fps / fps;  // source frames per output frame
-  Clip filtered;
-  if (ratio > 2.5) filtered = low_pass(clip, 0.5 * ratio);
-  const Clip& src = ratio > 2.5 ? filtered : clip;
+  std::optional<LowPass> low_pass;
+  if (ratio > 2.5) low_pass.emplace(clip, 0.5 * ratio);
 
   Clip out;
   out.name = clip.name;
@@ -71,7 +79,7 @@ Clip resample(const Clip& clip, double fps) {
   out.skeleton = clip.skeleton;
   out.source_scale = clip.source_scale;
   out.fps = fps;
-  out.frame_count = static_cast<int>(std::floor(clip.duration() * fps + 1e-9)) + 1;
+  out.frame_count = resampled_frame_count(clip, fps);
   const int joints = clip.joint_count();
   out.translations.resize(static_cast<size_t>(out.frame_count) * joints);
   out.rotations.resize(static_cast<size_t>(out.frame_count) * joints);
@@ -81,9 +89,15 @@ Clip resample(const Clip& clip, double fps) {
     const int i1 = std::min(i0 + 1, clip.frame_count - 1);
     const double w = std::clamp(u - i0, 0.0, 1.0);
     for (int j = 0; j < joints; ++j) {
+      Vec3 t0 = clip.translation(i0, j), t1 = clip.translation(i1, j);
+      Quat q0 = clip.rotation(i0, j), q1 = clip.rotation(i1, j);
+      if (low_pass) {
+        low_pass->sample(i0, j, t0, q0);
+        low_pass->sample(i1, j, t1, q1);
+      }
       const size_t o = static_cast<size_t>(k) * joints + j;
-      out.translations[o] = (1 - w) * src.translation(i0, j) + w * src.translation(i1, j);
-      out.rotations[o] = src.rotation(i0, j).slerp(w, src.rotation(i1, j)).normalized();
+      out.translations[o] = (1 - w) * t0 + w * t1;
+      out.rotations[o] = q0.slerp(w, q1).normalized();
     }
   }
   return out;

@@ -11,4 +11,7 @@ namespace ks {
 /// +-ceil(3 sigma), ends by point reflection). A clip already at `fps` is returned unchanged.
 Clip resample(const Clip& clip, double fps = 30.0);
 
+/// Number of frames resample(clip, fps) returns (check it against a memory budget first).
+int resampled_frame_count(const Clip& clip, double fps);
+
 }  // namespace ks

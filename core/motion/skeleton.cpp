@@ -41,4 +41,30 @@ int Skeleton::depth(int j) const {
   return d;
 }
 
+std::vector<int> Skeleton::depth_first_order() const {
+  const int n = static_cast<int>(joints.size());
+  std::vector<std::vector<int>> children(n);
+  for (int j = 1; j < n; ++j) children[joints[j].parent].push_back(j);
+  std::vector<int> order, stack = {0};
+  order.reserve(n);
+  while (!stack.empty() && n > 0) {
+    const int j = stack.back();
+    stack.pop_back();
+    order.push_back(j);
+    for (auto c = children[j].rbegin(); c != children[j].rend(); ++c) stack.push_back(*c);
+  }
+  return order;
+}
+
+Status validate_skeleton(const Skeleton& skeleton) {
+  if (skeleton.joints.empty()) return Error{"the skeleton has no joints"};
+  if (skeleton.joints[0].parent != -1) return Error{"joint 0 must be the root"};
+  for (size_t j = 1; j < skeleton.joints.size(); ++j) {
+    const int p = skeleton.joints[j].parent;
+    if (p < 0 || p >= static_cast<int>(j))
+      return Error{"joint '" + skeleton.joints[j].name + "' must come after its parent (one root only)"};
+  }
+  return Ok{};
+}
+
 }  // namespace ks

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/base/result.h"
 #include "core/motion/math_types.h"
 
 namespace ks {
@@ -58,6 +59,13 @@ struct Skeleton {
   int find(const std::string& name) const;
   /// Number of edges between joint j and the root.
   int depth(int j) const;
+  /// Joint indices in depth-first order from the root (children in index order), the order in
+  /// which a BVH file nests them.
+  std::vector<int> depth_first_order() const;
 };
+
+/// Checks the invariant every skeleton keeps: at least one joint, joint 0 is the only root, and
+/// every other joint's parent comes before it.
+Status validate_skeleton(const Skeleton& skeleton);
 
 }  // namespace ks

@@ -7,22 +7,22 @@ namespace ks {
 
 namespace {
 
-// Summed bone lengths from joint a up to (not including the offset of) its ancestor `top`.
-double chain_length(const Skeleton& s, int a, int top) {
+// Summed bone lengths from joint a up to (not including the bone of) its ancestor `top`.
+double chain_length(const Skeleton& s, const Vec3* t, int a, int top) {
   double len = 0;
-  for (int j = a; j >= 0 && j != top; j = s.joints[j].parent) len += s.joints[j].offset.norm();
+  for (int j = a; j >= 0 && j != top; j = s.joints[j].parent) len += (t ? t[j] : s.joints[j].offset).norm();
   return len;
 }
 
 }  // namespace
 
-double rest_height(const Skeleton& skeleton, const JointMap& map) {
+double rest_height(const Skeleton& skeleton, const JointMap& map, const Vec3* t) {
   const int pelvis = map[Role::pelvis], head = map[Role::head];
   const int lf = map[Role::l_foot], rf = map[Role::r_foot];
   if (pelvis >= 0 && head >= 0 && (lf >= 0 || rf >= 0)) {
-    const double leg = std::max(lf >= 0 ? chain_length(skeleton, lf, pelvis) : 0.0,
-                                rf >= 0 ? chain_length(skeleton, rf, pelvis) : 0.0);
-    return leg + chain_length(skeleton, head, pelvis);
+    const double leg = std::max(lf >= 0 ? chain_length(skeleton, t, lf, pelvis) : 0.0,
+                                rf >= 0 ? chain_length(skeleton, t, rf, pelvis) : 0.0);
+    return leg + chain_length(skeleton, t, head, pelvis);
   }
   // Without a map: the longest path from the root's first child down to any joint, twice for
   // the two halves of a body hanging off the root (a rough but unit-revealing length).
@@ -30,7 +30,7 @@ double rest_height(const Skeleton& skeleton, const JointMap& map) {
   std::vector<double> depth(n, 0.0);
   double longest = 0;
   for (size_t j = 1; j < n; ++j) {
-    depth[j] = depth[skeleton.joints[j].parent] + skeleton.joints[j].offset.norm();
+    depth[j] = depth[skeleton.joints[j].parent] + (t ? t[j] : skeleton.joints[j].offset).norm();
     longest = std::max(longest, depth[j]);
   }
   return 2 * longest;
@@ -49,6 +49,10 @@ double detect_scale(double height) {
     }
   }
   return best;
+}
+
+double automatic_scale(const Clip& clip, const JointMap& map) {
+  return detect_scale(rest_height(clip.skeleton, map, clip.frame_count > 0 ? &clip.translations[0] : nullptr));
 }
 
 }  // namespace ks

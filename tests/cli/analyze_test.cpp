@@ -12,7 +12,7 @@ TEST_CASE("usage errors exit 2, unreadable libraries exit 1") {
   CHECK(test::run_cli({"analyze", KS_CMU_BVH}).exit_code == 2);  // no -o
   CHECK(test::run_cli({"analyze", KS_CMU_BVH, "-o", "x.ksa", "--threads", "0"}).exit_code == 2);
   CHECK(test::run_cli({"analyze", KS_CMU_BVH, "-o", "x.ksa", "--min-posture", "2"}).exit_code == 2);
-  const std::string out = (std::filesystem::temp_directory_path() / "ks_bad.ksa").string();
+  const std::string out = test::temp_path("bad.ksa");
   test::CommandResult r = test::run_cli({"analyze", test::test_data("bad"), "-o", out});
   CHECK(r.exit_code == 1);
   CHECK_FALSE(std::filesystem::exists(out));
@@ -21,9 +21,9 @@ TEST_CASE("usage errors exit 2, unreadable libraries exit 1") {
 }
 
 TEST_CASE("analyze --json, then candidates: the table with posture and style columns") {
-  KS_REQUIRE_DATA(test::cmu_bvh("01_01.bvh"));
-  const std::string ksa = (std::filesystem::temp_directory_path() / "ks_cmu.ksa").string();
-  const std::string csv = (std::filesystem::temp_directory_path() / "ks_cmu.csv").string();
+  KS_REQUIRE_CMU();
+  const std::string ksa = test::temp_path("cmu.ksa");
+  const std::string csv = test::temp_path("cmu.csv");
   test::CommandResult r = test::run_cli({"analyze", KS_CMU_BVH, "-o", ksa, "--json", "--threads", "2"});
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);
   nlohmann::json j = nlohmann::json::parse(r.out);

@@ -60,7 +60,7 @@ TEST_CASE("every malformed file: exit 1 and one line on stderr naming the file")
 }
 
 TEST_CASE("the CMU files: joints, frames from the data, fps, channels, CMU scale, all roles") {
-  KS_REQUIRE_DATA(test::cmu_bvh("01_01.bvh"));
+  KS_REQUIRE_CMU();
   test::CommandResult r =
       test::run_cli({"info", "--json", test::cmu_bvh("01_01.bvh"), test::cmu_bvh("01_03.bvh"),
                      test::cmu_bvh("Boxing_Toes.bvh")});
@@ -121,7 +121,7 @@ TEST_CASE("every Bandai file agrees with the dataset manifest and maps all roles
 }
 
 TEST_CASE("a Mixamo-named file in metres, and a joint map override file") {
-  const std::string dir = (std::filesystem::temp_directory_path() / "ks_info_test").string();
+  const std::string dir = test::temp_path("info_test");
   std::filesystem::create_directories(dir);
   // A 1.45 m tall chain of Mixamo names (bones along y).
   std::string bvh =

@@ -8,11 +8,13 @@
 #include "core/motion/bvh.h"
 #include "core/motion/forward_kinematics.h"
 #include "core/motion/joint_map.h"
+#include "core/motion/resample.h"
 #include "core/motion/unit_scale.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   ks::BvhLimits limits;
   limits.max_frames = 10'000;  // keeps every run fast; the limit logic itself is what is tested
+  limits.max_samples = 200'000;
   std::string_view text(reinterpret_cast<const char*>(data), size);
   ks::Result<ks::BvhData> parsed = ks::parse_bvh(text, "fuzz.bvh", limits);
   if (!parsed) return 0;
@@ -21,7 +23,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   (void)ks::detect_scale(ks::rest_height(clip.skeleton, map));
   ks::Pose pose;
   ks::forward_kinematics(clip, 0, pose);
-  ks::Result<ks::BvhData> again = ks::parse_bvh(ks::write_bvh(clip), "rewritten.bvh", limits);
+  ks::Clip resampled = ks::resample(clip, 30.0);
+  if (resampled.frame_count != ks::resampled_frame_count(clip, 30.0)) std::abort();
+  ks::Result<std::string> text = ks::write_bvh(clip);
+  if (!text) std::abort();  // a parsed skeleton is always valid
+  ks::Result<ks::BvhData> again = ks::parse_bvh(*text, "rewritten.bvh", limits);
   if (!again) std::abort();  // what Kinesphere writes, it must read
   return 0;
 }

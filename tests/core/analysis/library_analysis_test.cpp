@@ -14,7 +14,7 @@ namespace {
 // A folder with one good CMU clip, one broken file and one clip too short for a window.
 std::string mixed_folder() {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "ks_library_test";
+  const fs::path dir = fs::path(test::temp_path("library_test"));
   fs::remove_all(dir);
   fs::create_directories(dir / "more");
   fs::copy_file(test::cmu_bvh("01_01.bvh"), dir / "good.bvh");
@@ -43,7 +43,7 @@ TEST_CASE("invalid requests are refused") {
 }
 
 TEST_CASE("bad and short files are reported and skipped, the rest is analysed") {
-  KS_REQUIRE_DATA(test::cmu_bvh("01_01.bvh"));
+  KS_REQUIRE_CMU();
   const std::string dir = mixed_folder();
   Result<LibraryAnalysis> r = analyze_library({dir});
   REQUIRE_MESSAGE(r.ok(), (r.ok() ? "" : r.error().message));
@@ -66,7 +66,7 @@ TEST_CASE("bad and short files are reported and skipped, the rest is analysed") 
 }
 
 TEST_CASE("one and two threads give identical results; progress reaches the end") {
-  KS_REQUIRE_DATA(test::cmu_bvh("01_01.bvh"));
+  KS_REQUIRE_CMU();
   ThreadPool one(1), two(2);
   AnalysisProgress progress;
   LibraryAnalysisOptions o;
@@ -90,7 +90,7 @@ TEST_CASE("one and two threads give identical results; progress reaches the end"
 }
 
 TEST_CASE("a cancelled analysis says so and returns no result") {
-  KS_REQUIRE_DATA(test::cmu_bvh("01_01.bvh"));
+  KS_REQUIRE_CMU();
   CancelFlag cancel;
   cancel.request();
   LibraryAnalysisOptions o;

@@ -11,6 +11,11 @@ using namespace ks;
 
 namespace {
 
+const AnalysisRecipe& cmu_recipe() {
+  static const AnalysisRecipe recipe = make_recipe({KS_CMU_BVH}, {});
+  return recipe;
+}
+
 // The CMU library analysed once for all cases of this file.
 const LibraryAnalysis& cmu_analysis() {
   static const LibraryAnalysis analysis = [] {
@@ -32,8 +37,8 @@ TEST_CASE("what is not a cache is refused: missing, empty, foreign, other versio
   CHECK_FALSE(load_analysis("/no/such/file.ksa").ok());
   CHECK_FALSE(decode_analysis("", "x.ksa").ok());
   CHECK_FALSE(decode_analysis("HIERARCHY\nROOT Hips\n{\n", "x.ksa").ok());
-  KS_REQUIRE_DATA(test::cmu_bvh("01_01.bvh"));
-  std::string bytes = encode_analysis(cmu_analysis(), 42);
+  KS_REQUIRE_CMU();
+  std::string bytes = encode_analysis(cmu_analysis(), cmu_recipe(), 42);
   bytes[8] = static_cast<char>(kAnalysisCacheVersion + 1);  // the version field follows the magic
   Result<CachedAnalysis> r = decode_analysis(bytes, "x.ksa");
   REQUIRE_FALSE(r.ok());
@@ -41,10 +46,10 @@ TEST_CASE("what is not a cache is refused: missing, empty, foreign, other versio
 }
 
 TEST_CASE("encode then decode gives back every column bit for bit") {
-  KS_REQUIRE_DATA(test::cmu_bvh("01_01.bvh"));
+  KS_REQUIRE_CMU();
   const LibraryAnalysis& a = cmu_analysis();
   REQUIRE(a.candidates.size() > 0);
-  Result<CachedAnalysis> r = decode_analysis(encode_analysis(a, 0x1234), "cmu.ksa");
+  Result<CachedAnalysis> r = decode_analysis(encode_analysis(a, cmu_recipe(), 0x1234), "cmu.ksa");
   REQUIRE_MESSAGE(r.ok(), (r.ok() ? "" : r.error().message));
   CHECK(r->key == 0x1234);
   REQUIRE(r->clips.size() == a.clips.size());
@@ -58,18 +63,31 @@ TEST_CASE("encode then decode gives back every column bit for bit") {
   CHECK(same_bits(x.src_frame, y.src_frame));
   CHECK(same_bits(x.dst_clip, y.dst_clip));
   CHECK(same_bits(x.dst_frame, y.dst_frame));
-  CHECK(same_bits(x.posture, y.posture));
+  CHECK(same_bits(x.distance, y.distance));
   CHECK(same_bits(x.theta, y.theta));
+  CHECK(same_bits(x.x0, y.x0));
+  CHECK(same_bits(x.z0, y.z0));
+  CHECK(same_bits(x.posture, y.posture));
   CHECK(same_bits(x.s_body, y.s_body));
+  CHECK(same_bits(x.s_effort, y.s_effort));
+  CHECK(same_bits(x.s_shape, y.s_shape));
   CHECK(same_bits(x.s_space, y.s_space));
+  CHECK(r->style_stats.stddev == a.style_stats.stddev);
+  CHECK(r->style_stats.window_count == a.style_stats.window_count);
+  CHECK(r->clips[0].name == a.clips[0].name);
+  CHECK(r->clips[0].source_fps == a.clips[0].source_fps);
+  CHECK(r->recipe.inputs == cmu_recipe().inputs);
+  CHECK(r->recipe.min_posture == cmu_recipe().min_posture);
+  // Deterministic: encoding again gives the same bytes.
+  CHECK(encode_analysis(a, cmu_recipe(), 0x1234) == encode_analysis(a, cmu_recipe(), 0x1234));
   CHECK(r->style_stats.mean == a.style_stats.mean);
   CHECK(r->distance_max == a.distance_max);
   CHECK(r->warnings == a.warnings);
 }
 
 TEST_CASE("every truncation and flipped bytes all over the file are detected") {
-  KS_REQUIRE_DATA(test::cmu_bvh("01_01.bvh"));
-  const std::string bytes = encode_analysis(cmu_analysis(), 7);
+  KS_REQUIRE_CMU();
+  const std::string bytes = encode_analysis(cmu_analysis(), cmu_recipe(), 7);
   // Truncations: every length in the header region, then a spread over the payload.
   for (size_t n = 0; n < 64; ++n) CHECK_FALSE(decode_analysis(bytes.substr(0, n), "t.ksa").ok());
   for (size_t n = 64; n < bytes.size(); n += bytes.size() / 97 + 1)
@@ -88,35 +106,58 @@ TEST_CASE("every truncation and flipped bytes all over the file are detected") {
   CHECK(flipped > 200);
 }
 
-TEST_CASE("the key follows the inputs' contents and the parameters") {
-  KS_REQUIRE_DATA(test::cmu_bvh("01_01.bvh"));
+TEST_CASE("the key follows the inputs' contents and every parameter; stale caches are refused") {
+  KS_REQUIRE_CMU();
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "ks_key_test";
+  const fs::path dir = test::temp_path("key_test");
   fs::remove_all(dir);
   fs::create_directories(dir);
   fs::copy_file(test::cmu_bvh("01_01.bvh"), dir / "a.bvh");
-  LibraryAnalysisOptions options;
-  Result<uint64_t> k1 = analysis_key({dir.string()}, options);
-  REQUIRE(k1.ok());
-  CHECK(*analysis_key({dir.string()}, options) == *k1);  // deterministic
-  options.min_posture = 0.6;
-  CHECK(*analysis_key({dir.string()}, options) != *k1);
-  options.min_posture = 0.5;
+  const AnalysisRecipe base = make_recipe({dir.string()}, {});
+  const uint64_t k1 = analysis_key(base);
+  CHECK(analysis_key(base) == k1);  // deterministic
+  AnalysisRecipe r = base;
+  r.min_posture = 0.6;
+  CHECK(analysis_key(r) != k1);
+  r = base;
+  r.scale = 0.01;
+  CHECK(analysis_key(r) != k1);
+  r = base;
+  r.up = UpAxis::z;
+  CHECK(analysis_key(r) != k1);
+  r = base;
+  r.style = false;
+  CHECK(analysis_key(r) != k1);
+  r = base;
+  r.overrides.joints[Role::chest] = "Spine";
+  CHECK(analysis_key(r) != k1);
+  r = base;
+  r.inputs.push_back((dir / "missing").string());  // a missing input changes the key too
+  CHECK(analysis_key(r) != k1);
+
+  // A cache of this folder is fresh until a file changes.
+  const std::string ksa = test::temp_path("key_test.ksa");
+  REQUIRE(save_analysis(ksa, cmu_analysis(), base, k1).ok());
+  CHECK(load_fresh_analysis(ksa).ok());
   {
     std::string text = test::read_text((dir / "a.bvh").string());
     text[text.size() - 3] = text[text.size() - 3] == '1' ? '2' : '1';  // one digit of the last frame
     std::ofstream((dir / "a.bvh").string(), std::ios::binary) << text;
   }
-  CHECK(*analysis_key({dir.string()}, options) != *k1);
-  CHECK_FALSE(analysis_key({(dir / "missing").string()}, options).ok());
+  CHECK(analysis_key(base) != k1);
+  Result<CachedAnalysis> stale = load_fresh_analysis(ksa);
+  REQUIRE_FALSE(stale.ok());
+  CHECK(stale.error().message.find("stale") != std::string::npos);
+  CHECK(load_analysis(ksa).ok());  // intact, only out of date
   fs::remove_all(dir);
+  fs::remove(ksa);
 }
 
 TEST_CASE("save and load through a file") {
-  KS_REQUIRE_DATA(test::cmu_bvh("01_01.bvh"));
-  const std::string path = (std::filesystem::temp_directory_path() / "ks_cache_test.ksa").string();
-  REQUIRE(save_analysis(path, cmu_analysis(), 99).ok());
-  Result<CachedAnalysis> r = load_analysis(path);
+  KS_REQUIRE_CMU();
+  const std::string path = test::temp_path("cache_test.ksa");
+  REQUIRE(save_analysis(path, cmu_analysis(), cmu_recipe(), analysis_key(cmu_recipe())).ok());
+  Result<CachedAnalysis> r = load_fresh_analysis(path);
   REQUIRE(r.ok());
   CHECK(r->candidates.size() == cmu_analysis().candidates.size());
   std::filesystem::remove(path);

@@ -6,6 +6,7 @@
 
 #include "core/motion/bvh.h"
 #include "core/motion/clip_loader.h"
+#include "core/motion/euler.h"
 #include "core/motion/forward_kinematics.h"
 #include "tests/test_support.h"
 
@@ -29,8 +30,9 @@ void check_round_trip(const std::string& path, double units_per_metre) {
   Result<LoadedClip> loaded = load_clip(path, keep_rate);
   REQUIRE(loaded.ok());
   const Clip& clip = loaded->clip;
-  const std::string text = write_bvh(clip, {units_per_metre});
-  Result<BvhData> back = parse_bvh(text, "written.bvh");
+  Result<std::string> text = write_bvh(clip, {units_per_metre});
+  REQUIRE(text.ok());
+  Result<BvhData> back = parse_bvh(*text, "written.bvh");
   REQUIRE(back.ok());
   Clip re = clip_from_bvh(*back, "written.bvh");
   scale_clip(re, 1.0 / units_per_metre);
@@ -56,7 +58,9 @@ TEST_CASE("round trip of a hand-made clip with mixed channel layouts") {
   Result<BvhData> d = parse_bvh(text, "mixed.bvh");
   REQUIRE(d.ok());
   Clip clip = clip_from_bvh(*d, "mixed.bvh");
-  Result<BvhData> back = parse_bvh(write_bvh(clip), "written.bvh");
+  Result<std::string> written = write_bvh(clip);
+  REQUIRE(written.ok());
+  Result<BvhData> back = parse_bvh(*written, "written.bvh");
   REQUIRE(back.ok());
   Clip re = clip_from_bvh(*back, "written.bvh");
   CHECK(re.fps == 25.0);
@@ -67,13 +71,53 @@ TEST_CASE("round trip of a hand-made clip with mixed channel layouts") {
 
 TEST_CASE("round trip of real files (CMU, Bandai) within 0.1 mm") {
   const std::string cmu = test::cmu_bvh("01_01.bvh");
-  if (test::exists(cmu)) check_round_trip(cmu, 1.0 / 0.0254 * 0.45);
+  KS_REQUIRE_CMU();
+  check_round_trip(cmu, 1.0 / 0.0254 * 0.45);
   const std::string boxing = test::cmu_bvh("Boxing_Toes.bvh");
-  if (test::exists(boxing)) check_round_trip(boxing, 100.0);
+  check_round_trip(boxing, 100.0);
   const std::string bandai =
       test::shared_mocap("bandai1/data/dataset-1_dance-short_normal_001.bvh");
   KS_REQUIRE_DATA(bandai);
   check_round_trip(bandai, 100.0);
+}
+
+TEST_CASE("joints stored out of nesting order are written nested, with their data in that order") {
+  // Root R with children A (index 1) and C (index 3); B (index 2) is A's child... stored as
+  // R, A, C, B so that a plain index walk would close A's scope too early.
+  Clip clip;
+  auto joint = [&](const char* name, int parent, Vec3 offset) {
+    Joint j;
+    j.name = name;
+    j.parent = parent;
+    j.offset = offset;
+    j.channels = {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
+    clip.skeleton.joints.push_back(j);
+  };
+  joint("R", -1, Vec3(0, 0, 0));
+  joint("A", 0, Vec3(0, 1, 0));
+  joint("C", 0, Vec3(1, 0, 0));
+  joint("B", 1, Vec3(0, 1, 0));
+  clip.fps = 30;
+  clip.frame_count = 1;
+  clip.translations = {Vec3(0, 0, 0), Vec3(0, 1, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  clip.rotations = {Quat::Identity(), axis_rotation(2, 90), Quat::Identity(), axis_rotation(0, 30)};
+  Result<std::string> text = write_bvh(clip);
+  REQUIRE(text.ok());
+  Result<BvhData> back = parse_bvh(*text, "reordered.bvh");
+  REQUIRE(back.ok());
+  Clip re = clip_from_bvh(*back, "reordered.bvh");
+  REQUIRE(re.joint_count() == 4);
+  CHECK(re.skeleton.joints[2].name == "B");  // written depth first: R, A, B, C
+  CHECK(re.skeleton.joints[2].parent == 1);
+  Pose a, b;
+  forward_kinematics(clip, 0, a);
+  forward_kinematics(re, 0, b);
+  CHECK((a.positions[3] - b.positions[2]).norm() < 1e-9);  // B
+  CHECK((a.positions[2] - b.positions[3]).norm() < 1e-9);  // C
+
+  clip.skeleton.joints[3].parent = -1;  // a second root cannot be written
+  CHECK_FALSE(write_bvh(clip).ok());
+  CHECK_FALSE(write_bvh(Clip{}).ok());
 }
 
 TEST_CASE("save_bvh writes the file atomically and reports unwritable paths") {
@@ -83,7 +127,7 @@ TEST_CASE("save_bvh writes the file atomically and reports unwritable paths") {
   Result<BvhData> d = parse_bvh(text, "one.bvh");
   REQUIRE(d.ok());
   Clip clip = clip_from_bvh(*d, "one.bvh");
-  const std::string path = (std::filesystem::temp_directory_path() / "ks_save_test.bvh").string();
+  const std::string path = test::temp_path("save_test.bvh");
   REQUIRE(save_bvh(clip, path).ok());
   Result<BvhData> back = read_bvh(path);
   REQUIRE(back.ok());

@@ -82,7 +82,7 @@ TEST_CASE("options: explicit scale, z-up input, native rate") {
 
 TEST_CASE("find_bvh_files expands folders recursively, sorted, and reports missing inputs") {
   namespace fs = std::filesystem;
-  const fs::path root = fs::temp_directory_path() / "ks_find_test";
+  const fs::path root = fs::path(test::temp_path("find_test"));
   fs::remove_all(root);
   fs::create_directories(root / "sub");
   for (const char* f : {"b.bvh", "a.BVH", "sub/c.bvh", "notes.txt"}) std::ofstream(root / f) << "x";

@@ -209,7 +209,7 @@ TEST_CASE("user overrides win, and an override naming no joint is an error") {
 }
 
 TEST_CASE("the CMU files map all roles (Spine1 is the chest, the first Neck the neck)") {
-  KS_REQUIRE_DATA(test::cmu_bvh("01_01.bvh"));
+  KS_REQUIRE_CMU();
   Result<BvhData> d = read_bvh(test::cmu_bvh("01_01.bvh"));
   REQUIRE(d.ok());
   check_map(d->skeleton, {"Hips", "Spine1", "Neck", "Head", "LeftArm", "RightArm", "LeftForeArm",
