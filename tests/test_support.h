@@ -79,16 +79,13 @@ inline std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-/// Runs kinesphere-cli with `args`, capturing its output streams.
-inline CommandResult run_cli(const std::vector<std::string>& args) {
+/// Runs a program through /bin/sh with quoted arguments (stdin empty), capturing its output.
+inline CommandResult run_program(const std::vector<std::string>& argv) {
   static int counter = 0;
-  const std::string base =
-      (std::filesystem::temp_directory_path() /
-       ("ks_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++)))
-          .string();
-  std::string cmd = shell_quote(KS_CLI);
-  for (const std::string& a : args) cmd.append(" ").append(shell_quote(a));
-  cmd.append(" >").append(base).append(".out 2>").append(base).append(".err");
+  const std::string base = temp_path("run_" + std::to_string(counter++));
+  std::string cmd;
+  for (const std::string& a : argv) cmd.append(cmd.empty() ? "" : " ").append(shell_quote(a));
+  cmd.append(" </dev/null >").append(base).append(".out 2>").append(base).append(".err");
   const int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -97,6 +94,13 @@ inline CommandResult run_cli(const std::vector<std::string>& args) {
   std::filesystem::remove(base + ".out");
   std::filesystem::remove(base + ".err");
   return r;
+}
+
+/// Runs kinesphere-cli with `args`, capturing its output streams.
+inline CommandResult run_cli(const std::vector<std::string>& args) {
+  std::vector<std::string> argv = {KS_CLI};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return run_program(argv);
 }
 
 }  // namespace ks::test

@@ -23,12 +23,14 @@ double peak_rss_mb() {
 }  // namespace
 
 int analyze_command(const Args& args) {
-  auto parsed = parse_args("analyze", args, {"--json", "--no-style"}, {"-o", "--threads", "--min-posture", "--scale"});
+  auto parsed = parse_args("analyze", args, {"--json", "--no-style"},
+                           {"-o", "--threads", "--min-posture", "--scale"});
   if (!parsed) return 2;
   const auto out_path = parsed->get("-o");
   if (parsed->positional.empty() || !out_path) {
-    std::fprintf(stderr, "kinesphere-cli analyze: usage: analyze INPUT... -o LIB.ksa [--threads N] "
-                         "[--min-posture X] [--json]\n");
+    std::fprintf(stderr,
+                 "kinesphere-cli analyze: usage: analyze INPUT... -o LIB.ksa [--threads N] "
+                 "[--min-posture X] [--json]\n");
     return 2;
   }
   LibraryAnalysisOptions options;
@@ -37,7 +39,8 @@ int analyze_command(const Args& args) {
     double n = 0;
     if (!parse_number("analyze", "--threads", *t, n)) return 2;
     if (n < 1 || n > 1024 || n != static_cast<int>(n)) {
-      std::fprintf(stderr, "kinesphere-cli analyze: --threads must be a whole number from 1 to 1024\n");
+      std::fprintf(stderr,
+                   "kinesphere-cli analyze: --threads must be a whole number from 1 to 1024\n");
       return 2;
     }
     configure_shared_thread_pool(static_cast<int>(n));
@@ -84,22 +87,26 @@ int analyze_command(const Args& args) {
         {"clips", a.clips.size()},
         {"frames", a.frame_count()},
         {"candidates", a.candidates.size()},
-        {"seconds", {{"load", a.seconds.load}, {"posture", a.seconds.posture}, {"lma", a.seconds.lma},
-                     {"total", a.seconds.total}}},
+        {"seconds",
+         {{"load", a.seconds.load},
+          {"posture", a.seconds.posture},
+          {"lma", a.seconds.lma},
+          {"total", a.seconds.total}}},
         {"peak_rss_mb", peak_rss_mb()},
         {"threads", shared_thread_pool().thread_count()},
         {"window_pairs", a.window_pairs},
         {"distance_min", a.distance_min},
         {"distance_max", a.distance_max},
-        {"gemm_gflops", ps.gemm_thread_seconds > 0 ? ps.gemm_flops / ps.gemm_thread_seconds * 1e-9 : 0.0},
+        {"gemm_gflops_per_thread",
+         ps.gemm_thread_seconds > 0 ? ps.gemm_flops / ps.gemm_thread_seconds * 1e-9 : 0.0},
         {"skipped_or_warnings", a.warnings.size()},
         {"output", *out_path}};
     std::printf("%s\n", j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else {
     std::printf("%zu clips, %lld frames, %zu candidates -> %s\n", a.clips.size(),
                 static_cast<long long>(a.frame_count()), a.candidates.size(), out_path->c_str());
-    std::printf("load %.2f s, posture %.2f s, lma %.2f s, total %.2f s, peak memory %.0f MB\n", a.seconds.load,
-                a.seconds.posture, a.seconds.lma, a.seconds.total, peak_rss_mb());
+    std::printf("load %.2f s, posture %.2f s, lma %.2f s, total %.2f s, peak memory %.0f MB\n",
+                a.seconds.load, a.seconds.posture, a.seconds.lma, a.seconds.total, peak_rss_mb());
   }
   return 0;
 }

@@ -14,5 +14,6 @@ int analyze_command(const Args& args);
 int candidates_command(const Args& args);
 int distance_command(const Args& args);
 int features_command(const Args& args);
+int convert_command(const Args& args);
 
 }  // namespace ks::cli

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/cli/args.h"
+#include "app/cli/csv.h"
 #include "core/analysis/posture_distance.h"
 #include "core/io/atomic_file.h"
 #include "core/jobs/thread_pool.h"
@@ -30,14 +31,6 @@ bool load_motion(const std::string& path, CanonicalMotion& out) {
     return false;
   }
   return true;
-}
-
-// Appends a number in its shortest round-trip form.
-template <class T>
-void append_number(std::string& out, T value) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  out.append(buffer, r.ptr);
 }
 
 }  // namespace

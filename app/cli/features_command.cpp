@@ -6,23 +6,12 @@
 #include <string>
 
 #include "app/cli/args.h"
+#include "app/cli/csv.h"
 #include "core/analysis/lma_features.h"
 #include "core/io/atomic_file.h"
 #include "core/motion/clip_loader.h"
 
 namespace ks::cli {
-
-namespace {
-
-// Appends a number in its shortest round-trip form.
-template <class T>
-void append_number(std::string& out, T value) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  out.append(buffer, r.ptr);
-}
-
-}  // namespace
 
 int features_command(const Args& args) {
   auto parsed = parse_args("features", args, {}, {"-o"});

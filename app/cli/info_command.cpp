@@ -60,7 +60,8 @@ int info_command(const Args& args) {
       std::fprintf(stderr, "%s: %s\n", path.c_str(), mapped.error().message.c_str());
       status = 1;
     }
-    const double scale = scale_override > 0 ? scale_override : automatic_scale(clip_from_bvh(*data, path), map);
+    const double scale =
+        scale_override > 0 ? scale_override : automatic_scale(clip_from_bvh(*data, path), map);
     const double fps = data->fps();
 
     nlohmann::ordered_json roles = nlohmann::ordered_json::object();
@@ -87,7 +88,10 @@ int info_command(const Args& args) {
                   j >= 0 ? skeleton.joints[j].name.c_str() : "(not found)");
     }
   }
-  if (json) std::printf("%s\n", nlohmann::ordered_json({{"files", files}}).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+  if (json)
+    std::printf("%s\n", nlohmann::ordered_json({{"files", files}})
+                            .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)
+                            .c_str());
   return status;
 }
 

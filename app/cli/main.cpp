@@ -19,7 +19,9 @@ const Command kCommands[] = {
      "info INPUT... [--json] [--scale X] [--joint-map MAP.json]   skeleton, frames, units, joint "
      "map",
      ks::cli::info_command},
-    {"analyze", "analyze INPUT... -o LIB.ksa [--threads N] [--min-posture X] [--no-style] [--json]   whole analysis into a cache",
+    {"analyze",
+     "analyze INPUT... -o LIB.ksa [--threads N] [--min-posture X] [--no-style] [--json]   whole "
+     "analysis into a cache",
      ks::cli::analyze_command},
     {"candidates", "candidates LIB.ksa -o OUT.csv   the candidate transition table",
      ks::cli::candidates_command},
@@ -29,6 +31,10 @@ const Command kCommands[] = {
     {"features",
      "features FILE.bvh -o OUT.csv   raw LMA measurements phi1..phi114 of every valid window",
      ks::cli::features_command},
+    {"convert",
+     "convert IN.bvh -o OUT.glb|OUT.bvh [--no-mesh] [--frames FIRST:LAST] [--fps X] "
+     "[--units-per-metre U] [--scale X]   one clip as glTF 2.0 binary or BVH",
+     ks::cli::convert_command},
 };
 
 void print_usage(std::FILE* out) {

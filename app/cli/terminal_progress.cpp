@@ -13,12 +13,14 @@ namespace {
 std::string bar(const char* name, const StageProgress& stage) {
   constexpr int kWidth = 16;
   const int filled = static_cast<int>(stage.fraction() * kWidth + 0.5);
-  return std::string(name) + " [" + std::string(filled, '#') + std::string(kWidth - filled, '.') + "]";
+  return std::string(name) + " [" + std::string(filled, '#') + std::string(kWidth - filled, '.') +
+         "]";
 }
 
 }  // namespace
 
-TerminalProgress::TerminalProgress(const AnalysisProgress& progress, bool enabled) : progress_(progress) {
+TerminalProgress::TerminalProgress(const AnalysisProgress& progress, bool enabled)
+    : progress_(progress) {
   if (!enabled || !::isatty(STDERR_FILENO)) return;
   thread_ = std::thread([this] {
     while (!stop_.load()) {
@@ -35,8 +37,8 @@ TerminalProgress::~TerminalProgress() {
 }
 
 void TerminalProgress::draw() const {
-  const std::string line =
-      bar("load", progress_.load) + "  " + bar("posture", progress_.posture) + "  " + bar("lma", progress_.lma);
+  const std::string line = bar("load", progress_.load) + "  " + bar("posture", progress_.posture) +
+                           "  " + bar("lma", progress_.lma);
   std::fprintf(stderr, "\r%s", line.c_str());
   std::fflush(stderr);
 }

@@ -17,14 +17,17 @@ TEST_CASE("usage errors exit 2, unreadable libraries exit 1") {
   CHECK(r.exit_code == 1);
   CHECK_FALSE(std::filesystem::exists(out));
   CHECK(test::run_cli({"candidates", "/no/such.ksa", "-o", out}).exit_code == 1);
-  CHECK(test::run_cli({"candidates", test::test_data("good/two_joints.bvh"), "-o", out}).exit_code == 1);
+  CHECK(
+      test::run_cli({"candidates", test::test_data("good/two_joints.bvh"), "-o", out}).exit_code ==
+      1);
 }
 
 TEST_CASE("analyze --json, then candidates: the table with posture and style columns") {
   KS_REQUIRE_CMU();
   const std::string ksa = test::temp_path("cmu.ksa");
   const std::string csv = test::temp_path("cmu.csv");
-  test::CommandResult r = test::run_cli({"analyze", KS_CMU_BVH, "-o", ksa, "--json", "--threads", "2"});
+  test::CommandResult r =
+      test::run_cli({"analyze", KS_CMU_BVH, "-o", ksa, "--json", "--threads", "2"});
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);
   nlohmann::json j = nlohmann::json::parse(r.out);
   CHECK(j["clips"] == 3);

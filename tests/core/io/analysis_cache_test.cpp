@@ -141,7 +141,8 @@ TEST_CASE("the key follows the inputs' contents and every parameter; stale cache
   CHECK(load_fresh_analysis(ksa).ok());
   {
     std::string text = test::read_text((dir / "a.bvh").string());
-    text[text.size() - 3] = text[text.size() - 3] == '1' ? '2' : '1';  // one digit of the last frame
+    text[text.size() - 3] =
+        text[text.size() - 3] == '1' ? '2' : '1';  // one digit of the last frame
     std::ofstream((dir / "a.bvh").string(), std::ios::binary) << text;
   }
   CHECK(analysis_key(base) != k1);
