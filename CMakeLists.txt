@@ -21,7 +21,8 @@ option(KS_BUILD_BENCHMARKS "Build the benchmark programs (see docs/PERFORMANCE.m
 add_library(ks_flags INTERFACE)
 target_compile_options(ks_flags INTERFACE -Wall -Wextra -fno-math-errno)
 if(KS_NATIVE)
-  target_compile_options(ks_flags INTERFACE -march=native)
+  # GCC 12's own AVX-512 intrinsic headers, inlined through Eigen, trip -Wmaybe-uninitialized.
+  target_compile_options(ks_flags INTERFACE -march=native -Wno-maybe-uninitialized)
 endif()
 if(KS_SANITIZE)
   target_compile_options(ks_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
