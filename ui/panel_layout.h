@@ -1,6 +1,7 @@
 #pragma once
-// Where the panels go by default: the library down the left, playback along the bottom, and
-// the 3D viewport in the rest. Plain arithmetic, so tests can find the viewport in a screenshot.
+// Where the panels go by default: the library and below it the analysis down the left, playback
+// along the bottom, and the 3D viewport in the rest. Plain arithmetic, so tests can find the
+// viewport in a screenshot.
 
 namespace ks::ui {
 
@@ -23,8 +24,10 @@ struct Rect {
 
 /// The default place of every part of the window.
 struct PanelLayout {
-  /// The clip library, down the left side.
+  /// The clip library, at the top of the left side.
   Rect library;
+  /// The analysis, on the left side below the library.
+  Rect analysis;
   /// Playback controls, along the bottom.
   Rect playback;
   /// The 3D view: what the panels leave free.

@@ -14,11 +14,15 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include "app/desktop/analysis_cache_location.h"
+#include "app/desktop/analysis_job.h"
+#include "app/desktop/analysis_view.h"
 #include "app/desktop/clip_library.h"
 #include "app/desktop/gl_window.h"
 #include "app/desktop/screenshot.h"
 #include "app/desktop/stage.h"
 #include "render/camera.h"
+#include "ui/analysis_panel.h"
 #include "ui/library_panel.h"
 #include "ui/panel_layout.h"
 #include "ui/playback_panel.h"
@@ -28,8 +32,6 @@
 namespace ks::desktop {
 namespace {
 
-constexpr int kWindowWidth = 1280;
-constexpr int kWindowHeight = 720;
 constexpr float kFontSize = 15.0f;
 constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 const float kBackground[3] = {0.13f, 0.14f, 0.16f};
@@ -71,6 +73,11 @@ class DesktopApp {
 
   // Runs the frame loop; returns the exit code.
   int run() {
+    // A screenshot shows the finished analysis, so it waits for it before counting frames.
+    if (options_.screenshot) {
+      while (!job_.wait(0.1) && !glfwWindowShouldClose(window_)) glfwPollEvents();
+      report_analysis();
+    }
     double last_time = glfwGetTime();
     int rendered = 0;
     while (!glfwWindowShouldClose(window_)) {
@@ -85,9 +92,16 @@ class DesktopApp {
       last_time = now;
 
       draw_frame(seconds);
-      if (options_.screenshot && ++rendered >= options_.frames) return take_screenshot();
+      if (options_.screenshot && ++rendered >= options_.frames) {
+        stop_analysis();
+        return take_screenshot();
+      }
       glfwSwapBuffers(window_);
+      if (options_.close_after_frames && ++rendered >= options_.frames) {
+        glfwSetWindowShouldClose(window_, GLFW_TRUE);
+      }
     }
+    stop_analysis();
     return 0;
   }
 
@@ -141,6 +155,15 @@ class DesktopApp {
   }
 
   void add_to_library(const std::vector<std::string>& inputs) {
+    // Only inputs that exist join the analysis: one mistyped name must not stop the library's
+    // analysis from being saved (its key hashes every input). The library reports the rest.
+    bool changed = false;
+    for (const std::string& input : inputs) {
+      std::error_code ec;
+      if (!std::filesystem::exists(input, ec)) continue;
+      library_inputs_.push_back(input);
+      changed = true;
+    }
     const size_t failed_before = library_.failed().size();
     const int first = library_.add(inputs);
     for (size_t i = failed_before; i < library_.failed().size(); ++i) {
@@ -148,6 +171,33 @@ class DesktopApp {
     }
     // New clips are shown at once, so the user sees what was just added.
     if (first >= 0) select(first);
+    // A changed library needs its own analysis: a saved one if there is one, else a new run.
+    if (changed) start_analysis(true);
+  }
+
+  void start_analysis(bool use_cache) {
+    AnalysisRequest request;
+    request.inputs = library_inputs_;
+    request.cache_folder = analysis_cache_folder();
+    request.use_cache = use_cache;
+    job_.start(std::move(request));
+  }
+
+  // Closing the window stops a running analysis; the job's threads end before the program does.
+  void stop_analysis() {
+    job_.poll();
+    if (job_.state() != AnalysisState::running) return;
+    job_.cancel();
+    while (!job_.wait(1.0)) {
+    }
+    report_analysis();
+  }
+
+  // One line on stderr when an analysis ends, so that runs without a screen can be followed.
+  void report_analysis() {
+    if (reported_run_ == job_.run_number() || job_.state() == AnalysisState::running) return;
+    reported_run_ = job_.run_number();
+    std::fputs(analysis_report(job_).c_str(), stderr);
   }
 
   void select(int index) {
@@ -191,6 +241,11 @@ class DesktopApp {
     const std::string name = current_ >= 0 ? clips[static_cast<size_t>(current_)].clip.name : "";
     ui::draw_playback_panel(transport_, name, layout_.playback, relayout);
     if (picked >= 0) select(picked);
+    if (job_.poll()) report_analysis();
+    const ui::AnalysisAction action =
+        analysis_panel_.draw(analysis_view(job_), layout_.analysis, relayout, glfwGetTime());
+    if (action == ui::AnalysisAction::run) start_analysis(false);
+    if (action == ui::AnalysisAction::cancel) job_.cancel();
 
     transport_.advance(seconds);
     if (current_ >= 0) follow_dancer();
@@ -249,6 +304,10 @@ class DesktopApp {
   std::vector<std::string> dropped_;
   std::string ini_file_;
   ClipLibrary library_;
+  std::vector<std::string> library_inputs_;  // every input given so far, in order
+  AnalysisJob job_;
+  ui::AnalysisPanel analysis_panel_;
+  int reported_run_ = 0;
   int current_ = -1;
   ui::Transport transport_;
   render::OrbitCamera camera_;
@@ -262,7 +321,8 @@ class DesktopApp {
 }  // namespace
 
 int run_desktop(const DesktopOptions& options) {
-  Result<GLFWwindow*> window = open_gl_window("Kinesphere", kWindowWidth, kWindowHeight);
+  Result<GLFWwindow*> window =
+      open_gl_window("Kinesphere", options.window_width, options.window_height);
   if (!window) {
     std::fprintf(stderr, "kinesphere: %s\n", window.error().message.c_str());
     return 1;

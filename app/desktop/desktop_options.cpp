@@ -4,13 +4,27 @@
 #include <string_view>
 
 namespace ks::desktop {
+namespace {
+
+// A whole number in [low, high] that fills all of `text`.
+bool parse_int(std::string_view text, int low, int high, int& value) {
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return ec == std::errc() && end == text.data() + text.size() && value >= low && value <= high;
+}
+
+constexpr int kMaxWindowSide = 16384;
+
+}  // namespace
 
 const char* usage() {
-  return "usage: kinesphere [INPUT...] [--screenshot OUT.png [--frames N]]\n"
+  return "usage: kinesphere [INPUT...] [--screenshot OUT.png] [--frames N] [--window WxH]\n"
          "  INPUT              BVH files or folders (searched for *.bvh); default: the CMU\n"
          "                     samples in /usr/share/assimp/models/BVH\n"
-         "  --screenshot FILE  render N frames, save the window as a PNG and exit\n"
-         "  --frames N         frames to render before the screenshot (default 60)\n";
+         "  --screenshot FILE  wait for the analysis, render N frames, save the window as a\n"
+         "                     PNG and exit\n"
+         "  --frames N         frames to render before the screenshot (default 60); without\n"
+         "                     --screenshot, close the window after N frames\n"
+         "  --window WxH       window size in screen coordinates (default 1280x720)\n";
 }
 
 Result<DesktopOptions> parse_options(int argc, const char* const* argv) {
@@ -29,22 +43,31 @@ Result<DesktopOptions> parse_options(int argc, const char* const* argv) {
     } else if (arg == "--frames") {
       const char* text = value();
       if (text == nullptr) return Error{"--frames needs a number"};
-      const std::string_view number = text;
       int frames = 0;
-      const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), frames);
-      if (ec != std::errc() || end != number.data() + number.size() || frames < 1) {
-        return Error{"--frames: expected a whole number of at least 1, got '" +
-                     std::string(number) + "'"};
+      if (!parse_int(text, 1, 1'000'000'000, frames)) {
+        return Error{"--frames: expected a whole number of at least 1, got '" + std::string(text) +
+                     "'"};
       }
       options.frames = frames;
       frames_given = true;
+    } else if (arg == "--window") {
+      const char* text = value();
+      if (text == nullptr) return Error{"--window needs a size such as 1280x720"};
+      const std::string_view size = text;
+      const size_t x = size.find('x');
+      if (x == std::string_view::npos ||
+          !parse_int(size.substr(0, x), 1, kMaxWindowSide, options.window_width) ||
+          !parse_int(size.substr(x + 1), 1, kMaxWindowSide, options.window_height)) {
+        return Error{"--window: expected WIDTHxHEIGHT with each from 1 to " +
+                     std::to_string(kMaxWindowSide) + ", got '" + std::string(size) + "'"};
+      }
     } else if (arg.starts_with("-") && arg != "-") {
       return Error{"unknown option '" + std::string(arg) + "'"};
     } else {
       options.inputs.emplace_back(arg);
     }
   }
-  if (frames_given && !options.screenshot) return Error{"--frames only applies with --screenshot"};
+  options.close_after_frames = frames_given && !options.screenshot;
   return options;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // The command line of the desktop program: kinesphere [INPUT...] [--screenshot OUT.png]
-// [--frames N].
+// [--frames N] [--window WxH].
 
 #include <optional>
 #include <string>
@@ -14,10 +14,19 @@ namespace ks::desktop {
 struct DesktopOptions {
   /// BVH files and folders to load; empty means the default library.
   std::vector<std::string> inputs;
-  /// When set, render `frames` frames, save the window to this PNG and exit.
+  /// When set, wait for the analysis, render `frames` frames, save the window to this PNG and
+  /// exit.
   std::optional<std::string> screenshot;
-  /// Frames to render before taking the screenshot.
+  /// Frames to render before taking the screenshot (or, when `close_after_frames` is set,
+  /// before the window closes itself).
   int frames = 60;
+  /// True when --frames was given without --screenshot: the window closes itself after
+  /// `frames` frames, as if the user closed it, without waiting for anything.
+  bool close_after_frames = false;
+  /// Size of the window in screen coordinates.
+  int window_width = 1280;
+  /// Height of the window in screen coordinates.
+  int window_height = 720;
   /// True when the user asked for the usage text.
   bool help = false;
 };

@@ -42,7 +42,8 @@ Result<LibraryAnalysis> analyze_library(const std::vector<std::string>& inputs,
         // One file must never stop the others: even an exception becomes that file's error.
         try {
           loaded[i] = load_clip(paths[i], load);
-          if (loaded[i]->ok()) canonical[i] = canonical_motion((*loaded[i])->clip, (*loaded[i])->map);
+          if (loaded[i]->ok())
+            canonical[i] = canonical_motion((*loaded[i])->clip, (*loaded[i])->map);
         } catch (const std::exception& e) {
           loaded[i] = Result<LoadedClip>(Error{paths[i] + ": " + e.what()});
         }
@@ -73,7 +74,8 @@ Result<LibraryAnalysis> analyze_library(const std::vector<std::string>& inputs,
   }
   loaded.clear();
   out.seconds.load = seconds_since(start);
-  if (out.clips.empty()) return Error{"no clip could be analysed (no readable BVH file with a 35-frame window)"};
+  if (out.clips.empty())
+    return Error{"no clip could be analysed (no readable BVH file with a 35-frame window)"};
 
   // Posture.
   const auto posture_start = std::chrono::steady_clock::now();
@@ -102,7 +104,8 @@ Result<LibraryAnalysis> analyze_library(const std::vector<std::string>& inputs,
     Result<LibraryStyle> s = analyze_library_style(out.canonical, style);
     if (!s) return cancel_requested(options.cancel) ? Error{"analysis cancelled"} : s.error();
     Status filled = fill_style_columns(out.candidates, s->vectors, style);
-    if (!filled) return cancel_requested(options.cancel) ? Error{"analysis cancelled"} : filled.error();
+    if (!filled)
+      return cancel_requested(options.cancel) ? Error{"analysis cancelled"} : filled.error();
     out.style_stats = s->stats;
     if (options.progress) options.progress->lma.advance();
     out.seconds.lma = seconds_since(lma_start);

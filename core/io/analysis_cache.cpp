@@ -14,7 +14,6 @@ constexpr char kMagic[8] = {'K', 'S', 'A', 'N', 'A', 'L', 'Y', 'Z'};
 constexpr std::uintmax_t kMaxCacheBytes = std::uintmax_t{8} << 30;
 constexpr size_t kHeaderSize = sizeof(kMagic) + 4 + 8 + 8 + 8;
 
-
 // Columns in a fixed order, shared by the writer and the reader.
 template <class Table, class F>
 void for_each_int_column(Table& t, F f) {
@@ -22,13 +21,14 @@ void for_each_int_column(Table& t, F f) {
 }
 template <class Table, class F>
 void for_each_float_column(Table& t, F f) {
-  f(t.distance), f(t.theta), f(t.x0), f(t.z0), f(t.posture), f(t.s_body), f(t.s_effort), f(t.s_shape),
-      f(t.s_space);
+  f(t.distance), f(t.theta), f(t.x0), f(t.z0), f(t.posture), f(t.s_body), f(t.s_effort),
+      f(t.s_shape), f(t.s_space);
 }
 
 }  // namespace
 
-AnalysisRecipe make_recipe(const std::vector<std::string>& inputs, const LibraryAnalysisOptions& options) {
+AnalysisRecipe make_recipe(const std::vector<std::string>& inputs,
+                           const LibraryAnalysisOptions& options) {
   AnalysisRecipe r;
   r.inputs = inputs;
   r.min_posture = options.min_posture;
@@ -63,7 +63,8 @@ uint64_t hash_piece(std::string_view bytes, uint64_t h) {
 uint64_t analysis_key(const AnalysisRecipe& recipe) {
   std::vector<std::string> missing;
   const std::vector<std::string> paths = find_bvh_files(recipe.inputs, missing);
-  uint64_t h = hash_piece("kinesphere analysis " + std::to_string(kAnalysisCacheVersion), fnv1a64(""));
+  uint64_t h =
+      hash_piece("kinesphere analysis " + std::to_string(kAnalysisCacheVersion), fnv1a64(""));
   for (const std::string& m : missing) h = hash_piece("missing " + m, h);
   for (const std::string& p : paths) {
     h = hash_piece(p, h);
@@ -72,9 +73,10 @@ uint64_t analysis_key(const AnalysisRecipe& recipe) {
   }
   std::ostringstream params;
   params.precision(17);
-  params << "scale=" << recipe.scale << " up=" << static_cast<int>(recipe.up) << " min_posture=" << recipe.min_posture
-         << " style=" << recipe.style;
-  for (const auto& [role, joint] : recipe.overrides.joints) params << ' ' << role_name(role) << '=' << joint;
+  params << "scale=" << recipe.scale << " up=" << static_cast<int>(recipe.up)
+         << " min_posture=" << recipe.min_posture << " style=" << recipe.style;
+  for (const auto& [role, joint] : recipe.overrides.joints)
+    params << ' ' << role_name(role) << '=' << joint;
   return hash_piece(params.str(), h);
 }
 
@@ -126,17 +128,19 @@ Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string
   ByteReader h(bytes.substr(sizeof(kMagic), kHeaderSize - sizeof(kMagic)));
   const uint32_t version = h.get<uint32_t>();
   if (version != kAnalysisCacheVersion)
-    return Error{name + ": analysis file version " + std::to_string(version) + ", this program needs " +
-                 std::to_string(kAnalysisCacheVersion) + " (re-run the analysis)"};
+    return Error{name + ": analysis file version " + std::to_string(version) +
+                 ", this program needs " + std::to_string(kAnalysisCacheVersion) +
+                 " (re-run the analysis)"};
   CachedAnalysis out;
   out.key = h.get<uint64_t>();
   const uint64_t size = h.get<uint64_t>();
   const uint64_t checksum = h.get<uint64_t>();
   std::string_view payload = bytes.substr(kHeaderSize);
   if (payload.size() != size)
-    return Error{name + ": truncated or extended analysis file (" + std::to_string(payload.size()) + " of " +
-                 std::to_string(size) + " bytes)"};
-  if (fnv1a64(payload) != checksum) return Error{name + ": corrupt analysis file (checksum mismatch)"};
+    return Error{name + ": truncated or extended analysis file (" + std::to_string(payload.size()) +
+                 " of " + std::to_string(size) + " bytes)"};
+  if (fnv1a64(payload) != checksum)
+    return Error{name + ": corrupt analysis file (checksum mismatch)"};
 
   ByteReader r(payload);
   const uint64_t inputs = r.get<uint64_t>();
@@ -187,17 +191,17 @@ Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string
   for_each_int_column(t, [&](const auto& col) { consistent &= col.size() == t.size(); });
   for_each_float_column(t, [&](const auto& col) { consistent &= col.size() == t.size(); });
   for (size_t k = 0; consistent && k < t.size(); ++k) {
-    consistent = t.src_clip[k] >= 0 && t.src_clip[k] < static_cast<int64_t>(clips) && t.dst_clip[k] >= 0 &&
-                 t.dst_clip[k] < static_cast<int64_t>(clips) && t.src_frame[k] >= 0 &&
-                 t.src_frame[k] < out.clips[t.src_clip[k]].frames && t.dst_frame[k] >= 0 &&
-                 t.dst_frame[k] < out.clips[t.dst_clip[k]].frames;
+    consistent = t.src_clip[k] >= 0 && t.src_clip[k] < static_cast<int64_t>(clips) &&
+                 t.dst_clip[k] >= 0 && t.dst_clip[k] < static_cast<int64_t>(clips) &&
+                 t.src_frame[k] >= 0 && t.src_frame[k] < out.clips[t.src_clip[k]].frames &&
+                 t.dst_frame[k] >= 0 && t.dst_frame[k] < out.clips[t.dst_clip[k]].frames;
   }
   if (!consistent) return Error{name + ": corrupt analysis file (candidate table)"};
   return out;
 }
 
-Status save_analysis(const std::string& path, const LibraryAnalysis& analysis, const AnalysisRecipe& recipe,
-                     uint64_t key) {
+Status save_analysis(const std::string& path, const LibraryAnalysis& analysis,
+                     const AnalysisRecipe& recipe, uint64_t key) {
   return write_file_atomically(path, encode_analysis(analysis, recipe, key));
 }
 
@@ -211,13 +215,17 @@ Result<CachedAnalysis> load_analysis(const std::string& path) {
 
 namespace ks {
 
-bool is_fresh(const CachedAnalysis& cached) { return analysis_key(cached.recipe) == cached.key; }
+bool is_fresh(const CachedAnalysis& cached) {
+  return analysis_key(cached.recipe) == cached.key;
+}
 
 Result<CachedAnalysis> load_fresh_analysis(const std::string& path) {
   Result<CachedAnalysis> cached = load_analysis(path);
   if (!cached) return cached;
   if (!is_fresh(*cached))
-    return Error{path + ": stale analysis: its BVH files or folders changed since it was made (run analyze again)"};
+    return Error{
+        path +
+        ": stale analysis: its BVH files or folders changed since it was made (run analyze again)"};
   return cached;
 }
 

@@ -29,7 +29,8 @@ struct AnalysisRecipe {
 };
 
 /// The recipe of analysing `inputs` with `options`.
-AnalysisRecipe make_recipe(const std::vector<std::string>& inputs, const LibraryAnalysisOptions& options);
+AnalysisRecipe make_recipe(const std::vector<std::string>& inputs,
+                           const LibraryAnalysisOptions& options);
 /// The analysis options a recipe stands for (no pool, progress or cancel flag).
 LibraryAnalysisOptions recipe_options(const AnalysisRecipe& recipe);
 
@@ -63,15 +64,16 @@ uint64_t analysis_key(const AnalysisRecipe& recipe);
 
 /// Serialises an analysis with its recipe and key. Deterministic: the same analysis gives the
 /// same bytes (timings are not stored).
-std::string encode_analysis(const LibraryAnalysis& analysis, const AnalysisRecipe& recipe, uint64_t key);
+std::string encode_analysis(const LibraryAnalysis& analysis, const AnalysisRecipe& recipe,
+                            uint64_t key);
 
 /// Parses a cache file's bytes; an Error says what is wrong (not a cache, other version,
 /// truncated, corrupt). `name` is used in messages.
 Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string& name);
 
 /// Writes the cache atomically.
-Status save_analysis(const std::string& path, const LibraryAnalysis& analysis, const AnalysisRecipe& recipe,
-                     uint64_t key);
+Status save_analysis(const std::string& path, const LibraryAnalysis& analysis,
+                     const AnalysisRecipe& recipe, uint64_t key);
 
 /// Reads and checks a cache file (layout and checksum; see is_fresh for staleness).
 Result<CachedAnalysis> load_analysis(const std::string& path);

@@ -15,8 +15,8 @@ Result<std::string> read_file(const std::string& path, std::uintmax_t max_bytes)
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec) return Error{path + ": cannot read its size: " + ec.message()};
   if (size > max_bytes)
-    return Error{path + ": file of " + std::to_string(size >> 20) + " MiB is larger than the limit of " +
-                 std::to_string(max_bytes >> 20) + " MiB"};
+    return Error{path + ": file of " + std::to_string(size >> 20) +
+                 " MiB is larger than the limit of " + std::to_string(max_bytes >> 20) + " MiB"};
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{path + ": cannot open file"};
   std::string bytes(size, '\0');

@@ -316,8 +316,9 @@ class Parser {
       if (++frames > limits_.max_frames)
         return fail("more than " + std::to_string(limits_.max_frames) + " frames", line_);
       if (static_cast<std::int64_t>(frames) * joints > limits_.max_samples)
-        return fail(std::to_string(frames) + " frames of " + std::to_string(joints) + " joints: more than the limit of " +
-                        std::to_string(limits_.max_samples) + " joint samples",
+        return fail(std::to_string(frames) + " frames of " + std::to_string(joints) +
+                        " joints: more than the limit of " + std::to_string(limits_.max_samples) +
+                        " joint samples",
                     line_);
     }
     if (frames == 0) return fail("no frames of motion data", line_);

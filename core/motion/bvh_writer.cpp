@@ -106,8 +106,10 @@ void write_hierarchy(std::string& out, const Clip& clip, const std::vector<Joint
 }  // namespace
 
 Result<std::string> write_bvh(const Clip& clip, const BvhWriteOptions& options) {
-  if (Status valid = validate_skeleton(clip.skeleton); !valid) return Error{"cannot write BVH: " + valid.error().message};
-  if (!(options.units_per_metre > 0)) return Error{"cannot write BVH: units per metre must be positive"};
+  if (Status valid = validate_skeleton(clip.skeleton); !valid)
+    return Error{"cannot write BVH: " + valid.error().message};
+  if (!(options.units_per_metre > 0))
+    return Error{"cannot write BVH: units per metre must be positive"};
   const double scale = options.units_per_metre;
   const std::vector<int> order = clip.skeleton.depth_first_order();
   const std::vector<JointLayout> lay = layout(clip);

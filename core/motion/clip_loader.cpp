@@ -30,8 +30,9 @@ Result<LoadedClip> load_clip(const std::string& path, const LoadOptions& options
   if (options.fps > 0) {
     const int64_t frames = resampled_frame_count(clip, options.fps);
     if (frames * clip.joint_count() > options.limits.max_samples)
-      return Error{path + ": " + std::to_string(frames) + " frames at " + std::to_string(options.fps) +
-                   " fps would exceed the limit of " + std::to_string(options.limits.max_samples) + " joint samples"};
+      return Error{path + ": " + std::to_string(frames) + " frames at " +
+                   std::to_string(options.fps) + " fps would exceed the limit of " +
+                   std::to_string(options.limits.max_samples) + " joint samples"};
     clip = resample(clip, options.fps);
   }
   out.clip = std::move(clip);

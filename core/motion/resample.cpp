@@ -15,9 +15,11 @@ namespace {
 // then renormalised: fine for the small sigma used before downsampling.
 class LowPass {
  public:
-  LowPass(const Clip& clip, double sigma) : clip_(clip), radius_(static_cast<int>(std::ceil(3 * sigma))) {
+  LowPass(const Clip& clip, double sigma)
+      : clip_(clip), radius_(static_cast<int>(std::ceil(3 * sigma))) {
     double sum = 0;
-    for (int k = -radius_; k <= radius_; ++k) sum += taps_.emplace_back(std::exp(-0.5 * k * k / (sigma * sigma)));
+    for (int k = -radius_; k <= radius_; ++k)
+      sum += taps_.emplace_back(std::exp(-0.5 * k * k / (sigma * sigma)));
     for (double& t : taps_) t /= sum;
   }
 

@@ -62,7 +62,8 @@ Status validate_skeleton(const Skeleton& skeleton) {
   for (size_t j = 1; j < skeleton.joints.size(); ++j) {
     const int p = skeleton.joints[j].parent;
     if (p < 0 || p >= static_cast<int>(j))
-      return Error{"joint '" + skeleton.joints[j].name + "' must come after its parent (one root only)"};
+      return Error{"joint '" + skeleton.joints[j].name +
+                   "' must come after its parent (one root only)"};
   }
   return Ok{};
 }

@@ -10,7 +10,8 @@ namespace {
 // Summed bone lengths from joint a up to (not including the bone of) its ancestor `top`.
 double chain_length(const Skeleton& s, const Vec3* t, int a, int top) {
   double len = 0;
-  for (int j = a; j >= 0 && j != top; j = s.joints[j].parent) len += (t ? t[j] : s.joints[j].offset).norm();
+  for (int j = a; j >= 0 && j != top; j = s.joints[j].parent)
+    len += (t ? t[j] : s.joints[j].offset).norm();
   return len;
 }
 
@@ -52,7 +53,8 @@ double detect_scale(double height) {
 }
 
 double automatic_scale(const Clip& clip, const JointMap& map) {
-  return detect_scale(rest_height(clip.skeleton, map, clip.frame_count > 0 ? &clip.translations[0] : nullptr));
+  return detect_scale(
+      rest_height(clip.skeleton, map, clip.frame_count > 0 ? &clip.translations[0] : nullptr));
 }
 
 }  // namespace ks

@@ -13,7 +13,8 @@ namespace ks {
 /// skeleton.
 /// With `rest_translations` (one per joint), those lengths are used instead of the OFFSETs: a
 /// position channel replaces the OFFSET it covers, so frame 0's translations are the truth.
-double rest_height(const Skeleton& skeleton, const JointMap& map, const Vec3* rest_translations = nullptr);
+double rest_height(const Skeleton& skeleton, const JointMap& map,
+                   const Vec3* rest_translations = nullptr);
 
 /// Picks the unit that makes `height` closest to a human's foot-to-head-joint length (1.45 m):
 /// metres (1), centimetres (0.01), millimetres (0.001), inches (0.0254) or the CMU unit

@@ -1,7 +1,21 @@
 # Desktop app tests. Unit tests of the UI logic that needs no window:
-foreach(test_name transport_test panel_layout_test orbit_camera_test)
+foreach(test_name transport_test panel_layout_test orbit_camera_test stage_timer_test)
   add_executable(${test_name} ${test_name}.cpp)
   target_link_libraries(${test_name} PRIVATE ks_test_main kinesphere_ui)
+  doctest_discover_tests(${test_name} TEST_PREFIX "${test_name}: ")
+endforeach()
+
+# ...and of the program's own logic that needs no window (the command line, the background
+# analysis, where it is saved and how it is shown), built from the program's sources.
+add_library(ks_desktop_logic STATIC
+  ${PROJECT_SOURCE_DIR}/app/desktop/analysis_cache_location.cpp
+  ${PROJECT_SOURCE_DIR}/app/desktop/analysis_job.cpp
+  ${PROJECT_SOURCE_DIR}/app/desktop/analysis_view.cpp
+  ${PROJECT_SOURCE_DIR}/app/desktop/desktop_options.cpp)
+target_link_libraries(ks_desktop_logic PUBLIC kinesphere_ui kinesphere_core PRIVATE ks_flags)
+foreach(test_name desktop_options_test analysis_cache_location_test analysis_job_test)
+  add_executable(${test_name} ${test_name}.cpp)
+  target_link_libraries(${test_name} PRIVATE ks_test_main ks_desktop_logic)
   doctest_discover_tests(${test_name} TEST_PREFIX "${test_name}: ")
 endforeach()
 
@@ -12,7 +26,9 @@ target_link_libraries(desktop_screenshot_test PRIVATE kinesphere_ui doctest::doc
 target_compile_definitions(desktop_screenshot_test PRIVATE
   KS_DESKTOP_APP="$<TARGET_FILE:kinesphere>"
   KS_APP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}"
-  KS_CMU_BVH="/usr/share/assimp/models/BVH")
+  KS_CMU_BVH="/usr/share/assimp/models/BVH"
+  KS_BAD_BVH="${PROJECT_SOURCE_DIR}/tests/data/bad"
+  KS_SHARED_MOCAP="${KS_SHARED_MOCAP}")
 add_dependencies(desktop_screenshot_test kinesphere)
 
 add_test(NAME desktop_screenshot COMMAND desktop_screenshot_test)

@@ -1,5 +1,7 @@
 // End to end: the desktop program renders the default CMU library under Xvfb and saves a
 // screenshot; the dancer must be in it, in the bone colour, inside the viewport and well framed.
+// The analysis finishes (or is loaded from the saved one) before the screenshot; the program
+// survives broken files, tiny windows and being closed while the analysis runs.
 
 #define DOCTEST_CONFIG_IMPLEMENT
 #include <doctest/doctest.h>
@@ -7,6 +9,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -40,14 +43,38 @@ int run(const std::string& command) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// The folder for saved analyses of the tests that do not set their own, so that no test reads
+// or writes the user's cache.
+const fs::path kTestCache = fs::path(KS_APP_TEST_DIR) / "cache";
+
 // Runs kinesphere under Xvfb with `arguments` (and `environment` assignments before the
-// command), saving the screenshot to `png` and stderr to `log`; returns the exit status.
-int run_app_under_xvfb(const std::string& arguments, const fs::path& png, const fs::path& log,
-                       const std::string& environment = "") {
-  fs::remove(png);
+// command), saving stderr to `log`; returns the exit status.
+int run_under_xvfb(const std::string& arguments, const fs::path& log,
+                   const std::string& environment) {
   return run(environment + "xvfb-run -a -s '-screen 0 1600x900x24' " + quoted(KS_DESKTOP_APP) +
-             " " + arguments + " --screenshot " + quoted(png.string()) + " --frames 30 2> " +
-             quoted(log.string()));
+             " " + arguments + " 2> " + quoted(log.string()));
+}
+
+// As run_under_xvfb, saving the screenshot after 30 frames to `png`.
+int run_app_under_xvfb(const std::string& arguments, const fs::path& png, const fs::path& log,
+                       const std::string& environment = "XDG_CACHE_HOME=" +
+                                                        quoted(kTestCache.string()) + " ") {
+  fs::remove(png);
+  return run_under_xvfb(arguments + " --screenshot " + quoted(png.string()) + " --frames 30", log,
+                        environment);
+}
+
+size_t ksa_files(const fs::path& folder) {
+  std::error_code ec;
+  size_t n = 0;
+  for (fs::recursive_directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->path().extension() == ".ksa") ++n;
+  }
+  return n;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
 }
 
 std::string read_text(const fs::path& path) {
@@ -168,6 +195,25 @@ void check_dancer_is_shown(const fs::path& png) {
   CHECK(std::abs(centre_y - (viewport.y + 0.5f * viewport.height)) < 0.25f * viewport.height);
 }
 
+// The finished analysis fills the panel's three stage bars (ImGui's progress colour).
+void check_analysis_bars_are_full(const fs::path& png) {
+  const Image image = load_png(png);
+  REQUIRE(image.width > 0);
+  const ks::ui::Rect panel = ks::ui::default_layout(static_cast<float>(image.width),
+                                                    static_cast<float>(image.height), 1.0f)
+                                 .analysis;
+  int bar_pixels = 0;
+  for (int y = static_cast<int>(panel.y); y < static_cast<int>(panel.y + panel.height); ++y) {
+    for (int x = static_cast<int>(panel.x); x < static_cast<int>(panel.x + panel.width); ++x) {
+      const unsigned char* p = image.at(x, y);
+      // ImGuiCol_PlotHistogram of the dark style: (0.90, 0.70, 0.00).
+      if (std::abs(p[0] - 230) < 12 && std::abs(p[1] - 179) < 12 && p[2] < 20) ++bar_pixels;
+    }
+  }
+  MESSAGE("analysis bar pixels: " << bar_pixels);
+  CHECK_MESSAGE(bar_pixels > 3 * 150 * 12, "the analysis panel does not show three full bars");
+}
+
 }  // namespace
 
 TEST_CASE("the default library shows a dancer in the viewport") {
@@ -179,6 +225,99 @@ TEST_CASE("the default library shows a dancer in the viewport") {
   const int status = run_app_under_xvfb("", png, log);
   CHECK_MESSAGE(status == 0, "kinesphere exited with " << status << ": " << read_text(log));
   check_dancer_is_shown(png);
+  check_analysis_bars_are_full(png);
+}
+
+TEST_CASE("the analysis is saved, and the next start loads it instead of analysing again") {
+  if (!have_xvfb()) return;
+  const fs::path cache = fs::path(KS_APP_TEST_DIR) / "cache_reuse";
+  fs::remove_all(cache);
+  const std::string environment = "XDG_CACHE_HOME=" + quoted(cache.string()) + " ";
+  const fs::path png = fs::path(KS_APP_TEST_DIR) / "cache_reuse.png";
+  const fs::path log = fs::path(KS_APP_TEST_DIR) / "cache_reuse.log";
+
+  int status = run_app_under_xvfb("", png, log, environment);
+  std::string errors = read_text(log);
+  CHECK_MESSAGE(status == 0, errors);
+  CHECK_MESSAGE(contains(errors, "analysed 3 clips"), errors);
+  CHECK(ksa_files(cache) == 1);
+
+  status = run_app_under_xvfb("", png, log, environment);
+  errors = read_text(log);
+  CHECK_MESSAGE(status == 0, errors);
+  CHECK_MESSAGE(contains(errors, "loaded the saved analysis of 3 clips"), errors);
+  check_analysis_bars_are_full(png);
+
+  // A damaged file is reported and made again.
+  for (const auto& entry : fs::recursive_directory_iterator(cache)) {
+    if (entry.path().extension() == ".ksa") std::ofstream(entry.path()) << "damaged";
+  }
+  status = run_app_under_xvfb("", png, log, environment);
+  errors = read_text(log);
+  CHECK_MESSAGE(status == 0, errors);
+  CHECK_MESSAGE(contains(errors, "could not be used"), errors);
+  CHECK_MESSAGE(contains(errors, "analysed 3 clips"), errors);
+  check_dancer_is_shown(png);
+  fs::remove_all(cache);
+}
+
+TEST_CASE("a folder of broken BVH files beside a good clip: the analysis skips them") {
+  if (!have_xvfb()) return;
+  const fs::path png = fs::path(KS_APP_TEST_DIR) / "bad_corpus.png";
+  const fs::path log = fs::path(KS_APP_TEST_DIR) / "bad_corpus.log";
+  const int status = run_app_under_xvfb(
+      quoted(KS_BAD_BVH) + " " + quoted((fs::path(KS_CMU_BVH) / "Boxing_Toes.bvh").string()), png,
+      log);
+  const std::string errors = read_text(log);
+  CHECK_MESSAGE(status == 0, "kinesphere exited with " << status << ": " << errors);
+  CHECK_MESSAGE(contains(errors, "truncated_data.bvh"), errors);
+  CHECK_MESSAGE(contains(errors, " 1 clip ("), errors);
+  check_dancer_is_shown(png);
+  check_analysis_bars_are_full(png);
+}
+
+TEST_CASE("closing the window while the analysis runs cancels it and exits at once") {
+  if (!have_xvfb()) return;
+  // A library that takes seconds to analyse: the licensed dance corpus when it is here (read in
+  // place), else the CMU samples four times over.
+  const fs::path dance = fs::path(KS_SHARED_MOCAP) / "bandai1" / "data";
+  std::string library;
+  if (fs::is_directory(dance)) {
+    library = quoted(dance.string());
+  } else {
+    for (int i = 0; i < 4; ++i) library += quoted(KS_CMU_BVH) + " ";
+  }
+  const fs::path cache = fs::path(KS_APP_TEST_DIR) / "cache_close";
+  fs::remove_all(cache);
+  const fs::path log = fs::path(KS_APP_TEST_DIR) / "close_while_running.log";
+  const auto start = std::chrono::steady_clock::now();
+  const int status = run_under_xvfb(library + " --frames 1", log,
+                                    "XDG_CACHE_HOME=" + quoted(cache.string()) + " ");
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string errors = read_text(log);
+  MESSAGE("kinesphere ran for " << seconds << " s: " << errors);
+  CHECK_MESSAGE(status == 0, "kinesphere exited with " << status << ": " << errors);
+  CHECK_MESSAGE(contains(errors, "analysis cancelled"), errors);
+  CHECK(ksa_files(cache) == 0);  // a cancelled analysis is never saved
+  CHECK(seconds < 60.0);
+  fs::remove_all(cache);
+}
+
+TEST_CASE("a tiny window still draws, and the program survives it") {
+  if (!have_xvfb()) return;
+  const fs::path png = fs::path(KS_APP_TEST_DIR) / "tiny_window.png";
+  const fs::path log = fs::path(KS_APP_TEST_DIR) / "tiny_window.log";
+  const int status = run_app_under_xvfb("--window 200x150", png, log);
+  CHECK_MESSAGE(status == 0, "kinesphere exited with " << status << ": " << read_text(log));
+  const Image image = load_png(png);
+  REQUIRE_MESSAGE(image.width == 200, png.string() << " is missing or has the wrong size");
+  CHECK(image.height == 150);
+  std::set<unsigned> colours;
+  for (size_t i = 0; i + 2 < image.rgb.size(); i += 3) {
+    colours.insert(image.rgb[i] << 16 | image.rgb[i + 1] << 8 | image.rgb[i + 2]);
+  }
+  CHECK_MESSAGE(colours.size() > 20, "the tiny window is blank");
 }
 
 TEST_CASE("a file that does not load is reported and the good clips still play") {

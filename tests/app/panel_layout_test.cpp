@@ -1,5 +1,5 @@
-// The default layout tiles the window: library on the left, playback at the bottom, viewport in
-// the rest, with nothing overlapping and nothing left over.
+// The default layout tiles the window: library and analysis on the left, playback at the
+// bottom, viewport in the rest, with nothing overlapping and nothing left over.
 
 #include <doctest/doctest.h>
 
@@ -20,15 +20,21 @@ float area(const ks::ui::Rect& r) {
 }  // namespace
 
 TEST_CASE("the panels and the viewport tile the window") {
-  const std::array<std::pair<float, float>, 3> sizes{
-      {{1280.0f, 720.0f}, {640.0f, 400.0f}, {3840.0f, 2160.0f}}};
+  const std::array<std::pair<float, float>, 4> sizes{
+      {{1280.0f, 720.0f}, {640.0f, 400.0f}, {3840.0f, 2160.0f}, {200.0f, 150.0f}}};
   for (const float scale : std::array{1.0f, 2.0f}) {
     for (const auto& [w, h] : sizes) {
       CAPTURE(scale);
       CAPTURE(w);
       const PanelLayout l = default_layout(w, h, scale);
-      CHECK(area(l.library) + area(l.playback) + area(l.viewport) == doctest::Approx(w * h));
+      CHECK(area(l.library) + area(l.analysis) + area(l.playback) + area(l.viewport) ==
+            doctest::Approx(w * h));
       CHECK(l.viewport.x == doctest::Approx(l.library.x + l.library.width));
+      CHECK(l.analysis.x == l.library.x);
+      CHECK(l.analysis.width == l.library.width);
+      CHECK(l.analysis.y == doctest::Approx(l.library.y + l.library.height));
+      CHECK(l.playback.y == doctest::Approx(l.analysis.y + l.analysis.height));
+      CHECK(l.library.height >= l.analysis.height);
       CHECK(l.playback.y == doctest::Approx(l.viewport.y + l.viewport.height));
       CHECK(l.playback.y + l.playback.height == doctest::Approx(h));
       CHECK(l.viewport.x + l.viewport.width == doctest::Approx(w));
@@ -45,4 +51,21 @@ TEST_CASE("panels keep their size on a big window and grow with the UI scale") {
   CHECK(hidpi.library.width == doctest::Approx(2.0f * normal.library.width));
   CHECK(hidpi.playback.height == doctest::Approx(2.0f * normal.playback.height));
   CHECK(normal.library.width < 0.2f * 3840.0f);
+}
+
+TEST_CASE("the analysis panel has room for its lines on a normal window") {
+  const PanelLayout l = default_layout(1280.0f, 720.0f, 1.0f);
+  CHECK(l.analysis.height >= 300.0f);
+  CHECK(l.library.height >= 250.0f);
+}
+
+TEST_CASE("a tiny or empty window gives no panel a negative size") {
+  for (const auto& [w, h] :
+       std::array<std::pair<float, float>, 3>{{{1.0f, 1.0f}, {0.0f, 0.0f}, {200.0f, 150.0f}}}) {
+    const PanelLayout l = default_layout(w, h, 2.0f);
+    for (const ks::ui::Rect& r : {l.library, l.analysis, l.playback, l.viewport}) {
+      CHECK(r.width >= 0.0f);
+      CHECK(r.height >= 0.0f);
+    }
+  }
 }

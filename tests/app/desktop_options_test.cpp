@@ -1,0 +1,79 @@
+// The desktop program's command line: inputs, --screenshot, --frames (which, without a
+// screenshot, closes the window after that many frames) and --window WxH.
+
+#include <doctest/doctest.h>
+
+#include <initializer_list>
+#include <vector>
+
+#include "app/desktop/desktop_options.h"
+
+using ks::desktop::DesktopOptions;
+using ks::desktop::parse_options;
+
+namespace {
+
+ks::Result<DesktopOptions> parse(std::initializer_list<const char*> args) {
+  std::vector<const char*> argv{"kinesphere"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return parse_options(static_cast<int>(argv.size()), argv.data());
+}
+
+}  // namespace
+
+TEST_CASE("bad arguments are refused with a message that names them") {
+  for (const auto& args : std::vector<std::vector<const char*>>{{"--frames"},
+                                                                {"--frames", "0"},
+                                                                {"--frames", "3x"},
+                                                                {"--screenshot"},
+                                                                {"--window"},
+                                                                {"--window", "800"},
+                                                                {"--window", "0x600"},
+                                                                {"800x600", "--window", "800x"},
+                                                                {"--window", "x600"},
+                                                                {"--window", "20000x600"},
+                                                                {"--window", "-5x600"},
+                                                                {"--bogus"}}) {
+    std::vector<const char*> argv{"kinesphere"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const auto options = parse_options(static_cast<int>(argv.size()), argv.data());
+    CAPTURE(args.back());
+    REQUIRE_FALSE(options.ok());
+    CHECK_FALSE(options.error().message.empty());
+  }
+}
+
+TEST_CASE("no arguments mean the default library in the default window") {
+  const auto options = parse({});
+  REQUIRE(options.ok());
+  CHECK(options->inputs.empty());
+  CHECK_FALSE(options->screenshot.has_value());
+  CHECK_FALSE(options->close_after_frames);
+  CHECK(options->window_width == 1280);
+  CHECK(options->window_height == 720);
+}
+
+TEST_CASE("a screenshot renders N frames; without one, N frames close the window") {
+  const auto shot = parse({"a.bvh", "--screenshot", "out.png", "--frames", "7"});
+  REQUIRE(shot.ok());
+  CHECK(shot->inputs == std::vector<std::string>{"a.bvh"});
+  CHECK(*shot->screenshot == "out.png");
+  CHECK(shot->frames == 7);
+  CHECK_FALSE(shot->close_after_frames);
+
+  const auto close = parse({"--frames", "1", "lib"});
+  REQUIRE(close.ok());
+  CHECK(close->close_after_frames);
+  CHECK(close->frames == 1);
+  CHECK(close->inputs == std::vector<std::string>{"lib"});
+}
+
+TEST_CASE("--window sets the window size, tiny sizes included") {
+  const auto options = parse({"--window", "200x150"});
+  REQUIRE(options.ok());
+  CHECK(options->window_width == 200);
+  CHECK(options->window_height == 150);
+  const auto one = parse({"--window", "1x1"});
+  REQUIRE(one.ok());
+  CHECK(one->window_width == 1);
+}
