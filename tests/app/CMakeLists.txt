@@ -35,3 +35,9 @@ add_test(NAME desktop_screenshot COMMAND desktop_screenshot_test)
 # 77: xvfb-run is not installed, so nothing could be drawn (the test says so).
 set_tests_properties(desktop_screenshot PROPERTIES
   RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77 TIMEOUT 300)
+if(KS_SANITIZE)
+  # Mesa's llvmpipe driver is unloaded before LeakSanitizer reports, leaving ~100 bytes of its
+  # own allocations as "<unknown module>" leaks that no suppression can name. The app's own
+  # logic is leak-checked by the unit tests above; this end-to-end test checks the rest.
+  set_tests_properties(desktop_screenshot PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
