@@ -25,9 +25,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   ks::forward_kinematics(clip, 0, pose);
   ks::Clip resampled = ks::resample(clip, 30.0);
   if (resampled.frame_count != ks::resampled_frame_count(clip, 30.0)) std::abort();
-  ks::Result<std::string> text = ks::write_bvh(clip);
-  if (!text) std::abort();  // a parsed skeleton is always valid
-  ks::Result<ks::BvhData> again = ks::parse_bvh(*text, "rewritten.bvh", limits);
+  ks::Result<std::string> written = ks::write_bvh(clip);
+  if (!written) std::abort();  // a parsed skeleton is always valid
+  ks::Result<ks::BvhData> again = ks::parse_bvh(*written, "rewritten.bvh", limits);
   if (!again) std::abort();  // what Kinesphere writes, it must read
   return 0;
 }
