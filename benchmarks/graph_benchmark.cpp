@@ -49,23 +49,6 @@ bool read_vector(std::FILE* f, std::vector<T>& v) {
   return std::fread(v.data(), sizeof(T), n, f) == n;
 }
 
-template <class F>
-void for_each_column(ks::CandidateTable& t, F&& f) {
-  f(t.src_clip);
-  f(t.src_frame);
-  f(t.dst_clip);
-  f(t.dst_frame);
-  f(t.distance);
-  f(t.theta);
-  f(t.x0);
-  f(t.z0);
-  f(t.posture);
-  f(t.s_body);
-  f(t.s_effort);
-  f(t.s_shape);
-  f(t.s_space);
-}
-
 void usage() {
   std::fprintf(stderr,
                "usage: graph_benchmark [--data DIR] [--frames N (0: every clip twice)] "
@@ -138,7 +121,7 @@ int main(int argc, char** argv) {
   if (!o.cache.empty()) {
     if (std::FILE* f = std::fopen(o.cache.c_str(), "rb")) {
       bool ok = read_vector(f, frame_counts);
-      for_each_column(table, [&](auto& column) { ok = ok && read_vector(f, column); });
+      ks::for_each_column(table, [&](auto& column) { ok = ok && read_vector(f, column); });
       std::fclose(f);
       if (ok) {
         std::printf("table read from %s: %zu rows, %zu clips\n", o.cache.c_str(), table.size(),
@@ -218,7 +201,7 @@ int main(int argc, char** argv) {
   if (!o.cache.empty()) {
     if (std::FILE* f = std::fopen(o.cache.c_str(), "wb")) {
       write_vector(f, frame_counts);
-      for_each_column(table, [&](auto& column) { write_vector(f, column); });
+      ks::for_each_column(table, [&](auto& column) { write_vector(f, column); });
       std::fclose(f);
     }
   }

@@ -5,8 +5,8 @@
 
 #include "app/cli/args.h"
 #include "app/cli/csv.h"
+#include "app/cli/reporting.h"
 #include "core/io/analysis_cache.h"
-#include "core/io/atomic_file.h"
 
 namespace ks::cli {
 
@@ -38,12 +38,7 @@ int candidates_command(const Args& args) {
     }
     csv += '\n';
   }
-  Status saved = write_file_atomically(*out_path, csv);
-  if (!saved) {
-    std::fprintf(stderr, "%s\n", saved.error().message.c_str());
-    return 1;
-  }
-  return 0;
+  return save_reporting(*out_path, csv);
 }
 
 }  // namespace ks::cli

@@ -8,8 +8,8 @@
 
 #include "app/cli/args.h"
 #include "app/cli/csv.h"
+#include "app/cli/reporting.h"
 #include "core/analysis/posture_distance.h"
-#include "core/io/atomic_file.h"
 #include "core/jobs/thread_pool.h"
 #include "core/motion/clip_loader.h"
 
@@ -19,12 +19,8 @@ namespace {
 
 // Loads a clip at 30 fps as canonical joints, or prints one error line naming the file.
 bool load_motion(const std::string& path, CanonicalMotion& out) {
-  Result<LoadedClip> loaded = load_clip(path);
-  if (!loaded) {
-    std::fprintf(stderr, "%s\n", loaded.error().message.c_str());
-    return false;
-  }
-  for (const std::string& w : loaded->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  std::optional<LoadedClip> loaded = load_clip_reporting(path);
+  if (!loaded) return false;
   out = canonical_motion(loaded->clip, loaded->map);
   if (Status s = validate_posture_motion(out, path); !s) {
     std::fprintf(stderr, "%s\n", s.error().message.c_str());
@@ -73,11 +69,7 @@ int distance_command(const Args& args) {
       csv += '\n';
     }
   }
-  if (Status s = write_file_atomically(*output, csv); !s) {
-    std::fprintf(stderr, "%s\n", s.error().message.c_str());
-    return 1;
-  }
-  return 0;
+  return save_reporting(*output, csv);
 }
 
 }  // namespace ks::cli

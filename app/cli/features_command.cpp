@@ -7,8 +7,8 @@
 
 #include "app/cli/args.h"
 #include "app/cli/csv.h"
+#include "app/cli/reporting.h"
 #include "core/analysis/lma_features.h"
-#include "core/io/atomic_file.h"
 #include "core/motion/clip_loader.h"
 
 namespace ks::cli {
@@ -22,12 +22,8 @@ int features_command(const Args& args) {
     return 2;
   }
   const std::string& path = parsed->positional[0];
-  Result<LoadedClip> loaded = load_clip(path);
-  if (!loaded) {
-    std::fprintf(stderr, "%s\n", loaded.error().message.c_str());
-    return 1;
-  }
-  for (const std::string& w : loaded->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  std::optional<LoadedClip> loaded = load_clip_reporting(path);
+  if (!loaded) return 1;
   Result<LmaFeatures> f = compute_lma_features(canonical_motion(loaded->clip, loaded->map));
   if (!f) {
     std::fprintf(stderr, "%s: %s\n", path.c_str(), f.error().message.c_str());
@@ -48,11 +44,7 @@ int features_command(const Args& args) {
     }
     csv += '\n';
   }
-  if (Status s = write_file_atomically(*output, csv); !s) {
-    std::fprintf(stderr, "%s\n", s.error().message.c_str());
-    return 1;
-  }
-  return 0;
+  return save_reporting(*output, csv);
 }
 
 }  // namespace ks::cli

@@ -5,28 +5,6 @@
 
 namespace ks {
 
-namespace {
-
-// Calls f on every column, so adding a column means touching one list.
-template <class Table, class F>
-void for_each_column(Table& t, F&& f) {
-  f(t.src_clip);
-  f(t.src_frame);
-  f(t.dst_clip);
-  f(t.dst_frame);
-  f(t.distance);
-  f(t.theta);
-  f(t.x0);
-  f(t.z0);
-  f(t.posture);
-  f(t.s_body);
-  f(t.s_effort);
-  f(t.s_shape);
-  f(t.s_space);
-}
-
-}  // namespace
-
 void CandidateTable::reserve(size_t rows) {
   for_each_column(*this, [rows](auto& column) { column.reserve(rows); });
 }

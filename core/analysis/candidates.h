@@ -86,6 +86,26 @@ struct CandidateTable {
   Candidate row(size_t k) const;
 };
 
+/// Calls f on every column of the table, in storage order (src_clip, src_frame, dst_clip,
+/// dst_frame, distance, theta, x0, z0, posture, s_body, s_effort, s_shape, s_space), so code that
+/// treats all columns alike lists them in one place.
+template <class Table, class F>
+void for_each_column(Table& t, F&& f) {
+  f(t.src_clip);
+  f(t.src_frame);
+  f(t.dst_clip);
+  f(t.dst_frame);
+  f(t.distance);
+  f(t.theta);
+  f(t.x0);
+  f(t.z0);
+  f(t.posture);
+  f(t.s_body);
+  f(t.s_effort);
+  f(t.s_shape);
+  f(t.s_space);
+}
+
 /// Sets every style column to NaN (the state before the style analysis).
 void clear_style_columns(CandidateTable& table);
 

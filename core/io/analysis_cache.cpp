@@ -14,17 +14,6 @@ constexpr char kMagic[8] = {'K', 'S', 'A', 'N', 'A', 'L', 'Y', 'Z'};
 constexpr std::uintmax_t kMaxCacheBytes = std::uintmax_t{8} << 30;
 constexpr size_t kHeaderSize = sizeof(kMagic) + 4 + 8 + 8 + 8;
 
-// Columns in a fixed order, shared by the writer and the reader.
-template <class Table, class F>
-void for_each_int_column(Table& t, F f) {
-  f(t.src_clip), f(t.src_frame), f(t.dst_clip), f(t.dst_frame);
-}
-template <class Table, class F>
-void for_each_float_column(Table& t, F f) {
-  f(t.distance), f(t.theta), f(t.x0), f(t.z0), f(t.posture), f(t.s_body), f(t.s_effort),
-      f(t.s_shape), f(t.s_space);
-}
-
 }  // namespace
 
 AnalysisRecipe make_recipe(const std::vector<std::string>& inputs,
@@ -101,8 +90,7 @@ std::string encode_analysis(const LibraryAnalysis& a, const AnalysisRecipe& reci
     w.put<double>(c.source_fps);
     w.put<double>(c.scale);
   }
-  for_each_int_column(a.candidates, [&](const auto& col) { w.put_array(col); });
-  for_each_float_column(a.candidates, [&](const auto& col) { w.put_array(col); });
+  for_each_column(a.candidates, [&](const auto& col) { w.put_array(col); });
   w.put<int32_t>(static_cast<int32_t>(a.style_stats.scaling));
   w.put(a.style_stats.mean);
   w.put(a.style_stats.stddev);
@@ -169,8 +157,9 @@ Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string
     c.scale = r.get<double>();
     out.clips.push_back(std::move(c));
   }
-  for_each_int_column(out.candidates, [&](auto& col) { col = r.get_array<int32_t>(); });
-  for_each_float_column(out.candidates, [&](auto& col) { col = r.get_array<float>(); });
+  for_each_column(out.candidates, [&](auto& col) {
+    col = r.get_array<typename std::decay_t<decltype(col)>::value_type>();
+  });
   const int32_t scaling = r.get<int32_t>();
   if (scaling < 0 || scaling > static_cast<int32_t>(FeatureScaling::raw))
     return Error{name + ": corrupt analysis file (feature scaling)"};
@@ -188,8 +177,7 @@ Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string
   // The table must be rectangular and refer to existing clips and frames.
   const CandidateTable& t = out.candidates;
   bool consistent = true;
-  for_each_int_column(t, [&](const auto& col) { consistent &= col.size() == t.size(); });
-  for_each_float_column(t, [&](const auto& col) { consistent &= col.size() == t.size(); });
+  for_each_column(t, [&](const auto& col) { consistent &= col.size() == t.size(); });
   for (size_t k = 0; consistent && k < t.size(); ++k) {
     consistent = t.src_clip[k] >= 0 && t.src_clip[k] < static_cast<int64_t>(clips) &&
                  t.dst_clip[k] >= 0 && t.dst_clip[k] < static_cast<int64_t>(clips) &&
