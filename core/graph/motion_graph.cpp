@@ -1,7 +1,9 @@
 #include "core/graph/motion_graph.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace ks {
@@ -12,6 +14,8 @@ namespace {
 int32_t nodes_of_clip(int32_t frames) {
   return anchor_count(frames);
 }
+
+static_assert(std::endian::native == std::endian::little, "the pass-byte scan assumes it");
 
 bool in_unit_interval(double x) {
   return std::isfinite(x) && x >= 0.0 && x <= 1.0;
@@ -70,6 +74,35 @@ void normalised_weights(const GraphParams& p, float key[5]) {
   key[2] = static_cast<float>(p.w_shape / sum);
   key[3] = static_cast<float>(space / sum);
   key[4] = 1.0f;
+}
+
+// Step 1 of a rebuild for entries r0 … r1 − 1: pass[k] = P ≥ T_MG (and S ≥ T_LMA when `style`
+// is given) for playable entries, 0 otherwise. Returns the passing count; passing entries with
+// nowhere to continue are added to `unplayable`. A function of its own, with unaliased
+// pointers, so the loops vectorise.
+int64_t apply_thresholds(const float* __restrict posture, const float* __restrict style, float t_mg,
+                         float t_lma, const uint8_t* __restrict playable, int32_t r0, int32_t r1,
+                         uint8_t* __restrict pass, int64_t& unplayable) {
+  int64_t kept_count = 0, dropped = 0;
+  if (style) {
+    for (int32_t k = r0; k < r1; ++k) {
+      const uint8_t raw = (posture[k] >= t_mg) & (style[k] >= t_lma);
+      const uint8_t kept = raw & playable[k];
+      dropped += raw ^ kept;
+      pass[k] = kept;
+      kept_count += kept;
+    }
+  } else {
+    for (int32_t k = r0; k < r1; ++k) {
+      const uint8_t raw = posture[k] >= t_mg;
+      const uint8_t kept = raw & playable[k];
+      dropped += raw ^ kept;
+      pass[k] = kept;
+      kept_count += kept;
+    }
+  }
+  unplayable += dropped;
+  return kept_count;
 }
 
 }  // namespace
@@ -177,9 +210,11 @@ Status MotionGraphBuilder::set_library(const CandidateTable& t,
     const auto first = order.begin() + begin[v], last = order.begin() + begin[v + 1];
     if (!std::is_sorted(first, last, by_destination)) std::sort(first, last, by_destination);
   }
+  entry_node_.resize(rows);
   for (int32_t v = 0; v < nodes; ++v) {
     for (int32_t k = begin[v]; k < begin[v + 1]; ++k) {
       const int32_t r = order[k];
+      entry_node_[k] = v;
       lib->row[k] = r;
       const int32_t b = t.dst_clip[r], next = t.dst_frame[r] + 1;
       lib->next_node[k] = has_window(b, next) ? node_of(b, next) : -1;
@@ -229,7 +264,63 @@ Status MotionGraphBuilder::set_library(const CandidateTable& t,
   chunk_clip_begin_.push_back(clips);
   chunks_.resize(chunk_clip_begin_.size() - 1);
   library_ = std::move(lib);
+  find_mg_reducible();
   return Ok{};
+}
+
+// For each playable entry e, in the order the reduction visits a clip's entries (nodes from the
+// last, a node's entries in order), the dominator P is the largest P of the entries visited
+// before e that land in e's destination clip at or before e's destination. The reduction keeps
+// e at threshold T exactly when P(e) ≥ T and no such entry passes, i.e. dominator < T; entries
+// with P(e) ≤ dominator are never kept. Prefix maxima per destination clip come from a Fenwick
+// tree over that clip's nodes, cleared after each source clip.
+void MotionGraphBuilder::find_mg_reducible() {
+  const GraphLibrary& lib = *library_;
+  const int32_t clips = static_cast<int32_t>(lib.frame_counts.size());
+  const int32_t nodes = lib.clip_node_begin[clips];
+  constexpr float kNone = -std::numeric_limits<float>::infinity();
+  std::vector<float> tree(static_cast<size_t>(nodes), kNone);
+  // Position p (0-based) of clip d's tree is tree[clip_node_begin[d] + p − 1] for p ≥ 1 in
+  // Fenwick's 1-based numbering.
+  auto insert = [&](int32_t next, float value) {
+    const int32_t d = lib.node_clip[next], base = lib.clip_node_begin[d];
+    const int32_t size = lib.clip_node_begin[d + 1] - base;
+    for (int32_t p = next - base + 1; p <= size; p += p & -p)
+      tree[base + p - 1] = value == kNone ? kNone : std::max(tree[base + p - 1], value);
+  };
+  auto prefix_max = [&](int32_t next) {
+    const int32_t base = lib.clip_node_begin[lib.node_clip[next]];
+    float m = kNone;
+    for (int32_t p = next - base + 1; p > 0; p -= p & -p) m = std::max(m, tree[base + p - 1]);
+    return m;
+  };
+  mg_ = MgReducible{};
+  mg_chunk_begin_.assign(1, 0);
+  size_t chunk = 0;
+  for (int32_t c = 0; c < clips; ++c) {
+    const int32_t first = lib.clip_node_begin[c], last = lib.clip_node_begin[c + 1];
+    const size_t clip_start = mg_.src.size();
+    for (int32_t v = last - 1; v >= first; --v) {
+      for (int32_t k = lib.row_begin[v]; k < lib.row_begin[v + 1]; ++k) {
+        const int32_t next = lib.next_node[k];
+        if (next < 0) continue;
+        const float dominator = prefix_max(next);
+        if (lib.posture[k] > dominator) {
+          mg_.src.push_back(v);
+          mg_.next.push_back(next);
+          mg_.posture.push_back(lib.posture[k]);
+          mg_.dominator.push_back(dominator);
+          insert(next, lib.posture[k]);
+        }
+      }
+    }
+    // Clear what this clip inserted (an entry that did not raise a prefix maximum left none).
+    for (size_t e = clip_start; e < mg_.src.size(); ++e) insert(mg_.next[e], kNone);
+    if (c + 1 == chunk_clip_begin_[chunk + 1]) {
+      mg_chunk_begin_.push_back(static_cast<int32_t>(mg_.src.size()));
+      ++chunk;
+    }
+  }
 }
 
 Status MotionGraphBuilder::build(const GraphParams& params, MotionGraph& out) {
@@ -259,78 +350,110 @@ Status MotionGraphBuilder::build(const GraphParams& params, MotionGraph& out) {
     const int32_t c0 = chunk_clip_begin_[item], c1 = chunk_clip_begin_[item + 1];
     const int32_t r0 = row_begin[lib.clip_node_begin[c0]];
     const int32_t r1 = row_begin[lib.clip_node_begin[c1]];
-    // S per entry, recomputed only when the normalised weights change. Components with weight
-    // 0 are skipped rather than multiplied, so a NaN there (e.g. SPACE in the 27-feature
-    // ablation) does not make S NaN; a NaN in a used component does, and such an entry never
-    // passes T_LMA.
+    // S per entry, recomputed only when the normalised weights change, in one pass over the
+    // four columns. Components with weight 0 add 0 rather than their product, so a NaN there
+    // (e.g. SPACE in the 27-feature ablation) does not make S NaN; a NaN in a used component
+    // does, and such an entry never passes T_LMA.
     float* style = style_.data();
     if (restyle) {
-      std::fill(style + r0, style + r1, 0.0f);
-      const std::vector<float>* column[4] = {&lib.s_body, &lib.s_effort, &lib.s_shape,
-                                             &lib.s_space};
-      for (int c = 0; c < 4; ++c) {
-        if (key[c] == 0.0f) continue;
-        const float w = key[c];
-        const float* x = column[c]->data();
-        for (int32_t k = r0; k < r1; ++k) style[k] += w * x[k];
+      const float w0 = key[0], w1 = key[1], w2 = key[2], w3 = key[3];
+      const bool u0 = w0 != 0.0f, u1 = w1 != 0.0f, u2 = w2 != 0.0f, u3 = w3 != 0.0f;
+      const float *x0 = lib.s_body.data(), *x1 = lib.s_effort.data();
+      const float *x2 = lib.s_shape.data(), *x3 = lib.s_space.data();
+      for (int32_t k = r0; k < r1; ++k) {
+        float sum = 0.0f;
+        sum += u0 ? w0 * x0[k] : 0.0f;
+        sum += u1 ? w1 * x1[k] : 0.0f;
+        sum += u2 ? w2 * x2[k] : 0.0f;
+        sum += u3 ? w3 * x3[k] : 0.0f;
+        style[k] = sum;
       }
     }
     // 1. Thresholds, in float (the table's precision, so a stored 0.9f passes T = 0.9).
     // Passing entries with nowhere to continue are counted, then dropped.
-    const float* posture = lib.posture.data();
-    const uint8_t* playable_mask = playable_.data();
-    int64_t unplayable = 0, playable = 0;
-    if (lma) {
-      for (int32_t k = r0; k < r1; ++k) {
-        const uint8_t raw = (posture[k] >= t_mg) & (style[k] >= t_lma);
-        unplayable += raw & (playable_mask[k] ^ 1);
-        pass[k] = raw & playable_mask[k];
-        playable += pass[k];
-      }
-    } else {
-      for (int32_t k = r0; k < r1; ++k) {
-        const uint8_t raw = posture[k] >= t_mg;
-        unplayable += raw & (playable_mask[k] ^ 1);
-        pass[k] = raw & playable_mask[k];
-        playable += pass[k];
-      }
-    }
+    int64_t unplayable = 0;
+    const int64_t playable = lma ? apply_thresholds(lib.posture.data(), style, t_mg, t_lma,
+                                                    playable_.data(), r0, r1, pass, unplayable)
+                                 : apply_thresholds(lib.posture.data(), nullptr, t_mg, 0.0f,
+                                                    playable_.data(), r0, r1, pass, unplayable);
     ch.playable = playable;
     ch.unplayable = unplayable;
 
-    // 2. The reduction, per source clip from its last frame backwards: earliest[D] is the
-    // earliest node of clip D reached by a transition from a later (or the same) frame. At
-    // most one reduced edge per entry (plus one slot the branch-free loop may write past the
-    // last); filled through raw pointers so the loop keeps its state in registers.
-    const size_t need = static_cast<size_t>(r1 - r0) + 1;
+    // 2. The reduction. At most one reduced edge per entry (plus one slot the branch-free
+    // loops may write past the last); filled through raw pointers so the loops keep their state
+    // in registers.
+    const size_t need =
+        static_cast<size_t>(lma ? playable : mg_chunk_begin_[item + 1] - mg_chunk_begin_[item]) + 1;
     if (ch.src.size() < need) {
       ch.src.resize(need);
       ch.next.resize(need);
     }
-    ch.earliest.resize(clips);
     int32_t* red_src = ch.src.data();
     int32_t* red_next = ch.next.data();
-    int32_t* earliest = ch.earliest.data();
-    const int32_t* next_node = lib.next_node.data();
-    const int32_t* dst_clip = lib.dst_clip.data();
     size_t reduced = 0;
-    for (int32_t c = c0; c < c1; ++c) {
+    if (!lma) {
+      // Motion Graph: the entries found by find_mg_reducible whose threshold window holds T.
+      const int32_t* src = mg_.src.data();
+      const int32_t* next = mg_.next.data();
+      const float* p = mg_.posture.data();
+      const float* dominator = mg_.dominator.data();
+      for (int32_t e = mg_chunk_begin_[item]; e < mg_chunk_begin_[item + 1]; ++e) {
+        red_src[reduced] = src[e];
+        red_next[reduced] = next[e];
+        reduced += (p[e] >= t_mg) & (dominator[e] < t_mg);
+      }
+      ch.reduced = reduced;
+      return;
+    }
+    // LMA methods: the passing entries, in order, then per source clip from its last node
+    // backwards: earliest[D] is the earliest node of clip D reached by a transition from a
+    // later (or the same) node; a node's entries ascend by destination, so only the first
+    // passing entry per destination clip is recorded.
+    // Their destinations are gathered here, in ascending order and independent of each other,
+    // rather than in the reduction's dependent loop.
+    ch.passing.resize(static_cast<size_t>(playable));
+    ch.passing_next.resize(static_cast<size_t>(playable));
+    int32_t* passing = ch.passing.data();
+    int32_t* passing_next = ch.passing_next.data();
+    const int32_t* next_node = lib.next_node.data();
+    size_t count = 0;
+    int32_t k = r0;
+    for (; k + 8 <= r1; k += 8) {
+      // Eight pass bytes (0 or 1) as one word: one set bit per passing entry, entry k + i at
+      // bit 8i on a little-endian machine.
+      uint64_t word;
+      std::memcpy(&word, pass + k, 8);
+      for (; word != 0; word &= word - 1) {
+        const int32_t q = k + std::countr_zero(word) / 8;
+        passing[count] = q;
+        passing_next[count++] = next_node[q];
+      }
+    }
+    for (; k < r1; ++k) {
+      if (!pass[k]) continue;
+      passing[count] = k;
+      passing_next[count++] = next_node[k];
+    }
+    ch.earliest.resize(clips);
+    int32_t* earliest = ch.earliest.data();
+    const int32_t* node_clip = lib.node_clip.data();
+    size_t hi = count;  // passing entries of nodes below the current one: passing[0 … hi − 1]
+    for (int32_t c = c1 - 1; c >= c0; --c) {
+      // Clips in any order: a segment's edges all come from one clip, in the order below.
       std::fill(earliest, earliest + clips, INT32_MAX);
       for (int32_t v = lib.clip_node_begin[c + 1] - 1; v >= lib.clip_node_begin[c]; --v) {
-        // Forwards within a node: its entries ascend by destination, so only the first
-        // passing entry per destination clip is recorded.
-        const int32_t hi = row_begin[v + 1];
-        for (int32_t k = row_begin[v]; k < hi; ++k) {
-          // Branch-free: most entries pass under MG and few under LMA MG, and either way the
-          // outcome is hard to predict per entry.
-          const int32_t next = next_node[k];
-          int32_t& b = earliest[dst_clip[k]];
-          const int32_t take = pass[k] & (next < b);
+        size_t lo = hi;
+        while (lo > 0 && passing[lo - 1] >= row_begin[v]) --lo;
+        for (size_t q = lo; q < hi; ++q) {
+          const int32_t next = passing_next[q];
+          int32_t& b = earliest[node_clip[next]];
+          const int32_t take = next < b;
           b = take ? next : b;
           red_src[reduced] = v;
           red_next[reduced] = next;
           reduced += take;
         }
+        hi = lo;
       }
     }
     ch.reduced = reduced;

@@ -194,7 +194,11 @@ struct MotionGraph {
 /// Reduction: within one clip every frame reaches the later ones, so a transition (s → t)
 /// between clips C and D is implied by another (s′ → t′) with s′ ≥ s and t′ ≤ t. Only the
 /// transitions not implied this way (a staircase per clip pair) enter the segment graph; the
-/// reachability, hence the components, is the same.
+/// reachability, hence the components, is the same. For the Motion Graph, whose filter is one
+/// threshold on P, set_library finds for every entry the largest P among the entries that
+/// would imply it; an entry enters the reduction only for thresholds between that P and its
+/// own, so a rebuild visits those few entries instead of all of them. The LMA methods pass few
+/// entries, and their reduction visits only the ones that pass.
 class MotionGraphBuilder {
  public:
   /// A builder that runs the filter and reduction on `pool` (nullptr: on the calling thread
@@ -213,17 +217,33 @@ class MotionGraphBuilder {
   // What one chunk of clips found in step 2 of build().
   struct Chunk {
     std::vector<int32_t> earliest;
+    std::vector<int32_t> passing;
+    std::vector<int32_t> passing_next;
     std::vector<int32_t> src;
     std::vector<int32_t> next;
     size_t reduced = 0;
     int64_t playable = 0;
     int64_t unplayable = 0;
   };
+  // The entries a Motion Graph reduction can ever keep (see set_library), in the order the
+  // reduction visits them; chunk i owns elements mg_chunk_begin_[i] … mg_chunk_begin_[i+1] − 1.
+  struct MgReducible {
+    std::vector<int32_t> src;
+    std::vector<int32_t> next;
+    std::vector<float> posture;
+    std::vector<float> dominator;
+  };
+
+  void find_mg_reducible();
 
   ThreadPool* pool_ = nullptr;
   std::shared_ptr<GraphLibrary> library_;
   std::vector<int32_t> chunk_clip_begin_;
   std::vector<Chunk> chunks_;
+  // Source node of each entry.
+  std::vector<int32_t> entry_node_;
+  MgReducible mg_;
+  std::vector<int32_t> mg_chunk_begin_;
   // 1 for entries with a node to continue at, 0 for unplayable ones.
   std::vector<uint8_t> playable_;
   // S of every entry for the weights in style_key_ (recomputed only when the weights change).

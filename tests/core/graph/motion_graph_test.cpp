@@ -309,6 +309,46 @@ std::vector<int> kept_rows(const ks::MotionGraph& g) {
   return rows;
 }
 
+// Checks a built graph against the frame-level brute force: passing rows, the largest cyclic
+// component, its mutual reachability, and the kept transitions.
+void check_against_brute_force(const ks::MotionGraph& g, const ks::CandidateTable& t,
+                               const std::vector<int32_t>& frames, const ks::GraphParams& p) {
+  std::vector<int> passing_rows;
+  const BruteForce b = brute_force(t, frames, p, passing_rows);
+  CHECK(g.stats.passing - g.stats.unplayable == static_cast<int64_t>(passing_rows.size()));
+  // Largest cyclic component size by brute force.
+  size_t best = 0;
+  for (size_t u = 0; u < b.nodes.size(); ++u) {
+    if (!b.reach[u][u]) continue;
+    size_t size = 0;
+    for (size_t v = 0; v < b.nodes.size(); ++v) {
+      size += u == v || (b.reach[u][v] && b.reach[v][u]);
+    }
+    best = std::max(best, size);
+  }
+  REQUIRE(g.stats.frames_kept == static_cast<int64_t>(best));
+  // The kept frames form one strongly connected set, closed under mutual reachability.
+  std::vector<int> kept;
+  for (size_t v = 0; v < b.nodes.size(); ++v) {
+    if (g.kept(b.nodes[v].first, b.nodes[v].second)) kept.push_back(static_cast<int>(v));
+  }
+  REQUIRE(kept.size() == best);
+  for (int u : kept) {
+    for (int v : kept) CHECK((u == v ? b.reach[u][u] : b.reach[u][v]) != 0);
+  }
+  // Kept transitions are exactly the passing rows with both ends kept.
+  std::set<int> expected;
+  for (int r : passing_rows) {
+    if (g.kept(t.src_clip[r], t.src_frame[r]) && g.kept(t.dst_clip[r], t.dst_frame[r] + 1)) {
+      expected.insert(r);
+    }
+  }
+  const std::vector<int> actual = kept_rows(g);
+  CHECK(std::set<int>(actual.begin(), actual.end()) == expected);
+  CHECK(actual.size() == expected.size());
+  CHECK(g.stats.transitions_kept == static_cast<int64_t>(expected.size()));
+  CHECK(g.stats.transitions_removed == static_cast<int64_t>(passing_rows.size() - expected.size()));
+}
 }  // namespace
 
 TEST_CASE("pruning matches a frame-level brute force on random small libraries") {
@@ -353,42 +393,7 @@ TEST_CASE("pruning matches a frame-level brute force on random small libraries")
       CHECK(h.entry_pass == g.entry_pass);
       CHECK(h.stats.transitions_kept == g.stats.transitions_kept);
       CHECK(h.stats.segments == g.stats.segments);
-      std::vector<int> passing_rows;
-      const BruteForce b = brute_force(t, frames, p, passing_rows);
-      CHECK(g.stats.passing - g.stats.unplayable == static_cast<int64_t>(passing_rows.size()));
-      // Largest cyclic component size by brute force.
-      size_t best = 0;
-      for (size_t u = 0; u < b.nodes.size(); ++u) {
-        if (!b.reach[u][u]) continue;
-        size_t size = 0;
-        for (size_t v = 0; v < b.nodes.size(); ++v) {
-          size += u == v || (b.reach[u][v] && b.reach[v][u]);
-        }
-        best = std::max(best, size);
-      }
-      REQUIRE(g.stats.frames_kept == static_cast<int64_t>(best));
-      // The kept frames form one strongly connected set, closed under mutual reachability.
-      std::vector<int> kept;
-      for (size_t v = 0; v < b.nodes.size(); ++v) {
-        if (g.kept(b.nodes[v].first, b.nodes[v].second)) kept.push_back(static_cast<int>(v));
-      }
-      REQUIRE(kept.size() == best);
-      for (int u : kept) {
-        for (int v : kept) CHECK((u == v ? b.reach[u][u] : b.reach[u][v]) != 0);
-      }
-      // Kept transitions are exactly the passing rows with both ends kept.
-      std::set<int> expected;
-      for (int r : passing_rows) {
-        if (g.kept(t.src_clip[r], t.src_frame[r]) && g.kept(t.dst_clip[r], t.dst_frame[r] + 1)) {
-          expected.insert(r);
-        }
-      }
-      const std::vector<int> actual = kept_rows(g);
-      CHECK(std::set<int>(actual.begin(), actual.end()) == expected);
-      CHECK(actual.size() == expected.size());
-      CHECK(g.stats.transitions_kept == static_cast<int64_t>(expected.size()));
-      CHECK(g.stats.transitions_removed ==
-            static_cast<int64_t>(passing_rows.size() - expected.size()));
+      check_against_brute_force(g, t, frames, p);
     }
   }
 }
@@ -431,4 +436,39 @@ TEST_CASE("rows in any order and repeated rebuilds give the same graph") {
   CHECK(kept_rows(again) == first_rows);
   CHECK(again.entry_pass == first.entry_pass);
   CHECK(again.stats.transitions_kept == first.stats.transitions_kept);
+}
+
+TEST_CASE("the Motion Graph reduction matches the brute force on dense tables as T_MG moves") {
+  // Many rows per clip pair, so rows imply one another (a later source, an earlier
+  // destination) and which of them the reduction needs changes with the threshold.
+  std::mt19937_64 rng(77);
+  ks::MotionGraphBuilder builder;
+  ks::ThreadPool pool(2);
+  ks::MotionGraphBuilder pooled(&pool);
+  ks::MotionGraph g, h;
+  for (int trial = 0; trial < 12; ++trial) {
+    const int clips = 2 + static_cast<int>(rng() % 2);
+    std::vector<int32_t> frames;
+    for (int c = 0; c < clips; ++c) frames.push_back(40 + static_cast<int32_t>(rng() % 40));
+    ks::CandidateTable t;
+    for (int r = 0; r < 150; ++r) {
+      const int a = static_cast<int>(rng() % clips), b = static_cast<int>(rng() % clips);
+      const int i = 17 + static_cast<int>(rng() % (frames[a] - 34));
+      const int j = 17 + static_cast<int>(rng() % (frames[b] - 34));
+      // P on a grid between the thresholds below, so no row sits on one.
+      t.push_back(row(a, i, b, j, static_cast<float>(0.5025 + 0.005 * (rng() % 100))));
+    }
+    REQUIRE(builder.set_library(t, frames).ok());
+    REQUIRE(pooled.set_library(t, frames).ok());
+    for (int step = 0; step <= 10; ++step) {
+      ks::GraphParams p;
+      p.method = ks::GraphMethod::mg;
+      p.t_mg = 1.0 - 0.05 * step;
+      REQUIRE(builder.build(p, g).ok());
+      REQUIRE(pooled.build(p, h).ok());
+      CHECK(h.node_kept == g.node_kept);
+      CHECK(h.stats.segments == g.stats.segments);
+      check_against_brute_force(g, t, frames, p);
+    }
+  }
 }
