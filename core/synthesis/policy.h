@@ -18,15 +18,37 @@
 // from the forced frame the choice is random with weight 1 / (1 + times that transition was
 // already taken in the dance), so the walk favours less-visited edges. When that window has no
 // usable transition, highest's fallbacks apply.
+//
+// example ([S17] §5.4, LMA_SPEC §10.3, C-44): follows an example clip (style_guide.h). The dance
+// starts at the kept library frame whose window is most similar to the example's first window
+// (within start_clip when one is given; start_frame, when given, wins). At each forced time the
+// candidates are the usable transitions of the `lookahead` frames from the forced frame (with
+// lookahead 1, exactly highest's frames: the first frame at or after the forced one that has a
+// usable transition), then, when there are none, highest's fallbacks; the one taken is the one
+// whose destination window is most similar to the example's window at that dance frame: S with
+// the graph's weights for the LMA methods, P for mg.
+//
+// global: a beam search over whole dances with the same schedule (the interval draws are shared
+// by every beam state), candidates and anti-cycle rule as example, minimising the accumulated
+// style drift Σ (1 − S(reference, destination window)); the reference is the dance's first
+// window, or the example's window at the transition's dance frame when the guide has an
+// example. Drift is always measured in style space (S with the graph's weights), for mg too.
+// Each state expands into one child per destination clip (its cheapest option, the earliest on
+// ties), so timing variants of one move do not crowd the beam. States that share their future (same
+// segment start, dance frame and last avoid_recent clips) are merged, keeping the cheaper; ties are
+// broken by generation order, so the search is deterministic. The start is chosen as for example
+// when the guide has an example, else as for highest.
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/analysis/candidates.h"
 #include "core/base/result.h"
 #include "core/graph/motion_graph.h"
 #include "core/synthesis/composition.h"
 #include "core/synthesis/seeded_random.h"
+#include "core/synthesis/style_guide.h"
 
 namespace ks {
 
@@ -36,9 +58,13 @@ enum class PolicyKind {
   highest,
   /// Random walk favouring less-visited transitions.
   random,
+  /// Follows an example clip: destination most similar to the example's current window.
+  example,
+  /// Beam search minimising the accumulated style drift of the whole dance.
+  global,
 };
 
-/// The policy's name as used on the command line ("highest", "random").
+/// The policy's name as used on the command line ("highest", "random", "example", "global").
 const char* policy_name(PolicyKind kind);
 /// Parses a policy name; an Error lists the accepted names.
 Result<PolicyKind> parse_policy(const std::string& name);
@@ -55,22 +81,30 @@ struct PolicyOptions {
   int max_interval = 100;
   /// K of the anti-cycle rule: targets in the clips of the last K segments are avoided (0 off).
   int avoid_recent = 3;
-  /// For random: how many frames from the forced frame on are candidates (≥ 1).
+  /// For random, example and global: how many frames from the forced frame on are candidates
+  /// (≥ 1).
   int lookahead = 30;
+  /// For global: how many partial dances the beam keeps per transition (≥ 1).
+  int beam_width = 16;
+  /// Guidance data of example and global (not owned; must outlive the call). Those two policies
+  /// fail without it; the others ignore it.
+  const StyleGuide* guide = nullptr;
   /// Start clip, or −1 for a random clip with kept frames.
   int32_t start_clip = -1;
   /// Start frame (must be kept), or −1 for a random kept frame of the start clip.
   int32_t start_frame = -1;
 };
 
-/// Checks the options (intervals, K, lookahead; the start is checked against the graph later).
+/// Checks the options (intervals, K, lookahead, beam width, a guide for the guided policies; the
+/// start and the guide's contents are checked against the graph later).
 Status validate_policy_options(const PolicyOptions& options);
 
 /// Counters of one policy run.
 struct PolicyStats {
   /// Transitions taken.
   int64_t transitions = 0;
-  /// Transitions whose best-scoring target was skipped by the anti-cycle rule.
+  /// Transitions whose best-scoring target was skipped by the anti-cycle rule (example: best by
+  /// similarity to the example; not counted by global, which ranks whole dances).
   int64_t recent_skips = 0;
   /// Transitions taken before the forced frame because the clip's kept run ended first (or, for
   /// random, because the look-ahead window had no usable transition).
@@ -79,6 +113,15 @@ struct PolicyStats {
   int64_t recent_fallbacks = 0;
   /// Transitions inside the same clip because no other clip was reachable from the segment.
   int64_t same_clip_fallbacks = 0;
+  /// For example, and global with an example: the example anchor frame each transition of this
+  /// run was matched with (the transition's dance frame, clamped to the example's anchors), one
+  /// per transition in order; empty otherwise.
+  std::vector<int32_t> example_frames;
+  /// For example and global: per transition of this run, the similarity it was chosen by (example:
+  /// S or P to the example window; global: S to the reference window).
+  std::vector<double> guide_scores;
+  /// For global: accumulated style drift Σ (1 − S) of this run's transitions.
+  double total_drift = 0.0;
 };
 
 /// Walks `graph` from a start frame and takes `transitions` transitions; the dance ends one

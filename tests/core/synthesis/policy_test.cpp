@@ -8,20 +8,12 @@
 #include <set>
 #include <vector>
 
+#include "tests/core/synthesis/policy_fixtures.h"
 #include "tests/test_support.h"
 
 namespace {
 
-ks::Candidate row(int a, int i, int b, int j, float p, float s) {
-  ks::Candidate c;
-  c.src_clip = a;
-  c.src_frame = i;
-  c.dst_clip = b;
-  c.dst_frame = j;
-  c.posture = p;
-  c.s_body = c.s_effort = c.s_shape = c.s_space = s;
-  return c;
-}
+using ks::test::row;
 
 // Three clips of 400 frames (valid frames 17..382). Every fifth frame i = 20..380 of each clip
 // has transitions to the other two clips, landing on frame i up to 200 and on i − 180 after it
@@ -106,6 +98,8 @@ TEST_CASE("invalid policy options and inputs are rejected with an error") {
   CHECK_FALSE(ks::validate_policy_options(o).ok());
 
   CHECK(ks::parse_policy("random").value() == ks::PolicyKind::random);
+  CHECK(ks::parse_policy("example").value() == ks::PolicyKind::example);
+  CHECK(ks::parse_policy("global").value() == ks::PolicyKind::global);
   CHECK_FALSE(ks::parse_policy("greedy").ok());
 
   o = {};
