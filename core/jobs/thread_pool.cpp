@@ -8,8 +8,10 @@ namespace ks {
 
 namespace {
 
-// Set while a thread runs items of a loop, to detect nested parallel_for calls.
-thread_local bool t_running_items = false;
+// The pool whose items the thread is running and its worker index there, to detect nested
+// parallel_for calls and give them the caller's worker index.
+thread_local const ThreadPool* t_running_pool = nullptr;
+thread_local int t_running_worker = 0;
 
 }  // namespace
 
@@ -46,8 +48,10 @@ ThreadPool::~ThreadPool() {
 }
 
 void ThreadPool::run_items(Loop& loop, int worker) {
-  const bool was_running = t_running_items;
-  t_running_items = true;
+  const ThreadPool* outer_pool = t_running_pool;
+  const int outer_worker = t_running_worker;
+  t_running_pool = this;
+  t_running_worker = worker;
   while (!loop.stop.load(std::memory_order_relaxed)) {
     if (cancel_requested(loop.cancel)) {
       loop.stop.store(true, std::memory_order_relaxed);
@@ -66,7 +70,8 @@ void ThreadPool::run_items(Loop& loop, int worker) {
     loop.completed.fetch_add(1, std::memory_order_relaxed);
     if (loop.progress != nullptr) loop.progress->advance();
   }
-  t_running_items = was_running;
+  t_running_pool = outer_pool;
+  t_running_worker = outer_worker;
 }
 
 void ThreadPool::worker_main(int worker) {
@@ -100,9 +105,10 @@ bool ThreadPool::parallel_for(int64_t item_count, const ParallelBody& body,
   loop.cancel = cancel;
   loop.progress = progress;
 
-  if (t_running_items || threads_.empty()) {
-    // Nested call or single-thread pool: run here, in order.
-    run_items(loop, 0);
+  if (t_running_pool == this || threads_.empty()) {
+    // Nested call or single-thread pool: run here, in order, as the calling worker (two
+    // workers nesting at once must not share per-worker scratch).
+    run_items(loop, t_running_pool == this ? t_running_worker : 0);
   } else {
     std::lock_guard<std::mutex> serial(loop_mutex_);
     {

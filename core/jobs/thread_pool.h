@@ -39,8 +39,9 @@ class ThreadPool {
   /// returns false as soon as the running items end. `progress`, when given, is started with
   /// item_count and advanced after every finished item. Returns true when every item ran.
   /// An exception thrown by the body stops the loop and is rethrown here. One loop runs at a
-  /// time per pool; a second caller waits. Called from inside a body, it runs the inner loop
-  /// serially on the calling thread as worker 0 (nested parallelism is not supported).
+  /// time per pool; a second caller waits. Called from inside a body of the same pool, it runs
+  /// the inner loop serially on the calling thread with the caller's worker index (nested
+  /// parallelism is not supported); a body may run loops on another pool.
   bool parallel_for(int64_t item_count, const ParallelBody& body,
                     const CancelFlag* cancel = nullptr, StageProgress* progress = nullptr);
 

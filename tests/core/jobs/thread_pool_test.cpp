@@ -6,8 +6,10 @@
 #include <doctest/doctest.h>
 
 #include <atomic>
+#include <chrono>
 #include <numeric>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 TEST_CASE("thread pool treats empty and negative loops and bad sizes as no work") {
@@ -123,18 +125,39 @@ TEST_CASE("an exception in an item stops the loop and reaches the caller") {
   }
 }
 
-TEST_CASE("a loop started inside an item runs serially on that thread") {
+TEST_CASE("a loop started inside an item runs serially on that thread, as that worker") {
   ks::ThreadPool pool(2);
   std::vector<std::atomic<int>> hits(8 * 16);
-  CHECK(pool.parallel_for(8, [&](int64_t outer, int) {
+  // Per-worker scratch: two workers nesting at once must never be handed the same index.
+  std::atomic<int> busy[2] = {0, 0};
+  std::atomic<int> shared_index{0}, wrong_worker{0};
+  CHECK(pool.parallel_for(8, [&](int64_t outer, int outer_worker) {
     CHECK(pool.parallel_for(16, [&](int64_t inner, int worker) {
-      CHECK(worker == 0);
+      wrong_worker += worker != outer_worker;
+      shared_index += busy[worker].fetch_add(1) != 0;
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      busy[worker].fetch_sub(1);
       hits[static_cast<size_t>(outer * 16 + inner)].fetch_add(1);
     }));
   }));
+  CHECK(wrong_worker.load() == 0);
+  CHECK(shared_index.load() == 0);
   int64_t wrong = 0;
   for (auto& h : hits) wrong += h.load() != 1;
   CHECK(wrong == 0);
+}
+
+TEST_CASE("an item may run a loop on another pool") {
+  ks::ThreadPool outer(2), inner(2);
+  std::atomic<int> hits{0};
+  CHECK(outer.parallel_for(4, [&](int64_t, int) {
+    CHECK(inner.parallel_for(10, [&](int64_t, int worker) {
+      CHECK(worker >= 0);
+      CHECK(worker < inner.thread_count());
+      ++hits;
+    }));
+  }));
+  CHECK(hits.load() == 40);
 }
 
 TEST_CASE("the shared pool is sized by configure_shared_thread_pool") {
