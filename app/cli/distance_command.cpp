@@ -29,6 +29,10 @@ bool load_motion(const std::string& path, CanonicalMotion& out) {
   return true;
 }
 
+// Largest matrix written: 20 M pairs, about 2 GB of matrix and CSV together (two 2.5-minute
+// clips at 30 fps).
+constexpr int64_t kMaxPairs = 20'000'000;
+
 }  // namespace
 
 int distance_command(const Args& args) {
@@ -42,6 +46,16 @@ int distance_command(const Args& args) {
   CanonicalMotion a, b;
   if (!load_motion(parsed->positional[0], a) || !load_motion(parsed->positional[1], b)) return 1;
 
+  // The matrix and its CSV (about 100 bytes per pair in all) are held in memory: refuse sizes
+  // that would not fit rather than dying half-way.
+  const int64_t pairs = int64_t{anchor_count(a.frame_count)} * anchor_count(b.frame_count);
+  if (pairs > kMaxPairs) {
+    std::fprintf(stderr,
+                 "kinesphere-cli distance: %lld window pairs is more than the %lld this command "
+                 "writes; use shorter clips (e.g. convert --frames FIRST:LAST)\n",
+                 static_cast<long long>(pairs), static_cast<long long>(kMaxPairs));
+    return 1;
+  }
   // Every pair is compared, also when A and B are the same file: the same-clip band is a rule
   // of the motion graph, not of the distance.
   Result<WindowDistanceMatrix> m =

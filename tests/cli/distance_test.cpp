@@ -138,3 +138,22 @@ TEST_CASE(
     CHECK(row[2] > 0.0);
   }
 }
+
+TEST_CASE("distance: a matrix too large to hold is refused up front with the pair count") {
+  const std::string cmu = test::cmu_bvh("01_01.bvh");
+  KS_REQUIRE_CMU();
+  // 01_01 declared at 10 fps instead of 120: its 2752 frames become 3 · 2751 + 1 = 8254 at
+  // 30 fps, so 8254 − 34 = 8220 anchors and 8220² = 67,568,400 pairs, above the 20 M written.
+  std::string text = test::read_text(cmu);
+  const size_t at = text.find("Frame Time:");
+  REQUIRE(at != std::string::npos);
+  text.replace(at, text.find('\n', at) - at, "Frame Time: 0.1");
+  const std::string slow = temp_path("slow.bvh"), out = temp_path("big.csv");
+  std::ofstream(slow) << text;
+  const test::CommandResult r = test::run_cli({"distance", slow, slow, "-o", out});
+  CHECK(r.exit_code == 1);
+  INFO(r.err);
+  CHECK(r.err.find("67568400 window pairs") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(out));
+  std::filesystem::remove(slow);
+}
