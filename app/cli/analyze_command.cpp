@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/args.h"
+#include "app/cli/load_options.h"
 #include "app/cli/terminal_progress.h"
 #include "core/io/analysis_cache.h"
 
@@ -23,14 +24,16 @@ double peak_rss_mb() {
 }  // namespace
 
 int analyze_command(const Args& args) {
-  auto parsed = parse_args("analyze", args, {"--json", "--no-style"},
-                           {"-o", "--threads", "--min-posture", "--scale"});
+  std::set<std::string> valued = {"-o", "--threads", "--min-posture"};
+  valued.insert(load_option_names().begin(), load_option_names().end());
+  auto parsed = parse_args("analyze", args, {"--json", "--no-style"}, valued);
   if (!parsed) return 2;
   const auto out_path = parsed->get("-o");
   if (parsed->positional.empty() || !out_path) {
     std::fprintf(stderr,
                  "kinesphere-cli analyze: usage: analyze INPUT... -o LIB.ksa [--threads N] "
-                 "[--min-posture X] [--json]\n");
+                 "[--min-posture X] [--no-style] %s [--json]\n",
+                 kLoadOptionsUsage);
     return 2;
   }
   LibraryAnalysisOptions options;
@@ -52,12 +55,7 @@ int analyze_command(const Args& args) {
       return 2;
     }
   }
-  if (auto s = parsed->get("--scale")) {
-    if (!parse_number("analyze", "--scale", *s, options.load.scale) || options.load.scale <= 0) {
-      std::fprintf(stderr, "kinesphere-cli analyze: --scale must be a positive number\n");
-      return 2;
-    }
-  }
+  if (int code = parse_load_options("analyze", *parsed, options.load); code != 0) return code;
   const bool json = parsed->has("--json");
 
   // The key is taken before analysing: a file edited during the run leaves a stale cache.

@@ -20,8 +20,8 @@ const Command kCommands[] = {
      "map",
      ks::cli::info_command},
     {"analyze",
-     "analyze INPUT... -o LIB.ksa [--threads N] [--min-posture X] [--no-style] [--json]   whole "
-     "analysis into a cache",
+     "analyze INPUT... -o LIB.ksa [--threads N] [--min-posture X] [--no-style] [--scale X] "
+     "[--up y|z] [--joint-map MAP.json] [--json]   whole analysis into a cache",
      ks::cli::analyze_command},
     {"candidates", "candidates LIB.ksa -o OUT.csv   the candidate transition table",
      ks::cli::candidates_command},

@@ -74,8 +74,14 @@ Result<LibraryAnalysis> analyze_library(const std::vector<std::string>& inputs,
   }
   loaded.clear();
   out.seconds.load = seconds_since(start);
-  if (out.clips.empty())
-    return Error{"no clip could be analysed (no readable BVH file with a 35-frame window)"};
+  if (out.clips.empty()) {
+    // Say why, file by file: that is what the user has to fix.
+    std::string why = "no clip could be analysed (no readable BVH file with a 35-frame window)";
+    for (size_t k = 0; k < out.warnings.size() && k < 5; ++k) why += "\n  " + out.warnings[k];
+    if (out.warnings.size() > 5)
+      why += "\n  ... and " + std::to_string(out.warnings.size() - 5) + " more";
+    return Error{why};
+  }
 
   // Posture.
   const auto posture_start = std::chrono::steady_clock::now();

@@ -2,6 +2,9 @@
 
 #include <doctest/doctest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include <nlohmann/json.hpp>
 
 #include "tests/test_support.h"
@@ -54,4 +57,34 @@ TEST_CASE("analyze --json, then candidates: the table with posture and style col
   CHECK(rows == candidates);
   std::filesystem::remove(ksa);
   std::filesystem::remove(csv);
+}
+
+TEST_CASE("analyze reads the library with --up and --joint-map; the candidates follow the map") {
+  KS_REQUIRE_CMU();
+  const std::string cmu = test::cmu_bvh("01_01.bvh");
+  const std::string ksa = test::temp_path("map.ksa"), map = test::temp_path("map.json");
+  CHECK(test::run_cli({"analyze", cmu, "-o", ksa, "--up", "x"}).exit_code == 2);
+  test::CommandResult r = test::run_cli({"analyze", cmu, "-o", ksa, "--joint-map", map});
+  CHECK(r.exit_code == 1);  // the map file does not exist yet
+  CHECK(r.err.find(map) != std::string::npos);
+
+  // The rules would take LeftHand as l_hand; the map moves it to the finger base, a joint
+  // further along the arm, which changes the LMA measurements of the left hand.
+  std::ofstream(map) << R"({"l_hand": "LeftFingerBase"})";
+  r = test::run_cli({"analyze", cmu, "-o", ksa, "--json"});
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  const nlohmann::json plain = nlohmann::json::parse(r.out);
+  const std::string plain_csv = test::temp_path("plain.csv"), mapped_csv = test::temp_path("m.csv");
+  REQUIRE(test::run_cli({"candidates", ksa, "-o", plain_csv}).exit_code == 0);
+  r = test::run_cli({"analyze", cmu, "-o", ksa, "--json", "--joint-map", map});
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  REQUIRE(test::run_cli({"candidates", ksa, "-o", mapped_csv}).exit_code == 0);
+  CHECK(test::read_text(mapped_csv) != test::read_text(plain_csv));
+
+  // A map naming a joint the files do not have leaves no clip to analyse.
+  std::ofstream(map) << R"({"l_hand": "NoSuchJoint"})";
+  r = test::run_cli({"analyze", cmu, "-o", ksa, "--joint-map", map});
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("NoSuchJoint") != std::string::npos);
+  for (const std::string& f : {ksa, map, plain_csv, mapped_csv}) std::filesystem::remove(f);
 }
