@@ -35,6 +35,21 @@ const Command kCommands[] = {
      "convert IN.bvh -o OUT.glb|OUT.bvh [--no-mesh] [--frames FIRST:LAST] [--fps X] "
      "[--units-per-metre U] [--scale X]   one clip as glTF 2.0 binary or BVH",
      ks::cli::convert_command},
+    {"graph",
+     "graph LIB.ksa [--tmg X] [--tlma X] [--weights b,e,s,p] [--json]   MG, LMA MG and LMA MG* "
+     "edges (transitions kept after SCC pruning), SCC frames, open and rebuild times",
+     ks::cli::graph_command},
+    {"synth",
+     "synth LIB.ksa [--method mg|lmamg|lmamg27] [--policy NAME] [--example FILE] "
+     "[--transitions N | --seconds S] [--seed S] [--tmg X] [--tlma X] [--weights b,e,s,p] "
+     "[--blend K] -o OUT.json|OUT.bvh|OUT.glb [--project PROJECT.json [--name NAME]]   compose a "
+     "dance",
+     ks::cli::synth_command},
+    {"export",
+     "export PROJECT.json [--composition NAME] -o OUT.glb|OUT.bvh [--library LIB.ksa] "
+     "[--no-mesh] [--fps X]   bake a project's composition (analysis: --library, else the "
+     "project's)",
+     ks::cli::export_command},
 };
 
 void print_usage(std::FILE* out) {

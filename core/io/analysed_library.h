@@ -38,7 +38,9 @@ struct AnalysedLibrary {
   std::vector<CanonicalMotion> canonical;
 };
 
-/// Reads a cache, refuses it when stale, and reads its clips when asked. Errors name the file.
+/// Reads a cache, refuses it when stale, and reads its clips when asked. Errors name the file;
+/// a stale cache whose recipe has a relative input missing from the working folder says so (the
+/// inputs are read as given, relative to the folder the analysis ran in).
 Result<AnalysedLibrary> open_analysed_library(const std::string& path,
                                               const OpenLibraryOptions& options = {});
 

@@ -1,0 +1,470 @@
+#include "core/io/project_file.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "core/io/atomic_file.h"
+#include "core/io/read_file.h"
+
+namespace ks {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using ordered_json = nlohmann::ordered_json;
+
+const ProjectComposition* Project::find(const std::string& name) const {
+  for (const ProjectComposition& c : compositions)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+ProjectComposition* Project::find(const std::string& name) {
+  for (ProjectComposition& c : compositions)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+namespace {
+
+constexpr const char* kFormatName = "kinesphere-project";
+
+// A field that failed validation: its JSON pointer and what is wrong. Thrown only inside this
+// file and turned into an Error by the entry points.
+struct FieldError {
+  std::string pointer;
+  std::string what;
+};
+
+std::string child(const std::string& pointer, const std::string& key) {
+  std::string escaped;
+  for (char c : key) escaped += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+  return pointer + "/" + escaped;
+}
+
+std::string child(const std::string& pointer, size_t index) {
+  return pointer + "/" + std::to_string(index);
+}
+
+const char* type_name(const json& j) {
+  return j.is_discarded() ? "nothing" : j.type_name();
+}
+
+// A number as the shortest text that reads back to it ("0", "1", "1e+09").
+std::string shortest(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  for (int digits = 1; digits < 17; ++digits) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%.*g", digits, v);
+    if (std::strtod(t, nullptr) == v) return t;
+  }
+  return text;
+}
+
+// ---- Reading ----------------------------------------------------------------------------------
+
+void require_object(const json& j, const std::string& ptr, const std::set<std::string>& keys) {
+  if (!j.is_object()) throw FieldError{ptr, std::string("expected an object, got ") + type_name(j)};
+  for (const auto& [key, value] : j.items())
+    if (!keys.count(key)) throw FieldError{child(ptr, key), "unknown field"};
+}
+
+const json& require_array(const json& j, const std::string& ptr) {
+  if (!j.is_array()) throw FieldError{ptr, std::string("expected an array, got ") + type_name(j)};
+  return j;
+}
+
+double read_number(const json& j, const std::string& ptr, double lo, double hi) {
+  if (!j.is_number()) throw FieldError{ptr, std::string("expected a number, got ") + type_name(j)};
+  const double v = j.get<double>();
+  if (!std::isfinite(v) || v < lo || v > hi) {
+    const std::string range = hi == std::numeric_limits<double>::max()
+                                  ? "a number >= " + shortest(lo)
+                                  : "a number in [" + shortest(lo) + ", " + shortest(hi) + "]";
+    throw FieldError{ptr, "expected " + range + ", got " + j.dump()};
+  }
+  return v;
+}
+
+int64_t read_integer(const json& j, const std::string& ptr, int64_t lo, int64_t hi) {
+  if (!j.is_number_integer())
+    throw FieldError{
+        ptr, std::string("expected an integer, got ") + (j.is_number() ? j.dump() : type_name(j))};
+  if (j.is_number_unsigned() && j.get<uint64_t>() > static_cast<uint64_t>(hi))
+    throw FieldError{ptr, "expected an integer in [" + std::to_string(lo) + ", " +
+                              std::to_string(hi) + "], got " + j.dump()};
+  const int64_t v = j.get<int64_t>();
+  if (v < lo || v > hi)
+    throw FieldError{ptr, "expected an integer in [" + std::to_string(lo) + ", " +
+                              std::to_string(hi) + "], got " + j.dump()};
+  return v;
+}
+
+std::string read_string(const json& j, const std::string& ptr) {
+  if (!j.is_string()) throw FieldError{ptr, std::string("expected a string, got ") + type_name(j)};
+  return j.get<std::string>();
+}
+
+std::string resolve(const std::string& stored, const fs::path& folder) {
+  const fs::path p(stored);
+  return (p.is_absolute() ? p : folder / p).lexically_normal().string();
+}
+
+std::string read_path(const json& j, const std::string& ptr, const fs::path& folder) {
+  const std::string s = read_string(j, ptr);
+  if (s.empty()) throw FieldError{ptr, "expected a path, got an empty string"};
+  return resolve(s, folder);
+}
+
+// Clip indices are checked against the analysis when a dance is used; here every clip is
+// taken as long enough, so validate_composition checks the structure alone.
+void check_structure(const Composition& c, const std::string& ptr) {
+  int32_t clips = 0;
+  for (const CompositionSegment& s : c.segments) clips = std::max(clips, s.clip + 1);
+  const std::vector<int32_t> counts(clips, std::numeric_limits<int32_t>::max());
+  if (Status s = validate_composition(c, counts); !s) throw FieldError{ptr, s.error().message};
+}
+
+Composition read_composition(const json& j, const std::string& ptr) {
+  require_object(j, ptr, {"segments", "transitions"});
+  Composition c;
+  constexpr int64_t kMaxIndex = std::numeric_limits<int32_t>::max();
+  if (j.contains("segments")) {
+    const std::string sp = child(ptr, "segments");
+    const json& a = require_array(j["segments"], sp);
+    for (size_t k = 0; k < a.size(); ++k) {
+      const std::string p = child(sp, k);
+      require_object(a[k], p, {"clip", "first", "last"});
+      for (const char* key : {"clip", "first", "last"})
+        if (!a[k].contains(key)) throw FieldError{child(p, key), "missing"};
+      CompositionSegment s;
+      s.clip = static_cast<int32_t>(read_integer(a[k]["clip"], child(p, "clip"), 0, kMaxIndex));
+      s.first = static_cast<int32_t>(read_integer(a[k]["first"], child(p, "first"), 0, kMaxIndex));
+      s.last = static_cast<int32_t>(read_integer(a[k]["last"], child(p, "last"), 0, kMaxIndex));
+      if (s.last < s.first) throw FieldError{child(p, "last"), "is before /first"};
+      c.segments.push_back(s);
+    }
+  }
+  if (j.contains("transitions")) {
+    const std::string tp = child(ptr, "transitions");
+    const json& a = require_array(j["transitions"], tp);
+    for (size_t k = 0; k < a.size(); ++k) {
+      const std::string p = child(tp, k);
+      require_object(a[k], p,
+                     {"candidate_row", "src_clip", "src_frame", "dst_clip", "dst_frame", "theta",
+                      "x0", "z0", "score"});
+      for (const char* key : {"src_clip", "src_frame", "dst_clip", "dst_frame"})
+        if (!a[k].contains(key)) throw FieldError{child(p, key), "missing"};
+      const json& t = a[k];
+      CompositionTransition x;
+      if (t.contains("candidate_row"))
+        x.candidate_row = read_integer(t["candidate_row"], child(p, "candidate_row"), -1,
+                                       std::numeric_limits<int64_t>::max());
+      x.src_clip =
+          static_cast<int32_t>(read_integer(t["src_clip"], child(p, "src_clip"), 0, kMaxIndex));
+      x.src_frame =
+          static_cast<int32_t>(read_integer(t["src_frame"], child(p, "src_frame"), 0, kMaxIndex));
+      x.dst_clip =
+          static_cast<int32_t>(read_integer(t["dst_clip"], child(p, "dst_clip"), 0, kMaxIndex));
+      x.dst_frame =
+          static_cast<int32_t>(read_integer(t["dst_frame"], child(p, "dst_frame"), -1, kMaxIndex));
+      constexpr double kBig = 1e9;
+      if (t.contains("theta")) x.theta = read_number(t["theta"], child(p, "theta"), -kBig, kBig);
+      if (t.contains("x0")) x.x0 = read_number(t["x0"], child(p, "x0"), -kBig, kBig);
+      if (t.contains("z0")) x.z0 = read_number(t["z0"], child(p, "z0"), -kBig, kBig);
+      x.score = std::numeric_limits<double>::quiet_NaN();  // null or absent: unknown
+      if (t.contains("score") && !t["score"].is_null())
+        x.score = read_number(t["score"], child(p, "score"), -kBig, kBig);
+      c.transitions.push_back(x);
+    }
+  }
+  check_structure(c, ptr);
+  return c;
+}
+
+std::vector<Composition> read_snapshots(const json& j, const std::string& ptr) {
+  std::vector<Composition> out;
+  const json& a = require_array(j, ptr);
+  for (size_t k = 0; k < a.size(); ++k) out.push_back(read_composition(a[k], child(ptr, k)));
+  return out;
+}
+
+GraphParams read_graph(const json& j, const std::string& ptr) {
+  require_object(j, ptr, {"method", "t_mg", "t_lma", "weights"});
+  GraphParams g;
+  if (j.contains("method")) {
+    Result<GraphMethod> m = parse_graph_method(read_string(j["method"], child(ptr, "method")));
+    if (!m) throw FieldError{child(ptr, "method"), m.error().message};
+    g.method = *m;
+  }
+  if (j.contains("t_mg")) g.t_mg = read_number(j["t_mg"], child(ptr, "t_mg"), 0, 1);
+  if (j.contains("t_lma")) g.t_lma = read_number(j["t_lma"], child(ptr, "t_lma"), 0, 1);
+  if (j.contains("weights")) {
+    const std::string wp = child(ptr, "weights");
+    const json& w = j["weights"];
+    require_object(w, wp, {"body", "effort", "shape", "space"});
+    constexpr double kMax = std::numeric_limits<double>::max();
+    if (w.contains("body")) g.w_body = read_number(w["body"], child(wp, "body"), 0, kMax);
+    if (w.contains("effort")) g.w_effort = read_number(w["effort"], child(wp, "effort"), 0, kMax);
+    if (w.contains("shape")) g.w_shape = read_number(w["shape"], child(wp, "shape"), 0, kMax);
+    if (w.contains("space")) g.w_space = read_number(w["space"], child(wp, "space"), 0, kMax);
+  }
+  if (Status s = validate_graph_params(g); !s) throw FieldError{ptr, s.error().message};
+  return g;
+}
+
+PolicyOptions read_policy(const json& j, const std::string& ptr) {
+  require_object(j, ptr,
+                 {"kind", "seed", "min_interval", "max_interval", "avoid_recent", "lookahead",
+                  "beam_width", "start_clip", "start_frame", "example"});
+  PolicyOptions o;
+  if (j.contains("kind")) {
+    Result<PolicyKind> k = parse_policy(read_string(j["kind"], child(ptr, "kind")));
+    if (!k) throw FieldError{child(ptr, "kind"), k.error().message};
+    o.kind = *k;
+  }
+  if (j.contains("seed")) {
+    const json& s = j["seed"];
+    if (!s.is_number_integer() || (!s.is_number_unsigned() && s.get<int64_t>() < 0))
+      throw FieldError{child(ptr, "seed"), "expected a non-negative integer, got " + s.dump()};
+    o.seed = s.get<uint64_t>();
+  }
+  constexpr int64_t kMaxInt = std::numeric_limits<int>::max();
+  auto integer = [&](const char* key, int64_t lo, auto& field) {
+    if (j.contains(key))
+      field = static_cast<std::decay_t<decltype(field)>>(
+          read_integer(j[key], child(ptr, key), lo, kMaxInt));
+  };
+  integer("min_interval", 1, o.min_interval);
+  integer("max_interval", 1, o.max_interval);
+  integer("avoid_recent", 0, o.avoid_recent);
+  integer("lookahead", 1, o.lookahead);
+  integer("beam_width", 1, o.beam_width);
+  integer("start_clip", -1, o.start_clip);
+  integer("start_frame", -1, o.start_frame);
+  // The guided policies need a guide, which is made when the policy runs, never stored.
+  PolicyOptions numbers = o;
+  numbers.kind = PolicyKind::highest;
+  if (Status s = validate_policy_options(numbers); !s) throw FieldError{ptr, s.error().message};
+  return o;
+}
+
+Project read_project(const json& root, const fs::path& folder) {
+  require_object(root, "",
+                 {"format", "version", "library", "analysis", "joint_map", "label_rule", "graph",
+                  "policy", "blend", "compositions"});
+  if (!root.contains("version")) throw FieldError{"/version", "missing (not a project file?)"};
+  const json& v = root["version"];
+  if (!v.is_number_integer() || v.get<int64_t>() < 1)
+    throw FieldError{"/version", "expected a positive integer, got " + v.dump()};
+  if (v.get<int64_t>() > kProjectFormatVersion)
+    throw FieldError{"/version",
+                     "format version " + v.dump() + " is newer than this Kinesphere reads (" +
+                         std::to_string(kProjectFormatVersion) + "); update Kinesphere"};
+  if (root.contains("format") && read_string(root["format"], "/format") != kFormatName)
+    throw FieldError{"/format", "expected \"" + std::string(kFormatName) + "\""};
+
+  Project p;
+  if (root.contains("library")) {
+    const json& a = require_array(root["library"], "/library");
+    for (size_t k = 0; k < a.size(); ++k)
+      p.library.push_back(read_path(a[k], child("/library", k), folder));
+  }
+  if (root.contains("analysis") && !root["analysis"].is_null())
+    p.analysis = read_path(root["analysis"], "/analysis", folder);
+  if (root.contains("joint_map")) {
+    const json& m = root["joint_map"];
+    if (!m.is_object())
+      throw FieldError{"/joint_map", std::string("expected an object, got ") + type_name(m)};
+    for (const auto& [key, value] : m.items()) {
+      Role role;
+      if (!parse_role(key, role)) throw FieldError{child("/joint_map", key), "unknown joint role"};
+      const std::string name = read_string(value, child("/joint_map", key));
+      if (name.empty()) throw FieldError{child("/joint_map", key), "empty joint name"};
+      p.joint_map.joints[role] = name;
+    }
+  }
+  if (root.contains("label_rule")) {
+    p.label_rule = read_string(root["label_rule"], "/label_rule");
+    if (p.label_rule.rfind("csv:", 0) == 0 && p.label_rule.size() > 4)
+      p.label_rule = "csv:" + resolve(p.label_rule.substr(4), folder);
+  }
+  if (root.contains("graph")) p.graph = read_graph(root["graph"], "/graph");
+  if (root.contains("policy")) {
+    p.policy = read_policy(root["policy"], "/policy");
+    const json& e = root["policy"].value("example", json());
+    if (!e.is_null()) p.example = read_path(e, "/policy/example", folder);
+  }
+  if (root.contains("blend")) {
+    const json& b = root["blend"];
+    require_object(b, "/blend", {"window"});
+    if (b.contains("window"))
+      p.blend.window = static_cast<int>(read_integer(b["window"], "/blend/window", 1, 60));
+  }
+  if (root.contains("compositions")) {
+    const json& a = require_array(root["compositions"], "/compositions");
+    for (size_t k = 0; k < a.size(); ++k) {
+      const std::string cp = child("/compositions", k);
+      require_object(a[k], cp, {"name", "composition", "history", "redo"});
+      ProjectComposition c;
+      if (!a[k].contains("name")) throw FieldError{child(cp, "name"), "missing"};
+      c.name = read_string(a[k]["name"], child(cp, "name"));
+      if (c.name.empty()) throw FieldError{child(cp, "name"), "empty name"};
+      if (p.find(c.name)) throw FieldError{child(cp, "name"), "duplicate name \"" + c.name + "\""};
+      if (a[k].contains("composition"))
+        c.composition = read_composition(a[k]["composition"], child(cp, "composition"));
+      if (a[k].contains("history"))
+        c.history = read_snapshots(a[k]["history"], child(cp, "history"));
+      if (a[k].contains("redo")) c.redo = read_snapshots(a[k]["redo"], child(cp, "redo"));
+      p.compositions.push_back(std::move(c));
+    }
+  }
+  return p;
+}
+
+// Line and column of a byte offset, for parse errors.
+std::string line_of(std::string_view text, size_t byte) {
+  byte = std::min(byte, text.size());
+  size_t line = 1, column = 1;
+  for (size_t i = 0; i < byte; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return std::to_string(line) + ":" + std::to_string(column);
+}
+
+fs::path folder_of(const std::string& path) {
+  return fs::absolute(fs::path(path)).lexically_normal().parent_path();
+}
+
+// ---- Writing ----------------------------------------------------------------------------------
+
+std::string to_disk(const std::string& path, const fs::path& folder) {
+  const fs::path p = fs::absolute(fs::path(path)).lexically_normal();
+  const fs::path rel = p.lexically_relative(folder);
+  if (!rel.empty() && *rel.begin() != "..") return rel.generic_string();
+  return p.generic_string();
+}
+
+ordered_json composition_json(const Composition& c) {
+  ordered_json segments = ordered_json::array(), transitions = ordered_json::array();
+  for (const CompositionSegment& s : c.segments)
+    segments.push_back({{"clip", s.clip}, {"first", s.first}, {"last", s.last}});
+  for (const CompositionTransition& t : c.transitions) {
+    ordered_json x = {{"candidate_row", t.candidate_row},
+                      {"src_clip", t.src_clip},
+                      {"src_frame", t.src_frame},
+                      {"dst_clip", t.dst_clip},
+                      {"dst_frame", t.dst_frame},
+                      {"theta", t.theta},
+                      {"x0", t.x0},
+                      {"z0", t.z0},
+                      {"score", nullptr}};
+    if (std::isfinite(t.score)) x["score"] = t.score;
+    transitions.push_back(std::move(x));
+  }
+  return {{"segments", std::move(segments)}, {"transitions", std::move(transitions)}};
+}
+
+ordered_json project_json(const Project& p, const fs::path& folder) {
+  ordered_json library = ordered_json::array();
+  for (const std::string& l : p.library) library.push_back(to_disk(l, folder));
+  ordered_json joint_map = ordered_json::object();
+  for (const auto& [role, name] : p.joint_map.joints) joint_map[role_name(role)] = name;
+  std::string label_rule = p.label_rule;
+  if (label_rule.rfind("csv:", 0) == 0 && label_rule.size() > 4)
+    label_rule = "csv:" + to_disk(label_rule.substr(4), folder);
+  ordered_json compositions = ordered_json::array();
+  for (const ProjectComposition& c : p.compositions) {
+    ordered_json history = ordered_json::array(), redo = ordered_json::array();
+    for (const Composition& h : c.history) history.push_back(composition_json(h));
+    for (const Composition& r : c.redo) redo.push_back(composition_json(r));
+    compositions.push_back({{"name", c.name},
+                            {"composition", composition_json(c.composition)},
+                            {"history", std::move(history)},
+                            {"redo", std::move(redo)}});
+  }
+  const PolicyOptions& o = p.policy;
+  return {{"format", kFormatName},
+          {"version", kProjectFormatVersion},
+          {"library", std::move(library)},
+          {"analysis",
+           p.analysis.empty() ? ordered_json(nullptr) : ordered_json(to_disk(p.analysis, folder))},
+          {"joint_map", std::move(joint_map)},
+          {"label_rule", label_rule},
+          {"graph",
+           {{"method", graph_method_name(p.graph.method)},
+            {"t_mg", p.graph.t_mg},
+            {"t_lma", p.graph.t_lma},
+            {"weights",
+             {{"body", p.graph.w_body},
+              {"effort", p.graph.w_effort},
+              {"shape", p.graph.w_shape},
+              {"space", p.graph.w_space}}}}},
+          {"policy",
+           {{"kind", policy_name(o.kind)},
+            {"seed", o.seed},
+            {"min_interval", o.min_interval},
+            {"max_interval", o.max_interval},
+            {"avoid_recent", o.avoid_recent},
+            {"lookahead", o.lookahead},
+            {"beam_width", o.beam_width},
+            {"start_clip", o.start_clip},
+            {"start_frame", o.start_frame},
+            {"example", p.example.empty() ? ordered_json(nullptr)
+                                          : ordered_json(to_disk(p.example, folder))}}},
+          {"blend", {{"window", p.blend.window}}},
+          {"compositions", std::move(compositions)}};
+}
+
+}  // namespace
+
+Result<Project> parse_project(std::string_view text, const std::string& path) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    const std::string where = e.byte > text.size() || text.empty()
+                                  ? "end of file"
+                                  : "line " + line_of(text, e.byte == 0 ? 0 : e.byte - 1);
+    return Error{path + ": not valid JSON (truncated or corrupt?) at " + where};
+  }
+  try {
+    return read_project(root, folder_of(path));
+  } catch (const FieldError& e) {
+    return Error{path + ": " + (e.pointer.empty() ? "/" : e.pointer) + ": " + e.what};
+  }
+}
+
+Result<Project> load_project(const std::string& path) {
+  constexpr std::uintmax_t kMaxProjectBytes = 1u << 30;
+  Result<std::string> text = read_file(path, kMaxProjectBytes);
+  if (!text) return text.error();
+  return parse_project(*text, path);
+}
+
+Result<std::string> encode_project(const Project& project, const std::string& path) {
+  const fs::path folder = folder_of(path);
+  std::string text = project_json(project, folder).dump(2) + "\n";
+  // The same checks as reading, so a file this writes always reads back.
+  Result<Project> back = parse_project(text, path);
+  if (!back) return back.error();
+  return text;
+}
+
+Status save_project(const Project& project, const std::string& path) {
+  Result<std::string> text = encode_project(project, path);
+  if (!text) return text.error();
+  return write_file_atomically(path, *text);
+}
+
+}  // namespace ks

@@ -1,0 +1,88 @@
+#pragma once
+// The project file (JSON): what a user's session is made of, so reopening it shows the same
+// library, sliders and dances. Saved atomically (core/io/atomic_file), so a crash during a save
+// leaves the old file or the new one.
+//
+// Sections: the model, reading, writing.
+//
+// Paths (library inputs, the analysis cache) are absolute in memory. On disk each one is stored
+// relative to the project file's folder when it lies inside that folder or below it (so a
+// project folder can be moved or shared with its data), absolute otherwise; relative paths are
+// resolved against the project file's folder on load.
+//
+// Reading validates every field: a wrong type, a value out of range or an unknown key is an
+// Error naming the file and the JSON pointer of the field ("p.json: /graph/t_mg: ..."). A file
+// written by a newer format version is refused rather than half understood.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/base/result.h"
+#include "core/graph/motion_graph.h"
+#include "core/motion/joint_map.h"
+#include "core/synthesis/composition.h"
+#include "core/synthesis/policy.h"
+#include "core/synthesis/transition_blend.h"
+
+namespace ks {
+
+/// Format version written by this build; files with a higher version are refused.
+inline constexpr int kProjectFormatVersion = 1;
+
+/// A named dance with its editing history.
+struct ProjectComposition {
+  /// Unique name within the project (non-empty).
+  std::string name;
+  /// The dance as it is now (clip indices are those of the project's analysis).
+  Composition composition;
+  /// Undo snapshots, oldest first: undo goes back to history.back().
+  std::vector<Composition> history;
+  /// Redo snapshots, the next state to restore last.
+  std::vector<Composition> redo;
+};
+
+/// Everything a project file holds.
+struct Project {
+  /// BVH files and folders of the library (absolute in memory), in analysis order.
+  std::vector<std::string> library;
+  /// The analysis cache (.ksa) of the library, absolute in memory; empty when none.
+  std::string analysis;
+  /// Joint map corrections applied to every clip.
+  JointMapOverrides joint_map;
+  /// How clips get style labels for evaluation, e.g. "regex:..." or "csv:labels.csv"; empty
+  /// when none (the text is kept as given; its meaning belongs to core/eval).
+  std::string label_rule;
+  /// Thresholds, weights and graph method.
+  GraphParams graph;
+  /// Selection policy and its options (its guide pointer is not stored and is null on load).
+  PolicyOptions policy;
+  /// Example clip of the example and global policies, absolute in memory; empty when none.
+  std::string example;
+  /// Blend window of baked dances.
+  BlendOptions blend;
+  /// The named dances.
+  std::vector<ProjectComposition> compositions;
+
+  /// The composition called `name`, or nullptr.
+  const ProjectComposition* find(const std::string& name) const;
+  /// The composition called `name`, or nullptr.
+  ProjectComposition* find(const std::string& name);
+};
+
+/// Parses a project file's text. `path` names the file in errors and is the base relative
+/// paths are resolved against.
+Result<Project> parse_project(std::string_view text, const std::string& path);
+
+/// Reads and parses a project file.
+Result<Project> load_project(const std::string& path);
+
+/// The JSON text of a project saved at `path` (paths made relative to its folder where
+/// possible). Fails when the project itself is invalid (the same checks as reading).
+Result<std::string> encode_project(const Project& project, const std::string& path);
+
+/// Writes a project atomically. Errors name `path`.
+Status save_project(const Project& project, const std::string& path);
+
+}  // namespace ks

@@ -1,0 +1,353 @@
+// Tests of core/io/project_file: every field round-trips; paths inside the project's folder are
+// stored relative to it and resolved on load; corrupt, truncated and invalid files are errors
+// naming the file and the JSON pointer; newer versions are refused; and a process killed with
+// SIGKILL while saving a project leaves the old or the new project, never a torn one.
+
+#include "core/io/project_file.h"
+
+#include <doctest/doctest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "core/io/atomic_file.h"
+#include "tests/test_support.h"
+
+using namespace ks;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fresh_folder(const std::string& name) {
+  const fs::path dir = test::temp_path("project_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A dance of `cuts` + 1 segments alternating between clips 0 and 1, consistent with its cuts.
+Composition dance(int cuts, int offset = 0) {
+  Composition c;
+  int32_t first = 20 + offset;
+  for (int k = 0; k <= cuts; ++k) {
+    CompositionSegment s{k % 2, first, first + 80 + k};
+    c.segments.push_back(s);
+    if (k < cuts) {
+      CompositionTransition t;
+      t.candidate_row = 100 + k;
+      t.src_clip = s.clip;
+      t.src_frame = s.last;
+      t.dst_clip = (k + 1) % 2;
+      t.dst_frame = 30 + k;
+      t.theta = 0.25 * k - 1.0;
+      t.x0 = 0.1 * k;
+      t.z0 = -0.2 * k;
+      t.score = k == 1 ? std::nan("") : 0.9 + 0.001 * k;
+      c.transitions.push_back(t);
+      first = t.dst_frame + 1;
+    }
+  }
+  return c;
+}
+
+Project sample_project(const fs::path& dir) {
+  Project p;
+  p.library = {(dir / "data" / "a.bvh").string(), (dir / "data" / "more").string(),
+               "/elsewhere/b.bvh"};
+  p.analysis = (dir / "lib.ksa").string();
+  p.joint_map.joints[Role::l_hand] = "LeftWrist";
+  p.joint_map.joints[Role::head] = "Head_end";
+  p.label_rule = "regex:^(?:.*_)?([a-z]+)_\\d+$";
+  p.graph.t_mg = 0.85;
+  p.graph.t_lma = 0.7;
+  p.graph.w_body = 0.1;
+  p.graph.w_effort = 0.2;
+  p.graph.w_shape = 0.3;
+  p.graph.w_space = 0.4;
+  p.graph.method = GraphMethod::lmamg27;
+  p.policy.kind = PolicyKind::random;
+  p.policy.seed = 18446744073709551557ull;  // needs all 64 bits
+  p.policy.min_interval = 60;
+  p.policy.max_interval = 70;
+  p.policy.avoid_recent = 2;
+  p.policy.lookahead = 12;
+  p.policy.start_clip = 1;
+  p.policy.start_frame = 40;
+  p.example = (dir / "examples" / "walk.bvh").string();
+  p.blend.window = 7;
+  ProjectComposition a{"first dance", dance(3), {Composition{}, dance(1)}, {dance(2, 5)}};
+  ProjectComposition b{"second", dance(0), {}, {}};
+  p.compositions = {a, b};
+  return p;
+}
+
+void check_same(const Composition& x, const Composition& y) {
+  REQUIRE(x.segments.size() == y.segments.size());
+  REQUIRE(x.transitions.size() == y.transitions.size());
+  for (size_t k = 0; k < x.segments.size(); ++k) {
+    CHECK(x.segments[k].clip == y.segments[k].clip);
+    CHECK(x.segments[k].first == y.segments[k].first);
+    CHECK(x.segments[k].last == y.segments[k].last);
+  }
+  for (size_t k = 0; k < x.transitions.size(); ++k) {
+    const CompositionTransition &a = x.transitions[k], &b = y.transitions[k];
+    CHECK(a.candidate_row == b.candidate_row);
+    CHECK(a.src_clip == b.src_clip);
+    CHECK(a.src_frame == b.src_frame);
+    CHECK(a.dst_clip == b.dst_clip);
+    CHECK(a.dst_frame == b.dst_frame);
+    CHECK(a.theta == b.theta);  // exact: JSON numbers round-trip doubles
+    CHECK(a.x0 == b.x0);
+    CHECK(a.z0 == b.z0);
+    CHECK((a.score == b.score || (std::isnan(a.score) && std::isnan(b.score))));
+  }
+}
+
+// The error of parsing `text` as project `path`.
+std::string error_of(const std::string& text, const std::string& path = "/p/proj.json") {
+  Result<Project> r = parse_project(text, path);
+  REQUIRE_MESSAGE(!r, "parsed: " << text);
+  return r.error().message;
+}
+
+// A valid project file's JSON with the field at `pointer` set to `value` (or removed, `erase`).
+std::string with(const std::string& pointer, const nlohmann::json& value, bool erase = false) {
+  nlohmann::json j = nlohmann::json::parse(*encode_project(sample_project("/p"), "/p/proj.json"));
+  const nlohmann::json::json_pointer ptr(pointer);
+  if (erase)
+    j[ptr.parent_pointer()].erase(ptr.back());
+  else
+    j[ptr] = value;
+  return j.dump();
+}
+
+}  // namespace
+
+TEST_CASE("every field of a project survives a save and a load") {
+  const fs::path dir = fresh_folder("round");
+  const std::string path = (dir / "proj.json").string();
+  const Project p = sample_project(dir);
+  REQUIRE(save_project(p, path).ok());
+  Result<Project> r = load_project(path);
+  REQUIRE_MESSAGE(r.ok(), (r.ok() ? "" : r.error().message));
+  const Project& q = *r;
+  CHECK(q.library == p.library);
+  CHECK(q.analysis == p.analysis);
+  CHECK(q.joint_map.joints == p.joint_map.joints);
+  CHECK(q.label_rule == p.label_rule);
+  CHECK(q.graph.t_mg == p.graph.t_mg);
+  CHECK(q.graph.t_lma == p.graph.t_lma);
+  CHECK(q.graph.w_body == p.graph.w_body);
+  CHECK(q.graph.w_effort == p.graph.w_effort);
+  CHECK(q.graph.w_shape == p.graph.w_shape);
+  CHECK(q.graph.w_space == p.graph.w_space);
+  CHECK(q.graph.method == p.graph.method);
+  CHECK(q.policy.kind == p.policy.kind);
+  CHECK(q.policy.seed == p.policy.seed);
+  CHECK(q.policy.min_interval == p.policy.min_interval);
+  CHECK(q.policy.max_interval == p.policy.max_interval);
+  CHECK(q.policy.avoid_recent == p.policy.avoid_recent);
+  CHECK(q.policy.lookahead == p.policy.lookahead);
+  CHECK(q.policy.beam_width == p.policy.beam_width);
+  CHECK(q.policy.start_clip == p.policy.start_clip);
+  CHECK(q.policy.start_frame == p.policy.start_frame);
+  CHECK(q.example == p.example);
+  CHECK(q.blend.window == p.blend.window);
+  REQUIRE(q.compositions.size() == 2);
+  for (size_t i = 0; i < 2; ++i) {
+    const ProjectComposition &a = p.compositions[i], &b = q.compositions[i];
+    CHECK(a.name == b.name);
+    check_same(a.composition, b.composition);
+    REQUIRE(a.history.size() == b.history.size());
+    for (size_t k = 0; k < a.history.size(); ++k) check_same(a.history[k], b.history[k]);
+    REQUIRE(a.redo.size() == b.redo.size());
+    for (size_t k = 0; k < a.redo.size(); ++k) check_same(a.redo[k], b.redo[k]);
+  }
+  REQUIRE(q.find("second"));
+  CHECK(q.find("second")->composition.segments.size() == 1);
+  CHECK(!q.find("third"));
+  // Saving what was loaded writes the same bytes.
+  CHECK(*encode_project(q, path) == test::read_text(path));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("paths inside the project folder are stored relative and follow a moved folder") {
+  const fs::path dir = fresh_folder("relative");
+  const std::string path = (dir / "proj.json").string();
+  Project p = sample_project(dir);
+  p.label_rule = "csv:" + (dir / "labels.csv").string();
+  REQUIRE(save_project(p, path).ok());
+  const nlohmann::json j = nlohmann::json::parse(test::read_text(path));
+  CHECK(j["library"][0] == "data/a.bvh");
+  CHECK(j["library"][1] == "data/more");
+  CHECK(j["library"][2] == "/elsewhere/b.bvh");  // outside the folder: absolute
+  CHECK(j["analysis"] == "lib.ksa");
+  CHECK(j["policy"]["example"] == "examples/walk.bvh");
+  CHECK(j["label_rule"] == "csv:labels.csv");
+  CHECK(j["version"] == kProjectFormatVersion);
+
+  // The same file in another folder resolves against that folder.
+  const fs::path moved = fresh_folder("relative_moved");
+  const std::string moved_path = (moved / "sub" / "proj.json").string();
+  fs::create_directories(moved / "sub");
+  fs::copy_file(path, moved_path);
+  Result<Project> r = load_project(moved_path);
+  REQUIRE(r.ok());
+  CHECK(r->library[0] == (moved / "sub" / "data" / "a.bvh").string());
+  CHECK(r->library[2] == "/elsewhere/b.bvh");
+  CHECK(r->analysis == (moved / "sub" / "lib.ksa").string());
+  CHECK(r->label_rule == "csv:" + (moved / "sub" / "labels.csv").string());
+
+  // A project given by a relative path resolves against its own folder, not the working one.
+  const fs::path cwd = fs::current_path();
+  fs::current_path(moved);
+  r = load_project("sub/proj.json");
+  fs::current_path(cwd);
+  REQUIRE(r.ok());
+  CHECK(r->analysis == (moved / "sub" / "lib.ksa").string());
+  fs::remove_all(dir);
+  fs::remove_all(moved);
+}
+
+TEST_CASE("truncated, corrupt and non-JSON files are errors naming the file") {
+  const fs::path dir = fresh_folder("corrupt");
+  const std::string path = (dir / "proj.json").string();
+  REQUIRE(save_project(sample_project(dir), path).ok());
+  const std::string good = test::read_text(path);
+  for (size_t cut : {size_t{0}, size_t{1}, good.size() / 3, good.size() - 3}) {
+    CAPTURE(cut);
+    REQUIRE(write_file_atomically(path, good.substr(0, cut)).ok());
+    Result<Project> r = load_project(path);
+    REQUIRE(!r);
+    CHECK(r.error().message.find(path + ": not valid JSON") == 0);
+  }
+  REQUIRE(write_file_atomically(path, "BVH\nHIERARCHY\n").ok());
+  Result<Project> r = load_project(path);
+  REQUIRE(!r);
+  CHECK(r.error().message.find(path + ": not valid JSON (truncated or corrupt?) at line 1") == 0);
+  std::string flipped = good;
+  flipped[good.size() / 2] = '\x01';
+  REQUIRE(write_file_atomically(path, flipped).ok());
+  r = load_project(path);
+  REQUIRE(!r);
+  CHECK(r.error().message.find(path) == 0);
+  r = load_project((dir / "absent.json").string());
+  REQUIRE(!r);
+  CHECK(r.error().message.find((dir / "absent.json").string()) != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("invalid fields are errors naming the file and the JSON pointer") {
+  const std::string f = "/p/proj.json: ";
+  CHECK(error_of("[]") == f + "/: expected an object, got array");
+  CHECK(error_of("{}") == f + "/version: missing (not a project file?)");
+  CHECK(error_of(with("/version", 2)).find(f + "/version: format version 2 is newer") == 0);
+  CHECK(error_of(with("/version", "1")).find(f + "/version: expected a positive integer") == 0);
+  CHECK(error_of(with("/format", "other")).find(f + "/format:") == 0);
+  CHECK(error_of(with("/colour", "red")) == f + "/colour: unknown field");
+  CHECK(error_of(with("/library/1", 3)) == f + "/library/1: expected a string, got number");
+  CHECK(error_of(with("/library/0", "")).find(f + "/library/0: expected a path") == 0);
+  CHECK(error_of(with("/analysis", true)).find(f + "/analysis: expected a string") == 0);
+  CHECK(error_of(with("/joint_map/l_wing", "X")) == f + "/joint_map/l_wing: unknown joint role");
+  CHECK(error_of(with("/graph/t_mg", 2)).find(f + "/graph/t_mg: expected a number in [0, 1]") == 0);
+  CHECK(error_of(with("/graph/t_lma", "high")).find(f + "/graph/t_lma: expected a number") == 0);
+  CHECK(error_of(with("/graph/weights/space", -1)).find(f + "/graph/weights/space:") == 0);
+  CHECK(error_of(with("/graph/method", "kovar")).find(f + "/graph/method: unknown graph method") ==
+        0);
+  nlohmann::json zero = {{"body", 0}, {"effort", 0}, {"shape", 0}, {"space", 0}};
+  CHECK(error_of(with("/graph/weights", zero)).find(f + "/graph: graph: the style weights") == 0);
+  CHECK(error_of(with("/policy/kind", "greedy")).find(f + "/policy/kind:") == 0);
+  CHECK(error_of(with("/policy/seed", -4)).find(f + "/policy/seed:") == 0);
+  CHECK(error_of(with("/policy/min_interval", 1.5)).find(f + "/policy/min_interval:") == 0);
+  CHECK(error_of(with("/policy/max_interval", 10)).find(f + "/policy: policy: intervals") == 0);
+  CHECK(error_of(with("/blend/window", 61))
+            .find(f + "/blend/window: expected an integer in "
+                      "[1, 60]") == 0);
+  CHECK(error_of(with("/compositions/1/name", "first dance")) ==
+        f + "/compositions/1/name: duplicate name \"first dance\"");
+  CHECK(error_of(with("/compositions/0/name", "")) == f + "/compositions/0/name: empty name");
+  CHECK(error_of(with("/compositions/0/name", 0, true)) == f + "/compositions/0/name: missing");
+  CHECK(error_of(with("/compositions/0/composition/segments/1/last", 10))
+            .find(f + "/compositions/0/composition/segments/1/last: is before") == 0);
+  CHECK(error_of(with("/compositions/0/composition/segments/2/clip", -1))
+            .find(f + "/compositions/0/composition/segments/2/clip: expected an integer") == 0);
+  // A cut that does not leave the segment before it at its last frame.
+  CHECK(error_of(with("/compositions/0/composition/transitions/0/src_frame", 5))
+            .find(f + "/compositions/0/composition: composition: transition 0") == 0);
+  CHECK(error_of(with("/compositions/0/history/1/transitions/0/theta", "x"))
+            .find(f + "/compositions/0/history/1/transitions/0/theta: expected a number") == 0);
+  CHECK(error_of(with("/compositions/0/redo/0/segments", nlohmann::json::object()))
+            .find(f + "/compositions/0/redo/0/segments: expected an array") == 0);
+  // Keys with '/' and '~' are escaped in pointers (RFC 6901).
+  CHECK(error_of(with("/graph/a~1b", 1)) == f + "/graph/a~1b: unknown field");
+  // An older minimal file: only the version, everything else the defaults.
+  Result<Project> minimal = parse_project("{\"version\": 1}", "/p/proj.json");
+  REQUIRE(minimal.ok());
+  CHECK(minimal->compositions.empty());
+  CHECK(minimal->graph.t_mg == GraphParams{}.t_mg);
+}
+
+TEST_CASE("kill -9 while saving a project, in a loop, leaves the old or the new project") {
+  const fs::path dir = fresh_folder("kill");
+  const std::string path = (dir / "proj.json").string();
+  // Projects of a few MB (long undo histories), so kills land inside saves.
+  auto version = [&](int v) {
+    Project p = sample_project(dir);
+    p.policy.seed = static_cast<uint64_t>(v);
+    for (int k = 0; k < 300; ++k) p.compositions[0].history.push_back(dance(40, k + v));
+    return p;
+  };
+  REQUIRE(save_project(version(0), path).ok());
+  const auto start = std::chrono::steady_clock::now();
+  REQUIRE(save_project(version(1), path).ok());
+  const double save_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+  std::mt19937 rng(20261213);
+  std::uniform_real_distribution<double> delay(0.0, 4 * save_us + 2000);
+
+  int torn = 0, mid_save = 0, replaced = 0;
+  uint64_t before = 1;
+  for (int i = 0; i < 30; ++i) {
+    const Project a = version(2 * i + 2), b = version(2 * i + 3);
+    const pid_t child = ::fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {
+      for (unsigned k = 0;; ++k)  // until killed; a failed save exits, which the parent sees
+        if (!save_project(k % 2 == 0 ? a : b, path)) ::_exit(3);
+    }
+    ::usleep(static_cast<useconds_t>(delay(rng)));
+    ::kill(child, SIGKILL);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    CHECK((WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL));
+
+    Result<Project> now = load_project(path);
+    if (!now) {
+      ++torn;
+      MESSAGE(now.error().message);
+      continue;
+    }
+    const uint64_t seed = now->policy.seed;
+    if (seed != before && seed != 2u * i + 2 && seed != 2u * i + 3) ++torn;
+    if (seed != before) ++replaced;
+    before = seed;
+    size_t others = 0;
+    for (const auto& e : fs::directory_iterator(dir)) others += e.path() != path;
+    if (others == 1) ++mid_save;
+  }
+  MESSAGE("30 kills: " << mid_save << " mid-save, " << replaced
+                       << " after a complete save; one project save takes " << save_us / 1000
+                       << " ms");
+  CHECK(torn == 0);
+  // Most of a project save is encoding, before the temporary file exists, so kills inside the
+  // write are rarer than in atomic_file_test (which covers them with raw bytes): not required.
+  WARN(mid_save > 0);
+  CHECK(replaced > 0);
+  fs::remove_all(dir);
+}
