@@ -15,6 +15,7 @@ int candidates_command(const Args& args);
 int distance_command(const Args& args);
 int features_command(const Args& args);
 int convert_command(const Args& args);
+int eval_command(const Args& args);
 int graph_command(const Args& args);
 int synth_command(const Args& args);
 int export_command(const Args& args);

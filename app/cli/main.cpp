@@ -35,6 +35,12 @@ const Command kCommands[] = {
      "convert IN.bvh -o OUT.glb|OUT.bvh [--no-mesh] [--frames FIRST:LAST] [--fps X] "
      "[--units-per-metre U] [--scale X]   one clip as glTF 2.0 binary or BVH",
      ks::cli::convert_command},
+    {"eval",
+     "eval LIB.ksa --labels regex:PATTERN|LABELS.csv [--distances CSV] [--runs R] "
+     "[--transitions N] [--seed S] [--policy highest|random|global|example] [--example FILE] "
+     "[--tmg X] [--tlma X] [--weights b,e,s,p] [--json]   the paper's evaluation, MG vs LMA MG "
+     "vs LMA MG*",
+     ks::cli::eval_command},
     {"graph",
      "graph LIB.ksa [--tmg X] [--tlma X] [--weights b,e,s,p] [--json]   MG, LMA MG and LMA MG* "
      "edges (transitions kept after SCC pruning), SCC frames, open and rebuild times",
