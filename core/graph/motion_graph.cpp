@@ -6,6 +6,8 @@
 #include <cstring>
 #include <limits>
 
+#include "core/base/huge_pages.h"
+
 namespace ks {
 
 namespace {
@@ -186,17 +188,18 @@ Status MotionGraphBuilder::set_library(const CandidateTable& t,
     std::fill(lib->node_clip.begin() + lib->clip_node_begin[c],
               lib->node_clip.begin() + lib->clip_node_begin[c + 1], c);
   }
-  lib->row.resize(rows);
-  lib->next_node.resize(rows);
-  lib->dst_clip.resize(rows);
-  lib->posture.resize(rows);
-  lib->s_body.resize(rows);
-  lib->s_effort.resize(rows);
-  lib->s_shape.resize(rows);
-  lib->s_space.resize(rows);
+  resize_on_huge_pages(lib->row, rows);
+  resize_on_huge_pages(lib->next_node, rows);
+  resize_on_huge_pages(lib->dst_clip, rows);
+  resize_on_huge_pages(lib->posture, rows);
+  resize_on_huge_pages(lib->s_body, rows);
+  resize_on_huge_pages(lib->s_effort, rows);
+  resize_on_huge_pages(lib->s_shape, rows);
+  resize_on_huge_pages(lib->s_space, rows);
   // Entries of one node in (destination clip, destination frame) order: the table's own order
   // when it is sorted, restored here when it is not, so graphs never depend on row order.
-  std::vector<int32_t> order(rows);
+  std::vector<int32_t> order;
+  resize_on_huge_pages(order, rows);
   {
     std::vector<int32_t> fill(begin.begin(), begin.end() - 1);
     for (int32_t r = 0; r < rows; ++r) order[fill[node_of(t.src_clip[r], t.src_frame[r])]++] = r;
@@ -210,7 +213,7 @@ Status MotionGraphBuilder::set_library(const CandidateTable& t,
     const auto first = order.begin() + begin[v], last = order.begin() + begin[v + 1];
     if (!std::is_sorted(first, last, by_destination)) std::sort(first, last, by_destination);
   }
-  entry_node_.resize(rows);
+  resize_on_huge_pages(entry_node_, rows);
   for (int32_t v = 0; v < nodes; ++v) {
     for (int32_t k = begin[v]; k < begin[v + 1]; ++k) {
       const int32_t r = order[k];
@@ -229,15 +232,15 @@ Status MotionGraphBuilder::set_library(const CandidateTable& t,
 
   // Reverse index (entries by the node they continue at) and the playable mask.
   lib->in_begin.assign(static_cast<size_t>(nodes) + 1, 0);
-  playable_.resize(rows);
+  resize_on_huge_pages(playable_, rows);
   for (int32_t k = 0; k < rows; ++k) {
     const int32_t next = lib->next_node[k];
     playable_[k] = next >= 0;
     if (next >= 0) ++lib->in_begin[next + 1];
   }
   for (int32_t v = 0; v < nodes; ++v) lib->in_begin[v + 1] += lib->in_begin[v];
-  lib->in_entry.resize(lib->in_begin[nodes]);
-  lib->in_src.resize(lib->in_begin[nodes]);
+  resize_on_huge_pages(lib->in_entry, lib->in_begin[nodes]);
+  resize_on_huge_pages(lib->in_src, lib->in_begin[nodes]);
   std::vector<int32_t> fill(lib->in_begin.begin(), lib->in_begin.end() - 1);
   for (int32_t v = 0; v < nodes; ++v) {
     for (int32_t k = begin[v]; k < begin[v + 1]; ++k) {
@@ -248,7 +251,7 @@ Status MotionGraphBuilder::set_library(const CandidateTable& t,
       lib->in_src[q] = v;
     }
   }
-  style_.resize(rows);
+  resize_on_huge_pages(style_, rows);
   std::fill(std::begin(style_key_), std::end(style_key_), -1.0f);
   // Chunks of consecutive clips with about equal numbers of entries, two per pool thread.
   const int32_t wanted = pool_ ? 2 * pool_->thread_count() : 1;
@@ -337,7 +340,7 @@ Status MotionGraphBuilder::build(const GraphParams& params, MotionGraph& out) {
   float key[5] = {0.0f, 0.0f, 0.0f, 0.0f, 1.0f};
   if (lma) normalised_weights(params, key);
   const bool restyle = lma && !std::equal(std::begin(key), std::end(key), std::begin(style_key_));
-  out.entry_pass.resize(rows);
+  resize_on_huge_pages(out.entry_pass, rows);
   uint8_t* pass = out.entry_pass.data();
   const float t_mg = static_cast<float>(params.t_mg);
   const float t_lma = static_cast<float>(params.t_lma);

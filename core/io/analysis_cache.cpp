@@ -43,8 +43,8 @@ namespace {
 // Hashes a length before its bytes, so ("a", "bc") and ("ab", "c") differ.
 uint64_t hash_piece(std::string_view bytes, uint64_t h) {
   const uint64_t n = bytes.size();
-  h = fnv1a64(std::string_view(reinterpret_cast<const char*>(&n), sizeof n), h);
-  return fnv1a64(bytes, h);
+  h = hash64(std::string_view(reinterpret_cast<const char*>(&n), sizeof n), h);
+  return hash64(bytes, h);
 }
 
 }  // namespace
@@ -53,7 +53,7 @@ uint64_t analysis_key(const AnalysisRecipe& recipe) {
   std::vector<std::string> missing;
   const std::vector<std::string> paths = find_bvh_files(recipe.inputs, missing);
   uint64_t h =
-      hash_piece("kinesphere analysis " + std::to_string(kAnalysisCacheVersion), fnv1a64(""));
+      hash_piece("kinesphere analysis " + std::to_string(kAnalysisCacheVersion), hash64(""));
   for (const std::string& m : missing) h = hash_piece("missing " + m, h);
   for (const std::string& p : paths) {
     h = hash_piece(p, h);
@@ -106,7 +106,7 @@ std::string encode_analysis(const LibraryAnalysis& a, const AnalysisRecipe& reci
   header.put<uint32_t>(kAnalysisCacheVersion);
   header.put<uint64_t>(key);
   header.put<uint64_t>(w.bytes().size());
-  header.put<uint64_t>(fnv1a64(w.bytes()));
+  header.put<uint64_t>(hash64(w.bytes()));
   return header.bytes() + w.bytes();
 }
 
@@ -127,7 +127,7 @@ Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string
   if (payload.size() != size)
     return Error{name + ": truncated or extended analysis file (" + std::to_string(payload.size()) +
                  " of " + std::to_string(size) + " bytes)"};
-  if (fnv1a64(payload) != checksum)
+  if (hash64(payload) != checksum)
     return Error{name + ": corrupt analysis file (checksum mismatch)"};
 
   ByteReader r(payload);

@@ -55,7 +55,7 @@ struct CachedAnalysis {
 };
 
 /// Version of the file layout and of the analysis maths; bump it when either changes.
-inline constexpr uint32_t kAnalysisCacheVersion = 1;
+inline constexpr uint32_t kAnalysisCacheVersion = 2;
 
 /// The key of an analysis: hashes the recipe's parameters and the contents of every file its
 /// inputs expand to, in order (a missing or unreadable input is hashed as such, so it changes the

@@ -9,6 +9,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "core/base/huge_pages.h"
+
 namespace ks {
 
 /// Appends plain values, strings and arrays to a byte buffer.
@@ -66,7 +68,8 @@ class ByteReader {
   std::vector<T> get_array() {
     const uint64_t n = get<uint64_t>();
     if (n > remaining() / sizeof(T)) return fail<std::vector<T>>();
-    std::vector<T> values(n);
+    std::vector<T> values;
+    resize_on_huge_pages(values, n);
     take(values.data(), n * sizeof(T));
     return values;
   }
@@ -98,13 +101,39 @@ class ByteReader {
   bool ok_ = true;
 };
 
-/// 64-bit FNV-1a hash, continued from `seed` (chain calls to hash several pieces).
-inline uint64_t fnv1a64(std::string_view bytes, uint64_t seed = 0xcbf29ce484222325ull) {
-  uint64_t h = seed;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ull;
+/// A fast 64-bit hash of `bytes`, continued from `seed` (chain calls to hash several pieces).
+/// Not cryptographic: it detects corruption and changed inputs. Four independent lanes take
+/// eight bytes each per step (a multiply, a rotation and a multiply per word, all bijective, so
+/// changing any one word always changes its lane), which runs at memory speed instead of one
+/// dependent multiply per byte; the length and the tail bytes are mixed in at the end.
+inline uint64_t hash64(std::string_view bytes, uint64_t seed = 0) {
+  constexpr uint64_t k1 = 0x9e3779b185ebca87ull, k2 = 0xc2b2ae3d27d4eb4full;
+  constexpr uint64_t k3 = 0x165667b19e3779f9ull;
+  auto rotl = [](uint64_t x, int r) { return (x << r) | (x >> (64 - r)); };
+  auto round = [&](uint64_t lane, uint64_t word) { return rotl(lane + word * k2, 31) * k1; };
+  auto word_at = [&](size_t at) {
+    uint64_t w;
+    std::memcpy(&w, bytes.data() + at, 8);
+    return w;
+  };
+  uint64_t lane[4] = {seed + k1 + k2, seed + k2, seed, seed - k1};
+  size_t at = 0;
+  for (; at + 32 <= bytes.size(); at += 32) {
+    for (int i = 0; i < 4; ++i) lane[i] = round(lane[i], word_at(at + 8 * i));
   }
+  uint64_t h = rotl(lane[0], 1) + rotl(lane[1], 7) + rotl(lane[2], 12) + rotl(lane[3], 18);
+  for (int i = 0; i < 4; ++i) h = (h ^ round(0, lane[i])) * k1 + k3;
+  h += bytes.size();
+  for (; at + 8 <= bytes.size(); at += 8) h = rotl(h ^ round(0, word_at(at)), 27) * k1 + k3;
+  for (; at < bytes.size(); ++at) {
+    h = rotl(h ^ (static_cast<unsigned char>(bytes[at]) * k3), 11) * k1;
+  }
+  // Final avalanche: every input bit reaches every output bit.
+  h ^= h >> 33;
+  h *= k2;
+  h ^= h >> 29;
+  h *= k3;
+  h ^= h >> 32;
   return h;
 }
 

@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/base/huge_pages.h"
+
 namespace ks {
 
 Result<std::string> read_file(const std::string& path, std::uintmax_t max_bytes) {
@@ -19,7 +21,8 @@ Result<std::string> read_file(const std::string& path, std::uintmax_t max_bytes)
                  " MiB is larger than the limit of " + std::to_string(max_bytes >> 20) + " MiB"};
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{path + ": cannot open file"};
-  std::string bytes(size, '\0');
+  std::string bytes;
+  resize_on_huge_pages(bytes, size);
   in.read(bytes.data(), static_cast<std::streamsize>(size));
   if (in.gcount() != static_cast<std::streamsize>(size)) return Error{path + ": read error"};
   return bytes;
