@@ -99,7 +99,7 @@ void SkeletonDrawer::draw_instances(InstancedMesh& mesh, const std::vector<Insta
 }
 
 void SkeletonDrawer::draw(const Skeleton& skeleton, const Pose& pose, const CameraMatrices& camera,
-                          const SkeletonStyle& style) {
+                          const SkeletonStyle& style, int hidden_joints) {
   const size_t joint_count = std::min(skeleton.joints.size(), pose.positions.size());
   limbs_.clear();
   joints_.clear();
@@ -110,11 +110,11 @@ void SkeletonDrawer::draw(const Skeleton& skeleton, const Pose& pose, const Came
     limbs_.push_back({limb_matrix(from, to, radius), style.bone_colour});
   };
 
-  for (size_t j = 0; j < joint_count; ++j) {
+  for (size_t j = static_cast<size_t>(std::max(hidden_joints, 0)); j < joint_count; ++j) {
     const Joint& joint = skeleton.joints[j];
     const glm::vec3 position = to_glm(pose.positions[j]);
     joints_.push_back({sphere_matrix(position, style.joint_radius), style.joint_colour});
-    if (joint.parent >= 0)
+    if (joint.parent >= hidden_joints)
       add_limb(to_glm(pose.positions[static_cast<size_t>(joint.parent)]), position);
     if (joint.end_site && j < pose.rotations.size()) {
       // End Sites are not joints of the pose; place them from the joint's world rotation.

@@ -36,9 +36,11 @@ class SkeletonDrawer {
   /// Builds the shader and meshes; the error says which shader failed and why.
   static Result<SkeletonDrawer> create();
 
-  /// Draws `skeleton` in `pose` (world positions and rotations from forward_kinematics).
+  /// Draws `skeleton` in `pose` (world positions and rotations from forward_kinematics). The
+  /// first `hidden_joints` joints (a reference joint that stays at the origin while the body
+  /// moves, as in Bandai files) are not drawn, nor the bones that leave them.
   void draw(const Skeleton& skeleton, const Pose& pose, const CameraMatrices& camera,
-            const SkeletonStyle& style = {});
+            const SkeletonStyle& style = {}, int hidden_joints = 0);
 
  private:
   // One placed copy of a unit mesh.

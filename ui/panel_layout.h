@@ -1,7 +1,8 @@
 #pragma once
-// Where the panels go by default: the library and below it the analysis down the left, playback
-// along the bottom, and the 3D viewport in the rest. Plain arithmetic, so tests can find the
-// viewport in a screenshot.
+// Where the panels go by default: the library and below it the analysis down the left, the graph
+// (thresholds, weights and live counts) down the right, the timeline (playback, the dance's
+// segments and the alternatives at a cut) along the bottom, and the 3D viewport in the rest.
+// Plain arithmetic, so tests can find the viewport and the timeline in a screenshot.
 
 namespace ks::ui {
 
@@ -28,8 +29,10 @@ struct PanelLayout {
   Rect library;
   /// The analysis, on the left side below the library.
   Rect analysis;
-  /// Playback controls, along the bottom.
-  Rect playback;
+  /// The graph panel, down the right side above the timeline.
+  Rect graph;
+  /// The timeline with the playback controls, along the bottom.
+  Rect timeline;
   /// The 3D view: what the panels leave free.
   Rect viewport;
 };

@@ -12,6 +12,12 @@ void Transport::load(int frame_count, double fps) {
   playing_ = true;
 }
 
+void Transport::reload(int frame_count, double fps) {
+  frame_count_ = std::max(frame_count, 0);
+  fps_ = fps > 0.0 ? fps : 30.0;
+  position_ = std::clamp(position_, 0.0, static_cast<double>(std::max(frame_count_ - 1, 0)));
+}
+
 void Transport::advance(double seconds) {
   if (!playing_ || frame_count_ == 0) return;
   position_ += seconds * fps_ * speed_;

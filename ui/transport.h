@@ -10,6 +10,9 @@ class Transport {
   /// Starts playing a clip of `frame_count` frames at `fps` from its first frame; looping and
   /// speed stay as the user left them.
   void load(int frame_count, double fps);
+  /// Swaps in a changed clip of `frame_count` frames (an edited dance): the playhead stays
+  /// where it was (clamped to the new length), and so do play, loop and speed.
+  void reload(int frame_count, double fps);
   /// Moves the playhead by `seconds` of wall-clock time (times the speed) when playing; at the
   /// end it wraps when looping and stops otherwise.
   void advance(double seconds);

@@ -1,9 +1,14 @@
 #include "app/desktop/app.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cinttypes>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
+#include <future>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,14 +23,19 @@
 #include "app/desktop/analysis_job.h"
 #include "app/desktop/analysis_view.h"
 #include "app/desktop/clip_library.h"
+#include "app/desktop/dance_composer.h"
 #include "app/desktop/gl_window.h"
 #include "app/desktop/screenshot.h"
 #include "app/desktop/stage.h"
+#include "core/synthesis/transition_blend.h"
 #include "render/camera.h"
 #include "ui/analysis_panel.h"
+#include "ui/graph_panel.h"
 #include "ui/library_panel.h"
 #include "ui/panel_layout.h"
-#include "ui/playback_panel.h"
+#include "ui/segment_colours.h"
+#include "ui/timeline_geometry.h"
+#include "ui/timeline_panel.h"
 #include "ui/transport.h"
 #include "ui/viewport_input.h"
 
@@ -33,8 +43,21 @@ namespace ks::desktop {
 namespace {
 
 constexpr float kFontSize = 15.0f;
+constexpr int64_t kGhostLead = 30;  // frames before a cut from which its ghost shows
 constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 const float kBackground[3] = {0.13f, 0.14f, 0.16f};
+
+// CPU time of the calling thread in milliseconds (wall time where there is no such clock): what
+// the UI thread spends on a frame, whatever else the machine is doing.
+double thread_cpu_ms() {
+#if defined(CLOCK_THREAD_CPUTIME_ID)
+  timespec t{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t) == 0) return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+#endif
+  return std::chrono::duration<double, std::milli>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
 
 // Where ImGui keeps the user's panel arrangement between runs.
 std::string ini_path() {
@@ -77,12 +100,16 @@ class DesktopApp {
     if (options_.screenshot) {
       while (!job_.wait(0.1) && !glfwWindowShouldClose(window_)) glfwPollEvents();
       report_analysis();
+      // ...and for the graphs and the first dance made from it.
+      adopt_analysis();
+      if (preparing_.valid()) preparing_.wait();
     }
     double last_time = glfwGetTime();
     int rendered = 0;
     while (!glfwWindowShouldClose(window_)) {
       glfwPollEvents();
-      if (!dropped_.empty()) {
+      // Clips join only while no dance is being prepared from the library (which reads it).
+      if (!dropped_.empty() && !preparing_.valid()) {
         add_to_library(dropped_);
         dropped_.clear();
       }
@@ -91,9 +118,12 @@ class DesktopApp {
       const double seconds = options_.screenshot ? 1.0 / 60.0 : std::min(now - last_time, 0.1);
       last_time = now;
 
+      const double frame_start = thread_cpu_ms();
       draw_frame(seconds);
+      record_frame_time(thread_cpu_ms() - frame_start);
       if (options_.screenshot && ++rendered >= options_.frames) {
         stop_analysis();
+        report_frame_times();
         return take_screenshot();
       }
       glfwSwapBuffers(window_);
@@ -102,6 +132,7 @@ class DesktopApp {
       }
     }
     stop_analysis();
+    report_frame_times();
     return 0;
   }
 
@@ -200,17 +231,272 @@ class DesktopApp {
     std::fputs(analysis_report(job_).c_str(), stderr);
   }
 
+  // Shows one library clip (the timeline shows it as a single segment).
   void select(int index) {
     current_ = index;
+    showing_dance_ = false;
     const Clip& clip = library_.clips()[static_cast<size_t>(index)].clip;
-    stage_.prepare(clip);
-    transport_.load(clip.frame_count, clip.fps);
-    glm::vec3 box_min, box_max;
-    stage_.body_envelope(0, box_min, box_max);
-    const ui::Rect& view = layout_.viewport;
-    camera_.frame(box_min, box_max, view.height > 0.0f ? view.width / view.height : 16.0f / 9.0f);
-    followed_root_ = stage_.root_position(0);
+    single_name_ = {clip.name};
+    single_segment_ = {{0, 0, std::max(clip.frame_count - 1, 0)}};
+    single_starts_ = {0, clip.frame_count};
+    show(clip, true);
     glfwSetWindowTitle(window_, ("Kinesphere - " + clip.name).c_str());
+  }
+
+  // Puts `clip` in the viewport: from its first frame with the camera framing it, or, for an
+  // edited dance, keeping the playhead and the camera.
+  void show(const Clip& clip, bool from_start) {
+    stage_.prepare(clip);
+    if (from_start) {
+      transport_.load(clip.frame_count, clip.fps);
+      glm::vec3 box_min, box_max;
+      stage_.body_envelope(0, box_min, box_max);
+      const ui::Rect& view = layout_.viewport;
+      camera_.frame(box_min, box_max, view.height > 0.0f ? view.width / view.height : 16.0f / 9.0f);
+    } else {
+      transport_.reload(clip.frame_count, clip.fps);
+    }
+    followed_root_ = stage_.root_position(transport_.frame());
+  }
+
+  // The clip the viewport plays: the baked dance, or the library clip picked last.
+  const Clip* shown_clip() const {
+    if (showing_dance_) return composer_->dance();
+    if (current_ < 0) return nullptr;
+    return &library_.clips()[static_cast<size_t>(current_)].clip;
+  }
+
+  PolicyOptions policy_options() const {
+    PolicyOptions options;
+    options.kind = graph_settings_.policy;
+    options.seed = graph_settings_.seed;
+    return options;
+  }
+
+  // Once an analysis is ready, a worker thread matches the clips, builds the graphs from the
+  // sliders and composes a first dance with the default rule (for a big library the graph
+  // library alone takes a good part of a second), so the window never waits for it.
+  void adopt_analysis() {
+    const std::shared_ptr<const CachedAnalysis>& result = job_.result();
+    if (result && result.get() != adopted_ && !preparing_.valid()) {
+      adopted_ = result.get();
+      const GraphParams params = graph_settings_.params;
+      const PolicyOptions policy = policy_options();
+      const int transitions = graph_settings_.transitions;
+      // The library is not changed while this runs (dropped files wait, see run()).
+      preparing_ = std::async(std::launch::async, [this, result, params, policy, transitions] {
+        return prepare_composer(result, library_.clips(), library_.paths(), params, policy,
+                                transitions);
+      });
+    }
+    if (!preparing_.valid() ||
+        preparing_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+      return;
+    }
+    PreparedComposer ready = preparing_.get();
+    composer_ = std::move(ready.composer);
+    alternatives_cut_ = -2;
+    graph_message_.clear();
+    dance_message_.clear();
+    if (!composer_->has_library()) {
+      graph_message_ = ready.error;
+      std::fprintf(stderr, "kinesphere: %s\n", graph_message_.c_str());
+      return;
+    }
+    clip_names_.clear();
+    for (const LibraryClip& clip : composer_->analysis()->clips) clip_names_.push_back(clip.name);
+    colours_ = ui::clip_colours(clip_names_);
+    if (!composer_->has_graphs()) {
+      graph_message_ = ready.error;
+      return;
+    }
+    std::fprintf(stderr,
+                 "kinesphere: graphs rebuilt in %.2f ms: MG %" PRId64
+                 " transitions (%.1f %% of "
+                 "frames), %s %" PRId64 " transitions (%.1f %%)\n",
+                 composer_->rebuild_ms(), composer_->mg().stats.transitions_kept,
+                 100.0 * composer_->mg().stats.coverage,
+                 graph_method_name(composer_->lma().params.method),
+                 composer_->lma().stats.transitions_kept, 100.0 * composer_->lma().stats.coverage);
+    // Sliders moved while the worker ran: the graphs follow them now (milliseconds).
+    const GraphParams& now = graph_settings_.params;
+    const GraphParams& then = ready.built_with;
+    if (now.t_mg != then.t_mg || now.t_lma != then.t_lma || now.w_body != then.w_body ||
+        now.w_effort != then.w_effort || now.w_shape != then.w_shape ||
+        now.w_space != then.w_space || now.method != then.method) {
+      rebuild_graphs();
+    }
+    if (composer_->composition().empty()) {
+      dance_message_ = ready.error + " (try lower Posture or Style thresholds in the Graph panel)";
+      std::fprintf(stderr, "kinesphere: %s\n", ready.error.c_str());
+      return;
+    }
+    showing_dance_ = true;
+    shown_dance_version_ = -1;
+    std::fprintf(
+        stderr, "kinesphere: composed a dance of %zu transitions, %.1f s%s%s\n",
+        composer_->composition().transitions.size(),
+        static_cast<double>(composer_->composition().frame_count()) / 30.0,
+        composer_->dance() ? "" : "; it cannot be played: ", composer_->bake_error().c_str());
+  }
+
+  void rebuild_graphs() {
+    const Status built = composer_->rebuild(graph_settings_.params);
+    graph_message_ = built ? "" : built.error().message;
+  }
+
+  void generate_dance() {
+    const Status made = composer_->generate(policy_options(), graph_settings_.transitions);
+    dance_message_ = made ? ""
+                          : "Could not compose a dance: " + made.error().message +
+                                " (try lower Posture or Style thresholds in the Graph panel)";
+    if (made) showing_dance_ = true;
+    shown_dance_version_ = -1;  // a new dance starts from its beginning, framed anew
+  }
+
+  // After an edit (or undo, redo), the viewport and the timeline show the new dance; the bake
+  // happened once, in the composer.
+  void sync_dance() {
+    if (!showing_dance_ || composer_->dance_version() == shown_dance_version_) return;
+    const bool from_start = shown_dance_version_ < 0;
+    shown_dance_version_ = composer_->dance_version();
+    const Composition& dance = composer_->composition();
+    dance_segments_.clear();
+    cut_scores_.clear();
+    for (const CompositionSegment& s : dance.segments) {
+      dance_segments_.push_back({s.clip, s.first, s.last});
+    }
+    for (const CompositionTransition& t : dance.transitions) cut_scores_.push_back(t.score);
+    if (const Clip* baked = composer_->dance()) {
+      show(*baked, from_start);
+      glfwSetWindowTitle(window_, "Kinesphere - dance");
+    } else if (!composer_->bake_error().empty()) {
+      dance_message_ = "The dance cannot be played: " + composer_->bake_error();
+    }
+  }
+
+  // The alternatives at the cut nearest the playhead, ranked again only when the cut, the
+  // dance or the graphs changed.
+  const std::vector<ui::TransitionAlternative>& alternatives(int cut) {
+    if (cut != alternatives_cut_ || composer_->dance_version() != alternatives_dance_ ||
+        composer_->graph_version() != alternatives_graph_) {
+      alternatives_cut_ = cut;
+      alternatives_dance_ = composer_->dance_version();
+      alternatives_graph_ = composer_->graph_version();
+      alternatives_ = composer_->alternatives(cut);
+    }
+    return alternatives_;
+  }
+
+  void apply(const ui::TimelineRequest& request, int cut) {
+    Status done = Ok{};
+    if (request.undo) composer_->undo();
+    if (request.redo) composer_->redo();
+    if (request.regenerate) {
+      done = composer_->regenerate_from(transport_.frame(), policy_options(),
+                                        graph_settings_.transitions);
+    }
+    if (request.pick >= 0 && static_cast<size_t>(request.pick) < alternatives_.size()) {
+      done = composer_->take_alternative(cut, alternatives_[static_cast<size_t>(request.pick)],
+                                         policy_options());
+    }
+    if (!done) dance_message_ = done.error().message;
+    if (done && (request.regenerate || request.pick >= 0)) dance_message_.clear();
+  }
+
+  void draw_composing_panels() {
+    ui::GraphView graph;
+    graph.ready = composer_->has_graphs();
+    if (composer_->has_graphs()) {
+      graph.mg = &composer_->mg().stats;
+      graph.lma = &composer_->lma().stats;
+      graph.rebuild_ms = &composer_->rebuild_ms();
+      graph.mixed_skeleton_cuts = composer_->mixed_skeleton_rows();
+    }
+    if (composer_->analysis() != nullptr) {
+      graph.posture_floor = composer_->analysis()->recipe.min_posture;
+    }
+    graph.message = &graph_message_;
+    if (composer_->has_library()) graph.rebuild = [this] { rebuild_graphs(); };
+    const ui::GraphRequest asked =
+        ui::draw_graph_panel(graph_settings_, graph, layout_.graph, relayout_);
+    if (asked.generate && composer_->has_graphs()) generate_dance();
+    sync_dance();
+
+    ui::TimelineView view;
+    int cut = -1;
+    const bool dance = showing_dance_ && composer_->dance() != nullptr;
+    if (dance) {
+      view.segment_starts = composer_->segment_starts();
+      view.segments = dance_segments_;
+      view.clip_names = clip_names_;
+      view.colours = &colours_;
+      cut = ui::nearest_cut(view.segment_starts, transport_.frame());
+      view.selected_cut = cut;
+      view.cut_scores = cut_scores_;
+      view.alternatives = alternatives(cut);
+      view.title = "Dance";
+      view.is_dance = true;
+      view.can_undo = composer_->can_undo();
+      view.can_redo = composer_->can_redo();
+      view.can_regenerate = composer_->has_graphs();
+      view.ghost = &show_ghost_;
+    } else if (current_ >= 0) {
+      view.segment_starts = single_starts_;
+      view.segments = single_segment_;
+      view.clip_names = single_name_;
+      view.title = single_name_.front();
+      view.dance_available = composer_->dance() != nullptr;
+    }
+    view.message = dance_message_;
+    const ui::TimelineRequest asked_timeline =
+        ui::draw_timeline_panel(transport_, view, layout_.timeline, relayout_);
+    if (dance) apply(asked_timeline, cut);
+    if (!dance && asked_timeline.show_dance && composer_->dance() != nullptr) {
+      showing_dance_ = true;
+      shown_dance_version_ = -1;
+    }
+    sync_dance();
+  }
+
+  void record_frame_time(double ms) {
+    // Frames while a dance plays are what the budget is about; the first one also prepares the
+    // baked dance for drawing (once), so it is counted apart.
+    if (!showing_dance_) return;
+    if (dance_frames_ == 0) {
+      first_dance_frame_ms_ = ms;
+    } else {
+      frame_ms_sum_ += ms;
+      if (ms > frame_ms_max_) {
+        frame_ms_max_ = ms;
+        slowest_frame_ = dance_frames_;
+      }
+    }
+    ++dance_frames_;
+  }
+
+  void report_frame_times() {
+    if (dance_frames_ < 2) return;
+    std::fprintf(
+        stderr,
+        "kinesphere: UI thread CPU time per frame with the dance: first %.2f ms, then mean "
+        "%.2f ms, max %.2f ms (frame %d) over %d frames\n",
+        first_dance_frame_ms_, frame_ms_sum_ / (dance_frames_ - 1), frame_ms_max_, slowest_frame_,
+        dance_frames_ - 1);
+  }
+
+  // While the playhead approaches a cut (the last second before it): the dance frame of the
+  // cut, and the one just after its blend, whose pose the ghost shows; -1 for no ghost.
+  int ghost_frame(int* cut_frame = nullptr) const {
+    if (!show_ghost_ || !showing_dance_ || composer_->dance() == nullptr) return -1;
+    const std::vector<int64_t>& starts = composer_->segment_starts();
+    if (starts.size() < 3) return -1;
+    const int64_t now = transport_.frame();
+    const auto next = std::upper_bound(starts.begin() + 1, starts.end() - 1, now);
+    if (next == starts.end() - 1 || *next - now > kGhostLead) return -1;
+    if (cut_frame != nullptr) *cut_frame = static_cast<int>(*next);
+    return static_cast<int>(
+        std::min<int64_t>(*next + BlendOptions{}.window, composer_->dance()->frame_count - 1));
   }
 
   // Keeps the dancer in view: the camera travels with the root across the floor, so that the
@@ -229,33 +515,34 @@ class DesktopApp {
     const ImGuiIO& io = ImGui::GetIO();
     const bool resized = io.DisplaySize.x != display_size_.x || io.DisplaySize.y != display_size_.y;
     // The first frame leaves the arrangement from ImGui's ini alone; later resizes lay out anew.
-    const bool relayout = resized && display_size_.x > 0.0f;
+    relayout_ = resized && display_size_.x > 0.0f;
     display_size_ = io.DisplaySize;
     layout_ = ui::default_layout(io.DisplaySize.x, io.DisplaySize.y, ui_scale_);
 
-    ui::apply_playback_shortcuts(transport_);
+    const ui::TimelineRequest keys = ui::apply_timeline_keys(transport_);
+    if (showing_dance_) apply(keys, -1);
     viewport_input_.update(camera_, layout_.viewport);
     const std::vector<LoadedClip>& clips = library_.clips();
     const int picked =
-        ui::draw_library_panel({clips, library_.failed(), current_}, layout_.library, relayout);
-    const std::string name = current_ >= 0 ? clips[static_cast<size_t>(current_)].clip.name : "";
-    ui::draw_playback_panel(transport_, name, layout_.playback, relayout);
+        ui::draw_library_panel({clips, library_.failed(), current_}, layout_.library, relayout_);
     if (picked >= 0) select(picked);
     if (job_.poll()) report_analysis();
+    adopt_analysis();
     const ui::AnalysisAction action =
-        analysis_panel_.draw(analysis_view(job_), layout_.analysis, relayout, glfwGetTime());
+        analysis_panel_.draw(analysis_view(job_), layout_.analysis, relayout_, glfwGetTime());
     if (action == ui::AnalysisAction::run) start_analysis(false);
     if (action == ui::AnalysisAction::cancel) job_.cancel();
+    draw_composing_panels();
 
     transport_.advance(seconds);
-    if (current_ >= 0) follow_dancer();
+    if (shown_clip() != nullptr) follow_dancer();
 
     int width = 0, height = 0;
     glfwGetFramebufferSize(window_, &width, &height);
     glViewport(0, 0, width, height);
     glClearColor(kBackground[0], kBackground[1], kBackground[2], 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (current_ >= 0 && io.DisplaySize.x > 0.0f && io.DisplaySize.y > 0.0f) {
+    if (shown_clip() != nullptr && io.DisplaySize.x > 0.0f && io.DisplaySize.y > 0.0f) {
       draw_viewport(width / io.DisplaySize.x, height / io.DisplaySize.y, height);
     }
     ImGui::Render();
@@ -272,9 +559,12 @@ class DesktopApp {
     const int y = framebuffer_height - static_cast<int>((view.y + view.height) * scale_y);
     if (w <= 0 || h <= 0) return;
     glViewport(x, y, w, h);
-    const Clip& clip = library_.clips()[static_cast<size_t>(current_)].clip;
     const render::CameraMatrices camera = camera_.matrices(static_cast<float>(w) / h);
-    stage_.draw(clip, transport_.frame(), transport_.phase(), camera);
+    stage_.draw(*shown_clip(), transport_.frame(), transport_.phase(), camera);
+    int cut_frame = 0;
+    if (const int ghost = ghost_frame(&cut_frame); ghost >= 0) {
+      stage_.draw_ghost(*shown_clip(), ghost, cut_frame, camera);
+    }
     int width = 0, height = 0;
     glfwGetFramebufferSize(window_, &width, &height);
     glViewport(0, 0, width, height);
@@ -313,9 +603,37 @@ class DesktopApp {
   render::OrbitCamera camera_;
   ui::ViewportInput viewport_input_;
   ui::PanelLayout layout_;
+  bool relayout_ = false;  // the window was resized this frame: panels go to their places
   ImVec2 display_size_{0.0f, 0.0f};
   float ui_scale_ = 1.0f;
   glm::vec3 followed_root_{0.0f};
+
+  // Composing: graphs, dance and what the timeline shows of it. Never null.
+  std::unique_ptr<DanceComposer> composer_ = std::make_unique<DanceComposer>();
+  const CachedAnalysis* adopted_ = nullptr;  // the analysis the composer was given
+  ui::GraphSettings graph_settings_;
+  std::string graph_message_;
+  std::string dance_message_;
+  bool showing_dance_ = false;
+  int shown_dance_version_ = -1;         // -1: the next dance shown starts from its beginning
+  std::vector<std::string> clip_names_;  // analysis order
+  ui::ClipColours colours_;
+  std::vector<ui::TimelineSegment> dance_segments_;
+  std::vector<double> cut_scores_;
+  std::vector<ui::TransitionAlternative> alternatives_;
+  bool show_ghost_ = true;
+  int alternatives_cut_ = -2, alternatives_dance_ = -1, alternatives_graph_ = -1;
+  // The single clip the timeline shows while no dance plays.
+  std::vector<std::string> single_name_;
+  std::vector<ui::TimelineSegment> single_segment_;
+  std::vector<int64_t> single_starts_;
+  // UI thread time per frame while a dance plays.
+  int dance_frames_ = 0;
+  double first_dance_frame_ms_ = 0.0, frame_ms_sum_ = 0.0, frame_ms_max_ = 0.0;
+  int slowest_frame_ = 0;
+  // The background preparation of a new analysis; declared last, so that it is waited for
+  // before anything it reads goes away.
+  std::future<PreparedComposer> preparing_;
 };
 
 }  // namespace

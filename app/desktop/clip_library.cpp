@@ -20,6 +20,7 @@ void ClipLibrary::load(const std::string& path) {
     Result<LoadedClip> loaded = load_clip(path);
     if (loaded) {
       clips_.push_back(std::move(loaded).value());
+      paths_.push_back(path);
     } else {
       failed_.push_back({path, loaded.error().message});
     }

@@ -19,6 +19,8 @@ class ClipLibrary {
 
   /// The loaded clips.
   const std::vector<LoadedClip>& clips() const { return clips_; }
+  /// The file each clip was read from (same order as clips()).
+  const std::vector<std::string>& paths() const { return paths_; }
   /// The files that could not be loaded.
   const std::vector<ui::FailedFile>& failed() const { return failed_; }
 
@@ -26,6 +28,7 @@ class ClipLibrary {
   void load(const std::string& path);
 
   std::vector<LoadedClip> clips_;
+  std::vector<std::string> paths_;
   std::vector<ui::FailedFile> failed_;
 };
 

@@ -28,7 +28,14 @@ class Stage {
   /// [0, 1] marks how much of the path has been travelled.
   void draw(const Clip& clip, int frame, float phase, const render::CameraMatrices& camera);
 
-  /// World position of the root joint at `frame` of the prepared clip.
+  /// Draws a pale "ghost" of `clip` (the one last prepared) in its pose at `frame`, moved
+  /// across the floor to where the body is at frame `place_at`: e.g. the pose a coming cut
+  /// leads into, shown where the cut happens.
+  void draw_ghost(const Clip& clip, int frame, int place_at, const render::CameraMatrices& camera);
+
+  /// World position of the body's anchor at `frame` of the prepared clip: the root joint, or,
+  /// when the root stays put while the body travels (a Bandai reference joint), the first joint
+  /// below it that moves.
   glm::vec3 root_position(int frame) const;
   /// The space the dancer's body takes over the whole prepared clip (every joint, relative to
   /// the root's place on the floor), placed where the root is at `frame`: what the camera
@@ -41,10 +48,12 @@ class Stage {
   render::TrajectoryDrawer trajectory_;
   std::vector<glm::vec3> positions_;  // every joint at every frame, frame-major
   int joint_count_ = 0;
+  int anchor_ = 0;  // the joint the camera follows; the joints before it are not drawn
   float floor_height_ = 0.0f;
   glm::vec3 envelope_min_{0.0f};  // relative to the root's (x, 0, z)
   glm::vec3 envelope_max_{0.0f};
   Pose pose_;
+  Pose ghost_pose_;
 };
 
 }  // namespace ks::desktop

@@ -1,5 +1,7 @@
 # Desktop app tests. Unit tests of the UI logic that needs no window:
-foreach(test_name transport_test panel_layout_test orbit_camera_test stage_timer_test)
+foreach(test_name transport_test panel_layout_test orbit_camera_test stage_timer_test
+                  timeline_geometry_test segment_colours_test timeline_keys_test
+                  transition_alternatives_test)
   add_executable(${test_name} ${test_name}.cpp)
   target_link_libraries(${test_name} PRIVATE ks_test_main kinesphere_ui)
   doctest_discover_tests(${test_name} TEST_PREFIX "${test_name}: ")
@@ -11,9 +13,12 @@ add_library(ks_desktop_logic STATIC
   ${PROJECT_SOURCE_DIR}/app/desktop/analysis_cache_location.cpp
   ${PROJECT_SOURCE_DIR}/app/desktop/analysis_job.cpp
   ${PROJECT_SOURCE_DIR}/app/desktop/analysis_view.cpp
+  ${PROJECT_SOURCE_DIR}/app/desktop/clip_library.cpp
+  ${PROJECT_SOURCE_DIR}/app/desktop/dance_composer.cpp
   ${PROJECT_SOURCE_DIR}/app/desktop/desktop_options.cpp)
 target_link_libraries(ks_desktop_logic PUBLIC kinesphere_ui kinesphere_core PRIVATE ks_flags)
-foreach(test_name desktop_options_test analysis_cache_location_test analysis_job_test)
+foreach(test_name desktop_options_test analysis_cache_location_test analysis_job_test
+                  dance_composer_test)
   add_executable(${test_name} ${test_name}.cpp)
   target_link_libraries(${test_name} PRIVATE ks_test_main ks_desktop_logic)
   doctest_discover_tests(${test_name} TEST_PREFIX "${test_name}: ")

@@ -1,5 +1,6 @@
 // End to end: the desktop program renders the default CMU library under Xvfb and saves a
-// screenshot; the dancer must be in it, in the bone colour, inside the viewport and well framed.
+// screenshot; the dancer must be in it, in the bone colour, inside the viewport and well framed,
+// and the timeline must show the composed dance as segments of several colours with cut markers.
 // The analysis finishes (or is loaded from the saved one) before the screenshot; the program
 // survives broken files, tiny windows and being closed while the analysis runs.
 
@@ -24,6 +25,7 @@
 
 #include "render/skeleton_drawer.h"
 #include "ui/panel_layout.h"
+#include "ui/segment_colours.h"
 
 namespace {
 
@@ -214,6 +216,54 @@ void check_analysis_bars_are_full(const fs::path& png) {
   CHECK_MESSAGE(bar_pixels > 3 * 150 * 12, "the analysis panel does not show three full bars");
 }
 
+// The timeline shows the composed dance: segments in at least two of the clips' colours (each a
+// sizeable area) and at least two cut markers (columns of the marker colour as tall as the
+// strip). `clip_names` are the analysed clips in order, which decide the colours.
+void check_timeline_shows_the_dance(const fs::path& png,
+                                    const std::vector<std::string>& clip_names) {
+  const Image image = load_png(png);
+  REQUIRE(image.width > 0);
+  const ks::ui::Rect panel = ks::ui::default_layout(static_cast<float>(image.width),
+                                                    static_cast<float>(image.height), 1.0f)
+                                 .timeline;
+  const ks::ui::ClipColours colours = ks::ui::clip_colours(clip_names);
+  std::vector<int> pixels(colours.colours.size(), 0);
+  std::vector<int> marker_column(static_cast<size_t>(image.width), 0);
+  const int x0 = static_cast<int>(panel.x), x1 = static_cast<int>(panel.x + panel.width);
+  const int y0 = static_cast<int>(panel.y), y1 = static_cast<int>(panel.y + panel.height);
+  for (int y = y0; y < y1 && y < image.height; ++y) {
+    for (int x = x0; x < x1 && x < image.width; ++x) {
+      const unsigned char* p = image.at(x, y);
+      for (size_t c = 0; c < colours.colours.size(); ++c) {
+        const ks::ui::SegmentColour& want = colours.colours[c];
+        if (std::abs(p[0] - want.r * 255.0f) < 4.0f && std::abs(p[1] - want.g * 255.0f) < 4.0f &&
+            std::abs(p[2] - want.b * 255.0f) < 4.0f) {
+          ++pixels[c];
+        }
+      }
+      // Markers are (235, 235, 240), or (255, 236, 120) for the selected cut; text is pure grey.
+      if ((std::abs(p[0] - 235) < 3 && std::abs(p[1] - 235) < 3 && std::abs(p[2] - 240) < 3) ||
+          (p[0] > 250 && std::abs(p[1] - 236) < 3 && std::abs(p[2] - 120) < 3)) {
+        ++marker_column[static_cast<size_t>(x)];
+      }
+    }
+  }
+  int coloured_segments = 0;
+  for (size_t c = 0; c < pixels.size(); ++c) {
+    MESSAGE("timeline pixels of " << clip_names[c] << ": " << pixels[c]);
+    if (pixels[c] > 1500) ++coloured_segments;
+  }
+  CHECK_MESSAGE(coloured_segments >= 2, "the timeline does not show segments of two clips");
+  int markers = 0;
+  for (int x = x0 + 1; x < x1 && x < image.width; ++x) {
+    const bool tall = marker_column[static_cast<size_t>(x)] >= 25;
+    const bool was_tall = marker_column[static_cast<size_t>(x) - 1] >= 25;
+    if (tall && !was_tall) ++markers;
+  }
+  MESSAGE("cut markers on the timeline: " << markers);
+  CHECK_MESSAGE(markers >= 2, "the timeline shows no cut markers");
+}
+
 }  // namespace
 
 TEST_CASE("the default library shows a dancer in the viewport") {
@@ -223,9 +273,15 @@ TEST_CASE("the default library shows a dancer in the viewport") {
   const fs::path png = fs::path(KS_APP_TEST_DIR) / "default_library.png";
   const fs::path log = fs::path(KS_APP_TEST_DIR) / "default_library.log";
   const int status = run_app_under_xvfb("", png, log);
-  CHECK_MESSAGE(status == 0, "kinesphere exited with " << status << ": " << read_text(log));
+  const std::string errors = read_text(log);
+  CHECK_MESSAGE(status == 0, "kinesphere exited with " << status << ": " << errors);
   check_dancer_is_shown(png);
   check_analysis_bars_are_full(png);
+  // The dancer plays the composed dance, shown on the timeline.
+  CHECK_MESSAGE(contains(errors, "composed a dance of 12 transitions"), errors);
+  CHECK_MESSAGE(!contains(errors, "cannot be played"), errors);
+  CHECK_MESSAGE(contains(errors, "graphs rebuilt in"), errors);
+  check_timeline_shows_the_dance(png, {"01_01", "01_03", "Boxing_Toes"});
 }
 
 TEST_CASE("the analysis is saved, and the next start loads it instead of analysing again") {

@@ -1,4 +1,4 @@
-// The playhead the playback panel and the keyboard drive: looping, stopping at the end,
+// The playhead the timeline and the keyboard drive: looping, stopping at the end,
 // stepping and seeking stay inside the clip.
 
 #include <doctest/doctest.h>
@@ -84,4 +84,23 @@ TEST_CASE("seeking clamps and keeps play or pause; a new clip plays from its beg
   CHECK(t.frame() == 0);
   CHECK(t.fps() == 120.0);
   CHECK(t.speed() == doctest::Approx(4.0));
+}
+
+TEST_CASE("reloading an edited clip keeps the playhead, play state, loop and speed") {
+  ks::ui::Transport t;
+  t.load(300, 30.0);
+  t.set_loop(false);
+  t.set_speed(0.5);
+  t.seek(120);
+  t.toggle_playing();  // paused
+  t.reload(400, 30.0);
+  CHECK(t.frame() == 120);
+  CHECK_FALSE(t.playing());
+  CHECK_FALSE(t.loop());
+  CHECK(t.speed() == doctest::Approx(0.5));
+  CHECK(t.frame_count() == 400);
+  t.reload(100, 30.0);  // shorter than the playhead: it moves to the new end
+  CHECK(t.frame() == 99);
+  t.reload(0, 30.0);
+  CHECK(t.frame() == 0);
 }

@@ -1,0 +1,278 @@
+#include "app/desktop/dance_composer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <map>
+
+#include "core/synthesis/transition_blend.h"
+#include "ui/graph_panel.h"
+
+namespace ks::desktop {
+namespace {
+
+// One spelling per file, so "./a.bvh" and "/x/a.bvh" match.
+std::string same_file_key(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
+  return ec ? path : canonical.string();
+}
+
+// Clips that can be blended into one another share the joint hierarchy: a group number each.
+std::vector<int> skeleton_groups(std::span<const Clip> clips) {
+  std::vector<int> group(clips.size(), -1);
+  std::vector<size_t> first_of_group;
+  for (size_t i = 0; i < clips.size(); ++i) {
+    const Skeleton& s = clips[i].skeleton;
+    for (size_t g = 0; g < first_of_group.size() && group[i] < 0; ++g) {
+      const Skeleton& t = clips[first_of_group[g]].skeleton;
+      bool same =
+          s.joints.size() == t.joints.size() && clips[i].fps == clips[first_of_group[g]].fps;
+      for (size_t j = 0; same && j < s.joints.size(); ++j) {
+        same = s.joints[j].parent == t.joints[j].parent;
+      }
+      if (same) group[i] = static_cast<int>(g);
+    }
+    if (group[i] < 0) {
+      group[i] = static_cast<int>(first_of_group.size());
+      first_of_group.push_back(i);
+    }
+  }
+  return group;
+}
+
+}  // namespace
+
+Result<std::vector<Clip>> clips_in_analysis_order(const CachedAnalysis& analysis,
+                                                  std::span<const LoadedClip> clips,
+                                                  std::span<const std::string> paths) {
+  std::map<std::string, size_t> index_of;
+  for (size_t i = 0; i < clips.size() && i < paths.size(); ++i) {
+    index_of.emplace(same_file_key(paths[i]), i);
+  }
+  std::vector<Clip> ordered;
+  ordered.reserve(analysis.clips.size());
+  for (const LibraryClip& analysed : analysis.clips) {
+    const auto it = index_of.find(same_file_key(analysed.path));
+    if (it == index_of.end()) {
+      return Error{"the analysed clip " + analysed.path + " is not loaded"};
+    }
+    const Clip& clip = clips[it->second].clip;
+    if (clip.frame_count != analysed.frames) {
+      return Error{"the analysed clip " + analysed.path + " has " +
+                   std::to_string(analysed.frames) + " frames but was loaded with " +
+                   std::to_string(clip.frame_count) + "; analyse the library again"};
+    }
+    ordered.push_back(clip);
+  }
+  return ordered;
+}
+
+Status DanceComposer::set_library(std::shared_ptr<const CachedAnalysis> analysis,
+                                  std::vector<Clip> clips) {
+  analysis_.reset();
+  table_ = nullptr;
+  built_ = false;
+  editor_.reset();
+  dance_.reset();
+  if (!analysis) return Error{"no analysis"};
+  if (clips.size() != analysis->clips.size()) {
+    return Error{"the analysis and the clips given differ in number"};
+  }
+  std::vector<int32_t> frame_counts;
+  for (const Clip& clip : clips) frame_counts.push_back(clip.frame_count);
+  // A transition between two skeletons could never be played: leave such rows out, so every
+  // dance the graphs allow can be baked (a copy only for libraries that mix skeletons).
+  const std::vector<int> group = skeleton_groups(clips);
+  const CandidateTable& all = analysis->candidates;
+  filtered_.clear();
+  mixed_rows_ = 0;
+  table_ = &all;
+  if (std::any_of(group.begin(), group.end(), [](int g) { return g != 0; })) {
+    for (size_t k = 0; k < all.size(); ++k) {
+      const size_t a = static_cast<size_t>(all.src_clip[k]),
+                   b = static_cast<size_t>(all.dst_clip[k]);
+      if (a < group.size() && b < group.size() && group[a] != group[b]) {
+        ++mixed_rows_;
+      } else {
+        filtered_.push_back(all.row(k));
+      }
+    }
+    table_ = &filtered_;
+  }
+  if (Status s = builder_.set_library(*table_, frame_counts); !s) {
+    table_ = nullptr;
+    return s;
+  }
+  analysis_ = std::move(analysis);
+  clips_ = std::move(clips);
+  editor_.emplace(std::move(frame_counts));
+  dance_changed();
+  return Ok{};
+}
+
+Status DanceComposer::rebuild(const GraphParams& params) {
+  if (!has_library()) return Error{"no analysis"};
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  GraphParams mg = params;
+  mg.method = GraphMethod::mg;
+  GraphParams lma = params;
+  lma.method = ui::compared_lma_method(params.method);
+  Status built = builder_.build(mg, mg_);
+  if (built) built = builder_.build(lma, lma_);
+  rebuild_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  built_ = static_cast<bool>(built);
+  walked_mg_ = params.method == GraphMethod::mg;
+  ++graph_version_;
+  return built;
+}
+
+const Composition& DanceComposer::composition() const {
+  static const Composition kEmpty;
+  return editor_ ? editor_->composition() : kEmpty;
+}
+
+Status DanceComposer::generate(const PolicyOptions& options, int transitions) {
+  if (!built_) return Error{"the graphs are not built"};
+  Result<Composition> dance = compose(walked(), *table_, options, transitions);
+  if (!dance) return dance.error();
+  if (Status s = editor_->set(std::move(dance).value()); !s) return s;
+  dance_changed();
+  return Ok{};
+}
+
+Status DanceComposer::regenerate_from(int64_t frame, const PolicyOptions& options,
+                                      int transitions) {
+  if (!built_) return Error{"the graphs are not built"};
+  const Composition& now = composition();
+  if (now.empty()) return generate(options, transitions);
+  const MotionGraph& graph = walked();
+  const CompositionLocation at = locate_frame(now, starts_, frame);
+  if (at.segment < 0) return Error{"the playhead is outside the dance"};
+  // The policy continues from a segment's first frame, which must still be in the graph (the
+  // sliders may have moved since the dance was made).
+  int32_t keep = at.segment;
+  while (keep > 0 && !graph.kept(now.segments[static_cast<size_t>(keep)].clip,
+                                 now.segments[static_cast<size_t>(keep)].first)) {
+    --keep;
+  }
+  const CompositionSegment& from = now.segments[static_cast<size_t>(keep)];
+  if (!graph.kept(from.clip, from.first)) {
+    return Error{"the graph as set now no longer reaches this part of the dance: generate anew"};
+  }
+  const int32_t played = keep == at.segment ? at.frame - from.first + 1 : 0;
+  const int more = std::max(transitions - keep, 1);
+  const Status s = editor_->edit([&](Composition& d) -> Status {
+    d.segments.resize(static_cast<size_t>(keep) + 1);
+    d.transitions.resize(static_cast<size_t>(keep));
+    // The first new cut comes after the playhead: its interval reaches at least that far.
+    PolicyOptions first = options;
+    if (played > first.min_interval) {
+      first.max_interval = played + (options.max_interval - options.min_interval);
+      first.min_interval = played;
+    }
+    if (Status step = extend_composition(graph, *table_, first, 1, d); !step) {
+      return step;
+    }
+    if (more == 1) return Ok{};
+    return extend_composition(graph, *table_, options, more - 1, d);
+  });
+  if (s) dance_changed();
+  return s;
+}
+
+Status DanceComposer::take_alternative(int cut, const ui::TransitionAlternative& alternative,
+                                       const PolicyOptions& options) {
+  if (!built_) return Error{"the graphs are not built"};
+  const Composition& now = composition();
+  if (cut < 0 || static_cast<size_t>(cut) >= now.transitions.size()) {
+    return Error{"no such cut"};
+  }
+  if (alternative.row < 0 || static_cast<size_t>(alternative.row) >= table_->size()) {
+    return Error{"no such transition"};
+  }
+  const int more = static_cast<int>(now.transitions.size()) - cut - 1;
+  const Status s = editor_->edit([&](Composition& d) -> Status {
+    d.segments.resize(static_cast<size_t>(cut) + 1);
+    d.transitions.resize(static_cast<size_t>(cut));
+    d.segments.back().last = alternative.src_frame;
+    const CompositionTransition t =
+        transition_from_candidate(*table_, alternative.row, alternative.score);
+    d.transitions.push_back(t);
+    d.segments.push_back({t.dst_clip, t.dst_frame + 1, t.dst_frame + 1});
+    return extend_composition(walked(), *table_, options, more, d);
+  });
+  if (s) dance_changed();
+  return s;
+}
+
+bool DanceComposer::undo() {
+  if (!editor_ || !editor_->undo()) return false;
+  dance_changed();
+  return true;
+}
+
+bool DanceComposer::redo() {
+  if (!editor_ || !editor_->redo()) return false;
+  dance_changed();
+  return true;
+}
+
+std::vector<ui::TransitionAlternative> DanceComposer::alternatives(int cut) const {
+  const Composition& c = composition();
+  if (!built_ || cut < 0 || static_cast<size_t>(cut) >= c.transitions.size()) return {};
+  const CompositionSegment& before = c.segments[static_cast<size_t>(cut)];
+  const CompositionTransition& t = c.transitions[static_cast<size_t>(cut)];
+  ui::AlternativeQuery query;
+  query.src_clip = t.src_clip;
+  query.src_frame = t.src_frame;
+  query.earliest_frame = before.first;
+  query.current_row = t.candidate_row;
+  return ui::rank_alternatives(walked(), query);
+}
+
+void DanceComposer::dance_changed() {
+  ++dance_version_;
+  const Composition& c = composition();
+  starts_ = segment_start_frames(c);
+  dance_.reset();
+  bake_error_.clear();
+  if (c.empty()) return;
+  Result<Clip> baked = bake_composition(c, clips_, BlendOptions{}, "dance");
+  if (baked) {
+    dance_ = std::move(baked).value();
+  } else {
+    bake_error_ = baked.error().message;
+  }
+}
+
+PreparedComposer prepare_composer(std::shared_ptr<const CachedAnalysis> analysis,
+                                  std::span<const LoadedClip> clips,
+                                  std::span<const std::string> paths, const GraphParams& params,
+                                  const PolicyOptions& policy, int transitions) {
+  PreparedComposer out;
+  out.composer = std::make_unique<DanceComposer>();
+  out.built_with = params;
+  if (!analysis) {
+    out.error = "Cannot compose: no analysis";
+    return out;
+  }
+  Result<std::vector<Clip>> ordered = clips_in_analysis_order(*analysis, clips, paths);
+  const Status set = ordered ? out.composer->set_library(analysis, std::move(ordered).value())
+                             : Status(ordered.error());
+  if (!set) {
+    out.error = "Cannot compose: " + set.error().message;
+    return out;
+  }
+  if (Status built = out.composer->rebuild(params); !built) {
+    out.error = built.error().message;
+    return out;
+  }
+  if (Status made = out.composer->generate(policy, transitions); !made) {
+    out.error = "Could not compose a dance: " + made.error().message;
+  }
+  return out;
+}
+
+}  // namespace ks::desktop

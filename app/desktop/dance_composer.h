@@ -1,0 +1,151 @@
+#pragma once
+// The composing side of the desktop program, without any drawing: the motion graphs of the
+// analysed library (the Motion Graph and an LMA graph, both rebuilt whenever a slider moves),
+// the dance composed from them with its undo history, and the dance baked into one clip for the
+// viewport (once per edit, never per frame).
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/base/result.h"
+#include "core/graph/motion_graph.h"
+#include "core/io/analysis_cache.h"
+#include "core/jobs/thread_pool.h"
+#include "core/motion/clip.h"
+#include "core/motion/clip_loader.h"
+#include "core/synthesis/composition.h"
+#include "core/synthesis/policy.h"
+#include "ui/transition_alternatives.h"
+
+namespace ks::desktop {
+
+/// The loaded clips in the analysis's clip order, matched by file path (the same file, however
+/// it was spelled) and frame count. Fails, naming the clip, when an analysed clip is not loaded
+/// or was loaded with another length. `paths[i]` is the file `clips[i]` was read from.
+Result<std::vector<Clip>> clips_in_analysis_order(const CachedAnalysis& analysis,
+                                                  std::span<const LoadedClip> clips,
+                                                  std::span<const std::string> paths);
+
+/// Graphs, dance and edit history of one analysed library. Used from one thread at a time (made
+/// on a worker, then handed to the UI thread). Not copied or moved: it points into itself.
+class DanceComposer {
+ public:
+  DanceComposer() = default;
+  DanceComposer(const DanceComposer&) = delete;
+  DanceComposer& operator=(const DanceComposer&) = delete;
+
+  /// Takes a finished analysis and its clips (in the analysis's order, see
+  /// clips_in_analysis_order); the graphs are built by the next rebuild(). The dance and its
+  /// history are cleared. On error nothing is kept.
+  Status set_library(std::shared_ptr<const CachedAnalysis> analysis, std::vector<Clip> clips);
+  /// True once set_library succeeded.
+  bool has_library() const { return analysis_ != nullptr; }
+  /// The analysis in use, or nullptr.
+  const CachedAnalysis* analysis() const { return analysis_.get(); }
+  /// The library's clips, in the analysis's order.
+  std::span<const Clip> clips() const { return clips_; }
+  /// The candidate table the graphs are built from: the analysis's, without the transitions
+  /// between clips of different skeletons (a dance cannot blend those).
+  const CandidateTable& table() const { return *table_; }
+  /// How many candidate transitions join clips of different skeletons and were left out.
+  int64_t mixed_skeleton_rows() const { return mixed_rows_; }
+
+  /// Rebuilds the Motion Graph and the LMA graph compared with it (ui::compared_lma_method of
+  /// params.method) from the sliders; the dance walks the graph of params.method. The dance is
+  /// left as it is.
+  Status rebuild(const GraphParams& params);
+  /// True once a rebuild succeeded.
+  bool has_graphs() const { return built_; }
+  /// Milliseconds the last rebuild of both graphs took (a reference, so a panel can read it
+  /// after a rebuild it triggered).
+  const double& rebuild_ms() const { return rebuild_ms_; }
+  /// The Motion Graph.
+  const MotionGraph& mg() const { return mg_; }
+  /// The LMA graph it is compared with.
+  const MotionGraph& lma() const { return lma_; }
+  /// The graph the dance walks.
+  const MotionGraph& walked() const { return walked_mg_ ? mg_ : lma_; }
+  /// Increases with every rebuild.
+  int graph_version() const { return graph_version_; }
+
+  /// Replaces the dance with a new one of `transitions` cuts (one undo step).
+  Status generate(const PolicyOptions& options, int transitions);
+  /// Keeps the dance up to dance frame `frame` and composes the rest anew, `transitions` cuts in
+  /// all (at least one after the playhead); the first new cut comes after `frame`.
+  Status regenerate_from(int64_t frame, const PolicyOptions& options, int transitions);
+  /// Replaces the transition at cut `cut` by `alternative` (from alternatives(cut)) and composes
+  /// the rest anew so the dance keeps its number of cuts.
+  Status take_alternative(int cut, const ui::TransitionAlternative& alternative,
+                          const PolicyOptions& options);
+  /// Goes back one edit; false when there is none.
+  bool undo();
+  /// Restores the last undone edit; false when there is none.
+  bool redo();
+  /// Whether there is an edit to undo.
+  bool can_undo() const { return editor_ && editor_->can_undo(); }
+  /// Whether there is an undone edit to restore.
+  bool can_redo() const { return editor_ && editor_->can_redo(); }
+
+  /// The current dance (empty before the first generate()).
+  const Composition& composition() const;
+  /// Dance frame at which each segment starts, plus the total.
+  const std::vector<int64_t>& segment_starts() const { return starts_; }
+  /// The dance baked into one clip, or nullptr (no dance, or it could not be baked).
+  const Clip* dance() const { return dance_ ? &*dance_ : nullptr; }
+  /// Why the dance could not be baked, or empty.
+  const std::string& bake_error() const { return bake_error_; }
+  /// Increases whenever the dance changes (edit, undo, redo, new library).
+  int dance_version() const { return dance_version_; }
+
+  /// The ranked alternatives at cut `cut` of the dance in the walked graph.
+  std::vector<ui::TransitionAlternative> alternatives(int cut) const;
+
+ private:
+  void dance_changed();
+
+  std::shared_ptr<const CachedAnalysis> analysis_;
+  std::vector<Clip> clips_;
+  const CandidateTable* table_ = nullptr;  // the analysis's table, or filtered_
+  CandidateTable filtered_;
+  int64_t mixed_rows_ = 0;
+  // Rebuilds run on the calling thread and one helper of the composer's own pool, never on the
+  // program's pool, which an analysis may keep busy.
+  ThreadPool pool_{2};
+  MotionGraphBuilder builder_{&pool_};
+  MotionGraph mg_, lma_;
+  bool walked_mg_ = false;
+  bool built_ = false;
+  double rebuild_ms_ = 0.0;
+  int graph_version_ = 0;
+  std::optional<CompositionEditor> editor_;
+  std::vector<int64_t> starts_;
+  std::optional<Clip> dance_;
+  std::string bake_error_;
+  int dance_version_ = 0;
+};
+
+/// A composer made ready from a finished analysis, off the UI thread (see prepare_composer).
+struct PreparedComposer {
+  /// The composer: with its library, graphs and first dance as far as they could be made.
+  std::unique_ptr<DanceComposer> composer;
+  /// The first thing that failed (clips not matching, graphs, dance), or empty.
+  std::string error;
+  /// The slider values the graphs were built with.
+  GraphParams built_with;
+};
+
+/// Everything a new analysis needs before the dance can play: matches the loaded clips to it
+/// (clips_in_analysis_order), gives them to a new composer, builds the graphs with `params` and
+/// composes a first dance of `transitions` cuts with `policy`. For a big library this takes a
+/// good part of a second, so the program runs it on a worker thread; `clips` and `paths` must
+/// not change meanwhile.
+PreparedComposer prepare_composer(std::shared_ptr<const CachedAnalysis> analysis,
+                                  std::span<const LoadedClip> clips,
+                                  std::span<const std::string> paths, const GraphParams& params,
+                                  const PolicyOptions& policy, int transitions);
+
+}  // namespace ks::desktop

@@ -1,0 +1,227 @@
+// The composing logic of the desktop program on two real CMU clips (same skeleton): the clips
+// are matched to the analysis by path, both graphs are rebuilt from the sliders, a dance is
+// generated and baked, and regenerating, taking an alternative, undo and redo behave.
+
+#include "app/desktop/dance_composer.h"
+
+#include <doctest/doctest.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace {
+
+using ks::desktop::DanceComposer;
+
+struct Fixture {
+  std::shared_ptr<const ks::CachedAnalysis> analysis;
+  std::vector<ks::LoadedClip> loaded;
+  std::vector<std::string> paths;
+
+  Fixture() {
+    // Loaded in the other order from the analysis, so matching by path is exercised.
+    const std::vector<std::string> files{std::string(KS_CMU_BVH) + "/01_01.bvh",
+                                         std::string(KS_CMU_BVH) + "/01_03.bvh"};
+    auto result = ks::analyze_library(files);
+    REQUIRE_MESSAGE(result.ok(), (result.ok() ? "" : result.error().message));
+    auto cached = std::make_shared<ks::CachedAnalysis>();
+    cached->clips = result->clips;
+    cached->candidates = result->candidates;
+    cached->recipe = ks::make_recipe(files, {});
+    analysis = cached;
+    for (auto it = files.rbegin(); it != files.rend(); ++it) {
+      auto clip = ks::load_clip(*it);
+      REQUIRE(clip.ok());
+      loaded.push_back(std::move(*clip));
+      paths.push_back(*it);
+    }
+  }
+
+  std::unique_ptr<DanceComposer> ready() const {
+    auto clips = ks::desktop::clips_in_analysis_order(*analysis, loaded, paths);
+    REQUIRE_MESSAGE(clips.ok(), (clips.ok() ? "" : clips.error().message));
+    auto c = std::make_unique<DanceComposer>();
+    REQUIRE(c->set_library(analysis, std::move(*clips)).ok());
+    ks::GraphParams p;  // the defaults: LMA MG
+    p.t_mg = 0.7;
+    p.t_lma = 0.5;
+    REQUIRE(c->rebuild(p).ok());
+    return c;
+  }
+};
+
+const Fixture& fixture() {
+  static const Fixture f;
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("clips are matched to the analysis by path; a missing one is named") {
+  const Fixture& f = fixture();
+  auto clips = ks::desktop::clips_in_analysis_order(*f.analysis, f.loaded, f.paths);
+  REQUIRE(clips.ok());
+  REQUIRE(clips->size() == 2);
+  CHECK((*clips)[0].frame_count == f.analysis->clips[0].frames);
+  CHECK((*clips)[0].name == f.analysis->clips[0].name);
+  CHECK((*clips)[1].name == f.analysis->clips[1].name);
+
+  const std::vector<ks::LoadedClip> one(f.loaded.begin(), f.loaded.begin() + 1);
+  const std::vector<std::string> one_path(f.paths.begin(), f.paths.begin() + 1);
+  auto missing = ks::desktop::clips_in_analysis_order(*f.analysis, one, one_path);
+  REQUIRE_FALSE(missing.ok());
+  CHECK(missing.error().message.find("01_01.bvh") != std::string::npos);
+
+  DanceComposer c;
+  CHECK_FALSE(c.set_library(nullptr, {}).ok());
+  CHECK_FALSE(c.set_library(f.analysis, {}).ok());  // one clip per analysed clip
+  CHECK_FALSE(c.has_library());
+  CHECK_FALSE(c.rebuild({}).ok());
+  CHECK_FALSE(c.generate({}, 3).ok());
+}
+
+TEST_CASE("a rebuild builds the Motion Graph and the LMA graph and times it") {
+  const std::unique_ptr<DanceComposer> composer = fixture().ready();
+  DanceComposer& c = *composer;
+  CHECK(c.has_graphs());
+  CHECK(c.mg().params.method == ks::GraphMethod::mg);
+  CHECK(c.lma().params.method == ks::GraphMethod::lmamg);
+  CHECK(c.rebuild_ms() >= 0.0);
+  CHECK(c.mg().stats.passing >= c.lma().stats.passing);  // the LMA graph only removes edges
+  CHECK(&c.walked() == &c.lma());
+
+  ks::GraphParams p;
+  p.method = ks::GraphMethod::lmamg27;
+  const int version = c.graph_version();
+  REQUIRE(c.rebuild(p).ok());
+  CHECK(c.graph_version() == version + 1);
+  CHECK(c.lma().params.method == ks::GraphMethod::lmamg27);
+  p.method = ks::GraphMethod::mg;
+  REQUIRE(c.rebuild(p).ok());
+  CHECK(&c.walked() == &c.mg());
+  CHECK(c.lma().params.method == ks::GraphMethod::lmamg);
+  p.w_body = p.w_effort = p.w_shape = p.w_space = 0.0;  // the LMA graph needs some weight
+  CHECK_FALSE(c.rebuild(p).ok());
+  CHECK_FALSE(c.has_graphs());
+}
+
+TEST_CASE("generate, regenerate from the playhead, take an alternative, undo and redo") {
+  const std::unique_ptr<DanceComposer> composer = fixture().ready();
+  DanceComposer& c = *composer;
+  ks::PolicyOptions o;
+  REQUIRE(c.generate(o, 6).ok());
+  const ks::Composition first = c.composition();
+  REQUIRE(first.transitions.size() == 6);
+  REQUIRE(c.dance() != nullptr);
+  CHECK(c.dance()->frame_count == first.frame_count());
+  CHECK(c.segment_starts().size() == first.segments.size() + 1);
+  CHECK(c.segment_starts().back() == first.frame_count());
+
+  // Regenerating from the middle of segment 3 keeps everything before the playhead.
+  const int64_t playhead = c.segment_starts()[3] + 5;
+  o.kind = ks::PolicyKind::random;
+  o.seed = 7;
+  const int version = c.dance_version();
+  REQUIRE(c.regenerate_from(playhead, o, 6).ok());
+  CHECK(c.dance_version() > version);
+  const ks::Composition& again = c.composition();
+  REQUIRE(again.segments.size() >= 4);
+  for (size_t k = 0; k < 3; ++k) {
+    CHECK(again.segments[k].clip == first.segments[k].clip);
+    CHECK(again.segments[k].first == first.segments[k].first);
+    CHECK(again.segments[k].last == first.segments[k].last);
+  }
+  CHECK(again.segments[3].first == first.segments[3].first);
+  CHECK(again.segments[3].last >= first.segments[3].first + 5);  // the new cut is after it
+  CHECK(c.dance() != nullptr);
+
+  // At cut 1, take the best alternative that is not the current transition.
+  const auto alternatives = c.alternatives(1);
+  REQUIRE_FALSE(alternatives.empty());
+  CHECK(c.alternatives(99).empty());
+  const ks::ui::TransitionAlternative* other = nullptr;
+  for (const auto& a : alternatives) {
+    if (!a.current) {
+      other = &a;
+      break;
+    }
+  }
+  REQUIRE(other != nullptr);
+  const size_t cuts = c.composition().transitions.size();
+  REQUIRE(c.take_alternative(1, *other, o).ok());
+  CHECK(c.composition().transitions.size() == cuts);
+  CHECK(c.composition().transitions[1].candidate_row == other->row);
+  CHECK(c.composition().segments[1].last == other->src_frame);
+  CHECK_FALSE(c.take_alternative(99, *other, o).ok());
+
+  // Undo goes back through the three edits to the first dance, redo comes forward again.
+  REQUIRE(c.can_undo());
+  CHECK(c.undo());
+  CHECK(c.undo());
+  CHECK(c.composition().segments.size() == first.segments.size());
+  CHECK(c.composition().transitions[2].candidate_row == first.transitions[2].candidate_row);
+  CHECK(c.can_redo());
+  CHECK(c.redo());
+  CHECK(c.composition().segments[3].first == first.segments[3].first);
+  CHECK(c.dance() != nullptr);
+}
+
+TEST_CASE("clips of another skeleton: no cut joins them, so every dance can be baked") {
+  // Boxing_Toes has 21 joints, 01_01 has 31: the analysis finds cuts between them anyway.
+  const std::vector<std::string> files{std::string(KS_CMU_BVH) + "/01_01.bvh",
+                                       std::string(KS_CMU_BVH) + "/Boxing_Toes.bvh"};
+  auto result = ks::analyze_library(files);
+  REQUIRE(result.ok());
+  int64_t across = 0;
+  for (size_t k = 0; k < result->candidates.size(); ++k) {
+    across += result->candidates.src_clip[k] != result->candidates.dst_clip[k];
+  }
+  REQUIRE(across > 0);
+  auto cached = std::make_shared<ks::CachedAnalysis>();
+  cached->clips = result->clips;
+  cached->candidates = result->candidates;
+  std::vector<ks::LoadedClip> loaded;
+  for (const std::string& file : files) loaded.push_back(std::move(*ks::load_clip(file)));
+  auto clips = ks::desktop::clips_in_analysis_order(*cached, loaded, files);
+  REQUIRE(clips.ok());
+  DanceComposer c;
+  REQUIRE(c.set_library(cached, std::move(*clips)).ok());
+  CHECK(c.mixed_skeleton_rows() == across);
+  CHECK(c.table().size() + static_cast<size_t>(across) == cached->candidates.size());
+  ks::GraphParams p;
+  p.method = ks::GraphMethod::mg;
+  p.t_mg = 0.6;
+  REQUIRE(c.rebuild(p).ok());
+  REQUIRE(c.generate({}, 4).ok());
+  const ks::Composition& dance = c.composition();
+  for (const auto& s : dance.segments) CHECK(s.clip == dance.segments.front().clip);
+  CHECK(c.dance() != nullptr);
+  CHECK(c.bake_error().empty());
+}
+
+TEST_CASE("preparing a composer off the UI thread: graphs and a first dance, or what failed") {
+  const Fixture& f = fixture();
+  ks::GraphParams p;
+  p.t_mg = 0.7;
+  p.t_lma = 0.5;
+  ks::desktop::PreparedComposer ready =
+      ks::desktop::prepare_composer(f.analysis, f.loaded, f.paths, p, {}, 5);
+  REQUIRE(ready.composer != nullptr);
+  CHECK(ready.error.empty());
+  CHECK(ready.composer->has_graphs());
+  CHECK(ready.composer->composition().transitions.size() == 5);
+  CHECK(ready.composer->dance() != nullptr);
+  CHECK(ready.built_with.t_mg == 0.7);
+
+  ready = ks::desktop::prepare_composer(f.analysis, {}, {}, p, {}, 5);
+  CHECK_FALSE(ready.composer->has_library());
+  CHECK(ready.error.find("is not loaded") != std::string::npos);
+  ready = ks::desktop::prepare_composer(nullptr, f.loaded, f.paths, p, {}, 5);
+  CHECK_FALSE(ready.error.empty());
+  p.t_mg = 2.0;  // invalid: the graphs cannot be built
+  ready = ks::desktop::prepare_composer(f.analysis, f.loaded, f.paths, p, {}, 5);
+  CHECK(ready.composer->has_library());
+  CHECK_FALSE(ready.composer->has_graphs());
+  CHECK_FALSE(ready.error.empty());
+}

@@ -1,0 +1,107 @@
+// Ranking the alternatives at a cut: the kept transitions out of the cut's source frame and its
+// neighbours, best score first, ties to the nearest frame.
+
+#include "ui/transition_alternatives.h"
+
+#include <doctest/doctest.h>
+
+#include <vector>
+
+namespace {
+
+ks::Candidate row(int32_t a, int32_t i, int32_t b, int32_t j, float p) {
+  ks::Candidate c;
+  c.src_clip = a;
+  c.src_frame = i;
+  c.dst_clip = b;
+  c.dst_frame = j;
+  c.posture = p;
+  c.s_body = c.s_effort = c.s_shape = c.s_space = p;
+  return c;
+}
+
+// Two clips of 200 frames. Clip 0 leaves for clip 1 at frames 60, 62 (twice), 70 and 100; clip 1
+// comes back from frame 150 to clip 0 frame 30, so frames 31..100 of clip 0 are in the graph.
+struct Graph {
+  ks::CandidateTable table;
+  ks::MotionGraph graph;
+  Graph() {
+    table.push_back(row(0, 60, 1, 40, 0.95f));   // row 0
+    table.push_back(row(0, 62, 1, 50, 0.95f));   // row 1: ties with row 0, nearer frame 62
+    table.push_back(row(0, 62, 1, 60, 0.97f));   // row 2: the best
+    table.push_back(row(0, 70, 1, 80, 0.91f));   // row 3
+    table.push_back(row(0, 100, 1, 45, 0.99f));  // row 4: outside a 10-frame window of 62
+    table.push_back(row(1, 150, 0, 30, 0.93f));  // row 5: the way back
+    ks::GraphParams p;
+    p.method = ks::GraphMethod::mg;
+    p.t_mg = 0.9;
+    const std::vector<int32_t> frames{200, 200};
+    auto built = ks::build_motion_graph(table, frames, p);
+    REQUIRE(built.ok());
+    graph = std::move(*built);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("no graph, no clip or a negative window gives no alternative") {
+  const Graph g;
+  ks::ui::AlternativeQuery q;
+  CHECK(ks::ui::rank_alternatives(ks::MotionGraph{}, q).empty());
+  q.src_clip = 7;
+  CHECK(ks::ui::rank_alternatives(g.graph, q).empty());
+  q.src_clip = 0;
+  q.src_frame = 62;
+  q.window = -1;
+  CHECK(ks::ui::rank_alternatives(g.graph, q).empty());
+  q.window = 5;
+  q.src_frame = 190;  // not a kept frame, and none near it is
+  CHECK(ks::ui::rank_alternatives(g.graph, q).empty());
+}
+
+TEST_CASE("alternatives near the cut, best first, ties to the nearest source frame") {
+  const Graph g;
+  ks::ui::AlternativeQuery q;
+  q.src_clip = 0;
+  q.src_frame = 62;
+  q.earliest_frame = 40;
+  q.window = 10;
+  q.current_row = 0;
+  const auto alts = ks::ui::rank_alternatives(g.graph, q);
+  REQUIRE(alts.size() == 4);
+  CHECK(alts[0].row == 2);
+  CHECK(alts[0].score == doctest::Approx(0.97f));
+  CHECK(alts[0].src_frame == 62);
+  CHECK(alts[0].dst_clip == 1);
+  CHECK(alts[0].dst_frame == 60);
+  CHECK(alts[1].row == 1);  // 0.95 at frame 62 before 0.95 at frame 60
+  CHECK(alts[2].row == 0);
+  CHECK(alts[2].current);
+  CHECK_FALSE(alts[1].current);
+  CHECK(alts[3].row == 3);
+  for (const auto& a : alts) {
+    CHECK(g.graph.entry_kept(a.entry));
+    CHECK(g.table.src_frame[static_cast<size_t>(a.row)] == a.src_frame);
+  }
+}
+
+TEST_CASE("the earliest frame and the limit cut the list, keeping the current transition") {
+  const Graph g;
+  ks::ui::AlternativeQuery q;
+  q.src_clip = 0;
+  q.src_frame = 62;
+  q.earliest_frame = 61;  // frame 60 is before the segment starts
+  q.window = 10;
+  auto alts = ks::ui::rank_alternatives(g.graph, q);
+  REQUIRE(alts.size() == 3);
+  for (const auto& a : alts) CHECK(a.row != 0);
+
+  q.earliest_frame = 0;
+  q.limit = 2;
+  q.current_row = 3;  // the worst of the four
+  alts = ks::ui::rank_alternatives(g.graph, q);
+  REQUIRE(alts.size() == 2);
+  CHECK(alts[0].row == 2);
+  CHECK(alts[1].row == 3);
+  CHECK(alts[1].current);
+}

@@ -1,0 +1,244 @@
+#include "ui/graph_panel.h"
+
+#include <algorithm>
+#include <array>
+#include <cfloat>
+#include <cinttypes>
+#include <cstdio>
+#include <string>
+
+#include <imgui.h>
+
+#include "ui/panel_placement.h"
+
+namespace ks::ui {
+namespace {
+
+const ImVec4 kErrorColour(1.0f, 0.45f, 0.40f, 1.0f);
+
+void hover_tip(const char* text) {
+  if (!ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) return;
+  ImGui::BeginTooltip();
+  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 26.0f);
+  ImGui::TextUnformatted(text);
+  ImGui::PopTextWrapPos();
+  ImGui::EndTooltip();
+}
+
+// A slider over a double; returns true when it moved.
+bool slider(const char* label, double& value, double lo, double hi, const char* tip) {
+  float v = static_cast<float>(value);
+  ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 5.5f);
+  const bool moved =
+      ImGui::SliderFloat(label, &v, static_cast<float>(lo), static_cast<float>(hi), "%.3f");
+  hover_tip(tip);
+  if (moved) value = std::clamp(static_cast<double>(v), lo, hi);
+  return moved;
+}
+
+struct MethodText {
+  GraphMethod method;
+  const char* label;
+  const char* tip;
+};
+
+const std::array<MethodText, 3> kMethods{{
+    {GraphMethod::mg, "Motion Graph (posture)",
+     "Cut wherever two poses look alike, whatever their character: the classic motion graph."},
+    {GraphMethod::lmamg, "LMA Motion Graph (style)",
+     "Cut only where the poses look alike and the movement keeps its character (body, effort, "
+     "shape and space after Laban), so the dance stays in one style."},
+    {GraphMethod::lmamg27, "LMA MG* (no Space)",
+     "As the LMA Motion Graph, but without the Space component: how the dancer travels through "
+     "the room does not count towards the style."},
+}};
+
+// Policy names offered; parse_policy decides which of them this build knows, and
+// validate_policy_options which of them can run without an example clip.
+const std::array<const char*, 4> kPolicyNames{{"highest", "random", "example", "global"}};
+
+const char* policy_tip(PolicyKind kind) {
+  if (kind == PolicyKind::highest) {
+    return "Every three seconds or so, take the best-matching way on: the smoothest, most "
+           "in-character cut the graph offers.";
+  }
+  if (kind == PolicyKind::random) {
+    return "Every three seconds or so, take one of the good ways on at random, favouring cuts "
+           "the dance has not used yet: more variety, and the same seed gives the same dance.";
+  }
+  return "A way of choosing the cuts of the dance.";
+}
+
+std::string percent(double fraction) {
+  char text[16];
+  std::snprintf(text, sizeof text, "%.1f %%", 100.0 * fraction);
+  return text;
+}
+
+void stats_row(const char* name, const char* tip, const std::string& mg, const std::string& lma) {
+  ImGui::TableNextRow();
+  ImGui::TableSetColumnIndex(0);
+  ImGui::TextUnformatted(name);
+  hover_tip(tip);
+  ImGui::TableSetColumnIndex(1);
+  ImGui::TextUnformatted(mg.c_str());
+  ImGui::TableSetColumnIndex(2);
+  ImGui::TextUnformatted(lma.c_str());
+}
+
+std::string count(int64_t n) {
+  return std::to_string(n);
+}
+
+void stats_table(const GraphView& view, GraphMethod lma_method) {
+  if (view.mg == nullptr || view.lma == nullptr) return;
+  const GraphStats& mg = *view.mg;
+  const GraphStats& lma = *view.lma;
+  const ImGuiTableFlags flags =
+      ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp;
+  if (!ImGui::BeginTable("graph stats", 3, flags)) return;
+  ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthStretch, 1.6f);
+  ImGui::TableSetupColumn("MG", ImGuiTableColumnFlags_WidthStretch, 1.0f);
+  ImGui::TableSetupColumn(lma_method == GraphMethod::lmamg27 ? "LMA MG*" : "LMA MG",
+                          ImGuiTableColumnFlags_WidthStretch, 1.0f);
+  ImGui::TableHeadersRow();
+  stats_row("Cuts kept",
+            "Places where the dance can cut from one moment to another, after leaving out those "
+            "that would lead into a dead end.",
+            count(mg.transitions_kept), count(lma.transitions_kept));
+  stats_row("Cuts passing", "Places that pass the thresholds, before dead ends are removed.",
+            count(mg.passing), count(lma.passing));
+  stats_row("Dead-end cuts",
+            "Cuts that pass the thresholds but lead where the dance could never "
+            "get out again, so they are left out.",
+            count(mg.transitions_removed), count(lma.transitions_removed));
+  stats_row("Frames usable",
+            "How much of the library the dance can reach and leave again: the share of all "
+            "frames (with a full movement window) that stay in the graph.",
+            percent(mg.coverage), percent(lma.coverage));
+  stats_row("Frames kept", "Frames in the graph's largest connected part.", count(mg.frames_kept),
+            count(lma.frames_kept));
+  ImGui::EndTable();
+}
+
+}  // namespace
+
+GraphMethod compared_lma_method(GraphMethod walked) {
+  return walked == GraphMethod::lmamg27 ? GraphMethod::lmamg27 : GraphMethod::lmamg;
+}
+
+GraphRequest draw_graph_panel(GraphSettings& s, const GraphView& view, const Rect& rect,
+                              bool relayout) {
+  place_next_panel(rect, relayout);
+  GraphRequest request;
+  if (!ImGui::Begin("Graph")) {
+    ImGui::End();
+    return request;
+  }
+  GraphParams& p = s.params;
+  ImGui::TextDisabled("Where may the dance cut?");
+  request.rebuild |= slider("Posture", p.t_mg, std::clamp(view.posture_floor, 0.0, 1.0), 1.0,
+                            "T_MG: how alike two poses must be for the dance to cut between them. "
+                            "Higher means smoother, less visible cuts, but fewer of them.");
+  request.rebuild |= slider("Style", p.t_lma, 0.0, 1.0,
+                            "T_LMA: how alike the character of the two movements must be (the LMA "
+                            "graphs only). Higher keeps the dance in one mood and quality.");
+  ImGui::TextDisabled("What counts in the style?");
+  request.rebuild |= slider("Body", p.w_body, 0.0, 1.0,
+                            "How much the use of the body counts: which parts move, how far the "
+                            "limbs are from each other and from the centre.");
+  request.rebuild |= slider("Effort", p.w_effort, 0.0, 1.0,
+                            "How much the dynamics count: speed, acceleration and sharpness of the "
+                            "movement (Laban's Effort: weight, time, flow).");
+  request.rebuild |= slider("Shape", p.w_shape, 0.0, 1.0,
+                            "How much the body's form counts: growing and shrinking, rising and "
+                            "sinking, opening and closing.");
+  request.rebuild |= slider("Space", p.w_space, 0.0, 1.0,
+                            "How much the path through the room counts: how far and how directly "
+                            "the dancer travels.");
+
+  const MethodText* current = &kMethods[0];
+  for (const MethodText& m : kMethods) {
+    if (m.method == p.method) current = &m;
+  }
+  ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 5.5f);
+  if (ImGui::BeginCombo("Graph", current->label)) {
+    for (const MethodText& m : kMethods) {
+      if (ImGui::Selectable(m.label, m.method == p.method) && m.method != p.method) {
+        p.method = m.method;
+        request.rebuild = true;
+      }
+      hover_tip(m.tip);
+    }
+    ImGui::EndCombo();
+  }
+  hover_tip(current->tip);
+  // The graphs follow the sliders in the same frame, so the counts below are current.
+  if (request.rebuild && view.rebuild) view.rebuild();
+
+  ImGui::Separator();
+  if (view.message != nullptr && !view.message->empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(kErrorColour, "%s", view.message->c_str());
+    ImGui::PopTextWrapPos();
+  } else if (!view.ready) {
+    ImGui::TextWrapped("The graphs are built once the analysis is ready.");
+  } else {
+    if (view.rebuild_ms != nullptr) ImGui::Text("Rebuilt in %.1f ms", *view.rebuild_ms);
+    hover_tip(
+        "How long the last change took to rebuild both graphs: the Motion Graph and the LMA "
+        "graph it is compared with.");
+    stats_table(view, compared_lma_method(p.method));
+    if (view.mixed_skeleton_cuts > 0) {
+      ImGui::TextDisabled("%lld cuts across skeletons left out",
+                          static_cast<long long>(view.mixed_skeleton_cuts));
+      hover_tip(
+          "Some clips were recorded with another skeleton; a dance cannot flow from one "
+          "skeleton into another, so those cuts are not offered.");
+    }
+  }
+
+  ImGui::Separator();
+  ImGui::TextDisabled("How is the dance chosen?");
+  ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 5.5f);
+  if (ImGui::BeginCombo("Rule", policy_name(s.policy))) {
+    for (const char* name : kPolicyNames) {
+      const Result<PolicyKind> kind = parse_policy(name);
+      if (!kind) continue;
+      // Rules that follow an example clip need one picked first, which this panel cannot yet.
+      PolicyOptions probe;
+      probe.kind = *kind;
+      const bool usable = static_cast<bool>(validate_policy_options(probe));
+      if (ImGui::Selectable(name, *kind == s.policy, usable ? 0 : ImGuiSelectableFlags_Disabled)) {
+        s.policy = *kind;
+      }
+      if (usable) {
+        hover_tip(policy_tip(*kind));
+      } else {
+        hover_tip("This rule follows an example clip, which cannot be picked here yet.");
+      }
+    }
+    ImGui::EndCombo();
+  }
+  hover_tip(policy_tip(s.policy));
+  ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 5.5f);
+  ImGui::SliderInt("Cuts", &s.transitions, 1, 60);
+  s.transitions = std::clamp(s.transitions, 1, 200);
+  hover_tip("How many cuts the generated dance has; about three seconds are danced between two.");
+  int seed = static_cast<int>(std::min<uint64_t>(s.seed, 1u << 30));
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.5f);
+  if (ImGui::InputInt("Seed", &seed)) s.seed = static_cast<uint64_t>(std::max(seed, 0));
+  hover_tip("The same seed always gives the same dance; change it for another one.");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!view.ready);
+  if (ImGui::Button("Generate", ImVec2(-FLT_MIN, 0.0f))) request.generate = true;
+  ImGui::EndDisabled();
+  hover_tip(
+      "Compose a new dance from the library with these settings. The dance on the timeline "
+      "is replaced (Ctrl+Z brings it back).");
+
+  ImGui::End();
+  return request;
+}
+
+}  // namespace ks::ui

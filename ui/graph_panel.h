@@ -1,0 +1,66 @@
+#pragma once
+// The graph panel: the thresholds and style weights the motion graphs are built with, the rule
+// that picks transitions when a dance is generated, and live counts comparing the Motion Graph
+// with the LMA Motion Graph. The panel only shows and asks; the program rebuilds the graphs (in
+// the same frame a slider moves) and generates the dance.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "core/graph/motion_graph.h"
+#include "core/synthesis/policy.h"
+#include "ui/panel_layout.h"
+
+namespace ks::ui {
+
+/// What the user set in the panel.
+struct GraphSettings {
+  /// Thresholds and weights; `method` is the graph a generated dance walks.
+  GraphParams params;
+  /// The transition selection rule.
+  PolicyKind policy = PolicyKind::highest;
+  /// Transitions in a generated dance (1 to 200).
+  int transitions = 12;
+  /// Seed of the generated dance.
+  uint64_t seed = 1;
+};
+
+/// The method the LMA column compares against the Motion Graph: the walked method when it is an
+/// LMA one, else the full LMA Motion Graph.
+GraphMethod compared_lma_method(GraphMethod walked);
+
+/// What the panel shows this frame. The pointers are read after `rebuild` ran, so the counts
+/// of a slider's move show in the frame it moved.
+struct GraphView {
+  /// True once the analysis is ready and the graphs exist.
+  bool ready = false;
+  /// The Motion Graph's counts (nullptr before the first build).
+  const GraphStats* mg = nullptr;
+  /// The LMA graph's counts (nullptr before the first build).
+  const GraphStats* lma = nullptr;
+  /// Milliseconds the last rebuild of both graphs took (nullptr before the first build).
+  const double* rebuild_ms = nullptr;
+  /// Lowest T_MG the analysis kept candidates for (the slider's floor).
+  double posture_floor = 0.5;
+  /// Candidate transitions left out because they join clips of different skeletons.
+  int64_t mixed_skeleton_cuts = 0;
+  /// Why the graphs could not be built (empty when they could), or nullptr.
+  const std::string* message = nullptr;
+  /// Called at once when a threshold, weight or the method moves, before the counts are drawn.
+  std::function<void()> rebuild;
+};
+
+/// What the user asked for this frame.
+struct GraphRequest {
+  /// A threshold, weight or the method moved (GraphView::rebuild was called).
+  bool rebuild = false;
+  /// Generate a new dance with the current settings.
+  bool generate = false;
+};
+
+/// Draws the panel at `rect` (see place_next_panel), editing `settings`.
+GraphRequest draw_graph_panel(GraphSettings& settings, const GraphView& view, const Rect& rect,
+                              bool relayout);
+
+}  // namespace ks::ui

@@ -1,0 +1,317 @@
+#include "ui/timeline_panel.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <imgui.h>
+
+#include "ui/panel_placement.h"
+#include "ui/timeline_keys.h"
+#include "ui/transport_controls.h"
+
+namespace ks::ui {
+namespace {
+
+const ImVec4 kErrorColour(1.0f, 0.45f, 0.40f, 1.0f);
+const ImU32 kStripBackground = IM_COL32(34, 36, 42, 255);
+const ImU32 kMarkerColour = IM_COL32(235, 235, 240, 255);
+const ImU32 kSelectedMarkerColour = IM_COL32(255, 236, 120, 255);
+const ImU32 kPlayheadColour = IM_COL32(255, 255, 255, 255);
+const ImU32 kPlayheadOutline = IM_COL32(0, 0, 0, 255);
+const ImU32 kLabelColour = IM_COL32(16, 16, 20, 255);
+// A click this close to a cut marker (pixels) lands exactly on the cut.
+constexpr float kMarkerSnap = 4.0f;
+
+void hover_tip(const char* text) {
+  if (!ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) return;
+  ImGui::BeginTooltip();
+  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 26.0f);
+  ImGui::TextUnformatted(text);
+  ImGui::PopTextWrapPos();
+  ImGui::EndTooltip();
+}
+
+ImU32 to_imgui(const SegmentColour& c) {
+  return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f));
+}
+
+const char* clip_name(const TimelineView& view, int32_t clip) {
+  if (clip < 0 || static_cast<size_t>(clip) >= view.clip_names.size()) return "?";
+  return view.clip_names[static_cast<size_t>(clip)].c_str();
+}
+
+// The segment that plays dance frame `frame`.
+int segment_at(const TimelineView& view, int64_t frame) {
+  const auto& starts = view.segment_starts;
+  if (starts.size() < 2) return -1;
+  const auto it = std::upper_bound(starts.begin(), starts.end() - 1, frame);
+  return std::max(static_cast<int>(it - starts.begin()) - 1, 0);
+}
+
+void segment_tooltip(const TimelineView& view, int segment, double fps) {
+  const TimelineSegment& s = view.segments[static_cast<size_t>(segment)];
+  const int64_t start = view.segment_starts[static_cast<size_t>(segment)];
+  const int64_t end = view.segment_starts[static_cast<size_t>(segment) + 1];
+  ImGui::BeginTooltip();
+  ImGui::Text("%s", clip_name(view, s.clip));
+  if (view.colours != nullptr && static_cast<size_t>(s.clip) < view.colours->labels.size()) {
+    ImGui::TextDisabled("label: %s", view.colours->labels[static_cast<size_t>(s.clip)].c_str());
+  }
+  ImGui::Text("clip frames %d to %d", s.first, s.last);
+  ImGui::Text("danced from %.2f s to %.2f s", static_cast<double>(start) / fps,
+              static_cast<double>(end) / fps);
+  ImGui::EndTooltip();
+}
+
+void cut_tooltip(const TimelineView& view, int cut) {
+  const TimelineSegment& a = view.segments[static_cast<size_t>(cut)];
+  const TimelineSegment& b = view.segments[static_cast<size_t>(cut) + 1];
+  ImGui::BeginTooltip();
+  ImGui::Text("Cut %d: %s frame %d  ->  %s frame %d", cut + 1, clip_name(view, a.clip), a.last,
+              clip_name(view, b.clip), b.first);
+  if (static_cast<size_t>(cut) < view.cut_scores.size() &&
+      std::isfinite(view.cut_scores[static_cast<size_t>(cut)])) {
+    ImGui::Text("match %.3f", view.cut_scores[static_cast<size_t>(cut)]);
+  }
+  ImGui::TextDisabled("Click to go there and see the other ways this cut could go.");
+  ImGui::EndTooltip();
+}
+
+// The strip: segments, cut markers and the playhead; click or drag to scrub.
+void draw_strip(Transport& transport, const TimelineView& view) {
+  const float height = ImGui::GetFrameHeight() * 1.7f;
+  const float width = std::max(ImGui::GetContentRegionAvail().x, 1.0f);
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  ImGui::InvisibleButton("##strip", ImVec2(width, height));
+  const ImVec2 p1(p0.x + width, p0.y + height);
+  const TimelineScale scale{p0.x, width, transport.frame_count()};
+  const float mouse_x = ImGui::GetIO().MousePos.x;
+  const auto& starts = view.segment_starts;
+
+  if (ImGui::IsItemActive()) {
+    const int cut = cut_at_x(starts, scale, mouse_x, kMarkerSnap);
+    transport.seek(static_cast<int>(cut >= 0 ? starts[static_cast<size_t>(cut) + 1]
+                                             : scale.frame_at(mouse_x)));
+  } else if (ImGui::IsItemHovered() && !view.segments.empty()) {
+    const int cut = cut_at_x(starts, scale, mouse_x, kMarkerSnap);
+    if (cut >= 0) {
+      cut_tooltip(view, cut);
+    } else {
+      segment_tooltip(view, segment_at(view, scale.frame_at(mouse_x)), transport.fps());
+    }
+  }
+
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->AddRectFilled(p0, p1, kStripBackground);
+  const std::vector<TimelineSpan> spans = segment_spans(starts, scale);
+  for (size_t k = 0; k < spans.size() && k < view.segments.size(); ++k) {
+    const int32_t clip = view.segments[k].clip;
+    const SegmentColour colour =
+        view.colours != nullptr && static_cast<size_t>(clip) < view.colours->colours.size()
+            ? view.colours->colours[static_cast<size_t>(clip)]
+            : SegmentColour{0.5f, 0.6f, 0.8f};
+    const ImVec2 a(spans[k].x_begin, p0.y), b(spans[k].x_end, p1.y);
+    draw->AddRectFilled(a, b, to_imgui(colour));
+    // The clip's name where it fits, clipped to the segment.
+    const char* name = clip_name(view, clip);
+    const ImVec2 text = ImGui::CalcTextSize(name);
+    if (b.x - a.x > std::min(text.x, 40.0f) + 6.0f) {
+      draw->PushClipRect(ImVec2(a.x + 3.0f, a.y), ImVec2(b.x - 3.0f, b.y), true);
+      draw->AddText(ImVec2(a.x + 4.0f, p0.y + 0.5f * (height - text.y)), kLabelColour, name);
+      draw->PopClipRect();
+    }
+  }
+  for (size_t k = 1; k + 1 < starts.size(); ++k) {
+    const float x = std::round(scale.x_of(static_cast<double>(starts[k])));
+    const bool selected = static_cast<int>(k) - 1 == view.selected_cut;
+    const ImU32 colour = selected ? kSelectedMarkerColour : kMarkerColour;
+    draw->AddRectFilled(ImVec2(x - 1.0f, p0.y - 3.0f), ImVec2(x + 2.0f, p1.y + 3.0f), colour);
+    draw->AddTriangleFilled(ImVec2(x - 5.0f, p0.y - 4.0f), ImVec2(x + 6.0f, p0.y - 4.0f),
+                            ImVec2(x + 0.5f, p0.y + 3.0f), colour);
+  }
+  // The playhead: white with a black outline, so it shows on every segment colour.
+  const float x = std::round(scale.x_of(transport.frame()));
+  draw->AddRectFilled(ImVec2(x - 2.0f, p0.y - 5.0f), ImVec2(x + 2.0f, p1.y + 5.0f),
+                      kPlayheadOutline);
+  draw->AddRectFilled(ImVec2(x - 1.0f, p0.y - 4.0f), ImVec2(x + 1.0f, p1.y + 4.0f),
+                      kPlayheadColour);
+  draw->AddTriangleFilled(ImVec2(x - 7.0f, p1.y + 7.0f), ImVec2(x + 7.0f, p1.y + 7.0f),
+                          ImVec2(x, p1.y - 2.0f), kPlayheadOutline);
+  draw->AddTriangleFilled(ImVec2(x - 5.0f, p1.y + 6.0f), ImVec2(x + 5.0f, p1.y + 6.0f),
+                          ImVec2(x, p1.y), kPlayheadColour);
+  ImGui::Dummy(ImVec2(0.0f, 4.0f));
+}
+
+void edit_buttons(const TimelineView& view, TimelineRequest& request) {
+  ImGui::BeginDisabled(!view.can_undo);
+  if (ImGui::Button("Undo")) request.undo = true;
+  ImGui::EndDisabled();
+  hover_tip("Take back the last change to the dance (Ctrl+Z).");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!view.can_redo);
+  if (ImGui::Button("Redo")) request.redo = true;
+  ImGui::EndDisabled();
+  hover_tip("Put back the change you took back (Ctrl+Shift+Z).");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!view.can_regenerate);
+  if (ImGui::Button("Regenerate from playhead")) request.regenerate = true;
+  ImGui::EndDisabled();
+  hover_tip(
+      "Keep the dance up to the playhead and let the rule in the Graph panel compose the "
+      "rest anew (with the graph as it is set now).");
+  if (view.ghost != nullptr) {
+    ImGui::SameLine();
+    ImGui::Checkbox("Ghost", view.ghost);
+    hover_tip(
+        "Before each cut, show in pale blue the pose the dance is cutting to, so you can see "
+        "where the movement is heading.");
+  }
+}
+
+void alternatives_list(const TimelineView& view, TimelineRequest& request) {
+  const int cut = view.selected_cut;
+  if (cut < 0 || static_cast<size_t>(cut) + 1 >= view.segments.size()) {
+    ImGui::TextDisabled("No cut yet: generate a dance in the Graph panel.");
+    return;
+  }
+  const TimelineSegment& a = view.segments[static_cast<size_t>(cut)];
+  const TimelineSegment& b = view.segments[static_cast<size_t>(cut) + 1];
+  ImGui::Text("Cut %d of %d: %s frame %d -> %s frame %d", cut + 1,
+              static_cast<int>(view.segments.size()) - 1, clip_name(view, a.clip), a.last,
+              clip_name(view, b.clip), b.first);
+  hover_tip(
+      "The cut nearest the playhead. Below are the other ways the dance could go on from "
+      "here, the best match first; pick one to take it instead.");
+  if (view.alternatives.empty()) {
+    ImGui::TextDisabled("The graph as set now keeps no other cut near this one.");
+    return;
+  }
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
+                                ImGuiTableFlags_BordersOuter | ImGuiTableFlags_SizingStretchProp;
+  if (!ImGui::BeginTable("alternatives", 4, flags, ImVec2(0.0f, 0.0f))) return;
+  ImGui::TableSetupScrollFreeze(0, 1);
+  ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, ImGui::GetFontSize() * 2.2f);
+  ImGui::TableSetupColumn("Leaves at", ImGuiTableColumnFlags_WidthStretch, 1.0f);
+  ImGui::TableSetupColumn("Continues with", ImGuiTableColumnFlags_WidthStretch, 2.0f);
+  ImGui::TableSetupColumn("Match", ImGuiTableColumnFlags_WidthStretch, 0.7f);
+  ImGui::TableHeadersRow();
+  for (size_t i = 0; i < view.alternatives.size(); ++i) {
+    const TransitionAlternative& alt = view.alternatives[i];
+    ImGui::TableNextRow();
+    ImGui::TableSetColumnIndex(0);
+    char label[64];
+    std::snprintf(label, sizeof label, "%zu%s##alt%zu", i + 1, alt.current ? "*" : "", i);
+    if (ImGui::Selectable(label, alt.current, ImGuiSelectableFlags_SpanAllColumns) &&
+        !alt.current) {
+      request.pick = static_cast<int>(i);
+    }
+    hover_tip(alt.current ? "The cut the dance takes now."
+                          : "Take this cut instead: the dance up to here stays, and the rest is "
+                            "composed anew from it (Ctrl+Z takes it back).");
+    ImGui::TableSetColumnIndex(1);
+    ImGui::Text("frame %d (%+d)", alt.src_frame, alt.src_frame - a.last);
+    ImGui::TableSetColumnIndex(2);
+    ImGui::Text("%s frame %d", clip_name(view, alt.dst_clip), alt.dst_frame + 1);
+    ImGui::TableSetColumnIndex(3);
+    ImGui::Text("%.3f", alt.score);
+  }
+  ImGui::EndTable();
+}
+
+}  // namespace
+
+TimelineRequest apply_timeline_keys(Transport& transport) {
+  TimelineRequest request;
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return request;
+  struct Binding {
+    TimelineKey key;
+    ImGuiKey imgui;
+  };
+  static constexpr std::array<Binding, 7> kBindings{{{TimelineKey::space, ImGuiKey_Space},
+                                                     {TimelineKey::left, ImGuiKey_LeftArrow},
+                                                     {TimelineKey::right, ImGuiKey_RightArrow},
+                                                     {TimelineKey::home, ImGuiKey_Home},
+                                                     {TimelineKey::end, ImGuiKey_End},
+                                                     {TimelineKey::z, ImGuiKey_Z},
+                                                     {TimelineKey::y, ImGuiKey_Y}}};
+  const int second = std::max(static_cast<int>(std::lround(transport.fps())), 1);
+  for (const Binding& b : kBindings) {
+    const int index = ImGui::GetKeyIndex(b.imgui);
+    const bool first = ImGui::IsKeyPressed(index, false);
+    if (!first && !ImGui::IsKeyPressed(index, true)) continue;
+    const KeyPress press{b.key, io.KeyCtrl || io.KeySuper, io.KeyShift, !first};
+    switch (timeline_command(press)) {
+      case TimelineCommand::none:
+        break;
+      case TimelineCommand::play_pause:
+        transport.toggle_playing();
+        break;
+      case TimelineCommand::step_back:
+        transport.step(-1);
+        break;
+      case TimelineCommand::step_forward:
+        transport.step(1);
+        break;
+      case TimelineCommand::jump_back:
+        transport.step(-second);
+        break;
+      case TimelineCommand::jump_forward:
+        transport.step(second);
+        break;
+      case TimelineCommand::first_frame:
+        transport.seek(0);
+        break;
+      case TimelineCommand::last_frame:
+        transport.seek(transport.frame_count() - 1);
+        break;
+      case TimelineCommand::undo:
+        request.undo = true;
+        break;
+      case TimelineCommand::redo:
+        request.redo = true;
+        break;
+    }
+  }
+  return request;
+}
+
+TimelineRequest draw_timeline_panel(Transport& transport, const TimelineView& view,
+                                    const Rect& rect, bool relayout) {
+  place_next_panel(rect, relayout);
+  TimelineRequest request;
+  if (!ImGui::Begin("Timeline")) {
+    ImGui::End();
+    return request;
+  }
+  draw_transport_controls(transport, view.title);
+  ImGui::Dummy(ImVec2(0.0f, 2.0f));
+  draw_strip(transport, view);
+  if (!view.message.empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(kErrorColour, "%.*s", static_cast<int>(view.message.size()),
+                       view.message.data());
+    ImGui::PopTextWrapPos();
+  }
+  if (view.is_dance) {
+    edit_buttons(view, request);
+    ImGui::SameLine();
+    ImGui::TextDisabled("|");
+    ImGui::SameLine();
+    alternatives_list(view, request);
+  } else if (view.dance_available) {
+    if (ImGui::Button("Back to the dance")) request.show_dance = true;
+    hover_tip("Play the composed dance again, with its edits, instead of this library clip.");
+  } else {
+    ImGui::TextDisabled(
+        "The composed dance appears here once the analysis is ready; until then the clip "
+        "picked in the library plays.");
+  }
+  ImGui::End();
+  return request;
+}
+
+}  // namespace ks::ui
