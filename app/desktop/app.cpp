@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <future>
 #include <memory>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -25,12 +27,16 @@
 #include "app/desktop/clip_library.h"
 #include "app/desktop/dance_composer.h"
 #include "app/desktop/gl_window.h"
+#include "app/desktop/heatmap_job.h"
 #include "app/desktop/screenshot.h"
 #include "app/desktop/stage.h"
+#include "core/synthesis/style_guide.h"
 #include "core/synthesis/transition_blend.h"
 #include "render/camera.h"
+#include "render/rgba_texture.h"
 #include "ui/analysis_panel.h"
 #include "ui/graph_panel.h"
+#include "ui/heatmap_panel.h"
 #include "ui/library_panel.h"
 #include "ui/panel_layout.h"
 #include "ui/segment_colours.h"
@@ -234,6 +240,7 @@ class DesktopApp {
   // Shows one library clip (the timeline shows it as a single segment).
   void select(int index) {
     current_ = index;
+    preview_clip_.reset();
     showing_dance_ = false;
     const Clip& clip = library_.clips()[static_cast<size_t>(index)].clip;
     single_name_ = {clip.name};
@@ -262,7 +269,7 @@ class DesktopApp {
   // The clip the viewport plays: the baked dance, or the library clip picked last.
   const Clip* shown_clip() const {
     if (showing_dance_) return composer_->dance();
-    if (current_ < 0) return nullptr;
+    if (current_ < 0) return preview_clip_ ? &*preview_clip_ : nullptr;
     return &library_.clips()[static_cast<size_t>(current_)].clip;
   }
 
@@ -306,6 +313,9 @@ class DesktopApp {
     clip_names_.clear();
     for (const LibraryClip& clip : composer_->analysis()->clips) clip_names_.push_back(clip.name);
     colours_ = ui::clip_colours(clip_names_);
+    heatmap_settings_.clip_a = 0;
+    heatmap_settings_.clip_b = std::min<int>(1, static_cast<int>(clip_names_.size()) - 1);
+    start_heatmap();
     if (!composer_->has_graphs()) {
       graph_message_ = ready.error;
       return;
@@ -338,6 +348,107 @@ class DesktopApp {
         composer_->composition().transitions.size(),
         static_cast<double>(composer_->composition().frame_count()) / 30.0,
         composer_->dance() ? "" : "; it cannot be played: ", composer_->bake_error().c_str());
+  }
+
+  // Starts the map of the clips picked in the heatmap panel (cancelling the one running).
+  void start_heatmap() {
+    heatmap_message_.clear();
+    heatmap_kept_graph_ = -1;
+    if (!composer_->has_library()) return;
+    Result<HeatmapRequest> request = make_heatmap_request(
+        *composer_->analysis(), composer_->table(), library_.clips(), library_.paths(),
+        heatmap_settings_.clip_a, heatmap_settings_.clip_b, guide_weights(graph_settings_.params));
+    if (!request) {
+      heatmap_message_ = request.error().message;
+      return;
+    }
+    heatmap_job_.start(std::move(request).value());
+  }
+
+  // Redraws the map's textures when the map or its weights changed since the last upload.
+  void upload_heatmap(const PairHeatmap& h) {
+    if (&h == heatmap_uploaded_ && h.weights.w == heatmap_uploaded_weights_.w &&
+        h.weights.ablation_27 == heatmap_uploaded_weights_.ablation_27) {
+      return;
+    }
+    heatmap_pose_.upload(h.cols(), h.rows(), ui::heatmap_pixels(h.posture));
+    if (h.has_style) heatmap_style_.upload(h.cols(), h.rows(), ui::heatmap_pixels(h.similarity));
+    heatmap_uploaded_ = &h;
+    heatmap_uploaded_weights_ = h.weights;
+  }
+
+  void draw_heatmap() {
+    if (heatmap_job_.poll()) heatmap_kept_graph_ = -1;
+    ui::HeatmapView view;
+    view.clip_names = clip_names_;
+    if (composer_->has_library()) {
+      const PairHeatmap* h = heatmap_job_.heatmap();
+      // Weight sliders: S follows at once, without a new run.
+      const StyleWeights w = guide_weights(graph_settings_.params);
+      if (h != nullptr && (h->weights.w != w.w || h->weights.ablation_27 != w.ablation_27)) {
+        heatmap_job_.reweight(w);
+      }
+      if (!heatmap_message_.empty() || heatmap_job_.state() == HeatmapJobState::failed) {
+        view.status = ui::HeatmapStatus::failed;
+        view.message = heatmap_message_.empty() ? heatmap_job_.message() : heatmap_message_;
+      } else if (heatmap_job_.state() == HeatmapJobState::running) {
+        view.status = ui::HeatmapStatus::computing;
+        view.progress = heatmap_job_.progress();
+      } else if (h != nullptr && h->clip_a == heatmap_settings_.clip_a &&
+                 h->clip_b == heatmap_settings_.clip_b) {
+        view.status = ui::HeatmapStatus::ready;
+        view.heatmap = h;
+        upload_heatmap(*h);
+        view.pose_texture = reinterpret_cast<void*>(static_cast<intptr_t>(heatmap_pose_.id()));
+        if (h->has_style) {
+          view.style_texture = reinterpret_cast<void*>(static_cast<intptr_t>(heatmap_style_.id()));
+        }
+        if (composer_->has_graphs()) {
+          if (heatmap_kept_graph_ != composer_->graph_version()) {
+            heatmap_kept_ = heatmap_candidates_kept(*h, composer_->walked());
+            heatmap_kept_graph_ = composer_->graph_version();
+          }
+          view.kept = heatmap_kept_;
+          view.graph_name = composer_->walked().params.method == GraphMethod::mg
+                                ? "Motion Graph"
+                                : "LMA Motion Graph";
+        }
+      }
+    }
+    // Over the right half of the 3D view by default; a normal, movable ImGui window.
+    const ui::Rect& v = layout_.viewport;
+    const ui::Rect rect{v.x + 0.5f * v.width, v.y, 0.5f * v.width, 0.6f * v.height};
+    const ui::HeatmapAction action =
+        ui::draw_heatmap_panel(heatmap_settings_, view, rect, relayout_);
+    if (action.clips_changed) start_heatmap();
+    if (action.preview) preview_transition(action);
+  }
+
+  // Shows the clicked transition in the viewport: two seconds of clip A up to frame i, blended
+  // into two seconds of clip B from frame j + 1, with the candidate's alignment.
+  void preview_transition(const ui::HeatmapAction& a) {
+    const std::span<const Clip> clips = composer_->clips();
+    const int32_t i = a.candidate.frame_a, j = a.candidate.frame_b;
+    const int32_t last_b = clips[static_cast<size_t>(a.clip_b)].frame_count - 1;
+    Composition preview;
+    preview.segments = {{a.clip_a, std::max(0, i - 60), i},
+                        {a.clip_b, j + 1, std::min(last_b, j + 60)}};
+    preview.transitions = {
+        transition_from_candidate(composer_->table(), a.candidate.row, a.candidate.posture)};
+    Result<Clip> baked = bake_composition(preview, clips, {}, "transition preview");
+    if (!baked) {
+      heatmap_message_ = "Cannot preview this transition: " + baked.error().message;
+      return;
+    }
+    preview_clip_ = std::move(baked).value();
+    showing_dance_ = false;
+    const int32_t cut = i - preview.segments[0].first + 1;
+    current_ = -1;  // shown_clip() is the preview now
+    single_name_ = {clip_names_[static_cast<size_t>(a.clip_a)],
+                    clip_names_[static_cast<size_t>(a.clip_b)]};
+    single_segment_ = {{0, preview.segments[0].first, i}, {1, j + 1, preview.segments[1].last}};
+    single_starts_ = {0, cut, preview_clip_->frame_count};
+    show(*preview_clip_, true);
   }
 
   void rebuild_graphs() {
@@ -441,7 +552,7 @@ class DesktopApp {
       view.can_redo = composer_->can_redo();
       view.can_regenerate = composer_->has_graphs();
       view.ghost = &show_ghost_;
-    } else if (current_ >= 0) {
+    } else if (current_ >= 0 || preview_clip_) {
       view.segment_starts = single_starts_;
       view.segments = single_segment_;
       view.clip_names = single_name_;
@@ -533,6 +644,7 @@ class DesktopApp {
     if (action == ui::AnalysisAction::run) start_analysis(false);
     if (action == ui::AnalysisAction::cancel) job_.cancel();
     draw_composing_panels();
+    draw_heatmap();
 
     transport_.advance(seconds);
     if (shown_clip() != nullptr) follow_dancer();
@@ -631,6 +743,16 @@ class DesktopApp {
   int dance_frames_ = 0;
   double first_dance_frame_ms_ = 0.0, frame_ms_sum_ = 0.0, frame_ms_max_ = 0.0;
   int slowest_frame_ = 0;
+  // The similarity map of two clips (computed off the UI thread; the panel only asks).
+  HeatmapJob heatmap_job_;
+  ui::HeatmapSettings heatmap_settings_;
+  std::string heatmap_message_;        // why the last request could not be made
+  std::vector<uint8_t> heatmap_kept_;  // per candidate of the map: kept in the walked graph
+  render::RgbaTexture heatmap_pose_, heatmap_style_;  // the maps as pictures
+  const PairHeatmap* heatmap_uploaded_ = nullptr;     // what they show, and with which weights
+  StyleWeights heatmap_uploaded_weights_;
+  int heatmap_kept_graph_ = -1;       // graph_version() the marks were made for (-1: redo)
+  std::optional<Clip> preview_clip_;  // the transition preview shown in the viewport
   // The background preparation of a new analysis; declared last, so that it is waited for
   // before anything it reads goes away.
   std::future<PreparedComposer> preparing_;

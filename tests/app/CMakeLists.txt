@@ -1,7 +1,7 @@
 # Desktop app tests. Unit tests of the UI logic that needs no window:
 foreach(test_name transport_test panel_layout_test orbit_camera_test stage_timer_test
                   timeline_geometry_test segment_colours_test timeline_keys_test
-                  transition_alternatives_test)
+                  transition_alternatives_test heatmap_geometry_test)
   add_executable(${test_name} ${test_name}.cpp)
   target_link_libraries(${test_name} PRIVATE ks_test_main kinesphere_ui)
   doctest_discover_tests(${test_name} TEST_PREFIX "${test_name}: ")
