@@ -21,6 +21,7 @@
 #include "core/motion/canonical_motion.h"
 #include "core/motion/clip_loader.h"
 #include "core/synthesis/policy.h"
+#include "core/synthesis/skeleton_groups.h"
 #include "core/synthesis/style_guide.h"
 #include "core/synthesis/transition_blend.h"
 
@@ -180,12 +181,12 @@ int synth_command(const Args& args) {
     }
   }
 
-  const bool bake = output && format != OutputFormat::json;
-  OpenLibraryOptions open;
-  open.load_motions = bake || guided;  // the guide reads the clips' style vectors
-  auto library = open_library_reporting(parsed->positional[0], open);
+  // The clips are read even for JSON output: their skeletons decide which transitions a baked
+  // dance can use (and the guide reads their style vectors).
+  auto library = open_library_reporting(parsed->positional[0], OpenLibraryOptions{});
   if (!library) return 1;
   const CandidateTable& table = library->analysis.candidates;
+  const std::vector<int32_t> groups = skeleton_groups(library->motions);
 
   // The guided policies' style guide, with the example read as the analysis read the library.
   std::optional<StyleGuide> guide;
@@ -211,7 +212,7 @@ int synth_command(const Args& args) {
     policy.guide = &*guide;
   }
 
-  Result<MotionGraph> graph = build_motion_graph(table, library->frame_counts, params);
+  Result<MotionGraph> graph = build_motion_graph(table, library->frame_counts, params, groups);
   if (!graph) {
     std::fprintf(stderr, "%s: %s\n", library->path.c_str(), graph.error().message.c_str());
     return 1;

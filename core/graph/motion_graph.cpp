@@ -140,7 +140,8 @@ float MotionGraph::score(int32_t k) const {
 }
 
 Status MotionGraphBuilder::set_library(const CandidateTable& t,
-                                       std::span<const int32_t> frame_counts) {
+                                       std::span<const int32_t> frame_counts,
+                                       std::span<const int32_t> clip_group) {
   library_.reset();
   if (Status s = validate_candidate_table(t); !s) return s;
   auto lib = std::make_shared<GraphLibrary>();
@@ -156,6 +157,13 @@ Status MotionGraphBuilder::set_library(const CandidateTable& t,
   }
   const int32_t nodes = lib->clip_node_begin[clips];
   if (t.size() > static_cast<size_t>(INT32_MAX)) return Error{"graph: too many candidates"};
+  if (!clip_group.empty() && clip_group.size() != frame_counts.size()) {
+    return Error{"graph: " + std::to_string(clip_group.size()) + " clip groups for " +
+                 std::to_string(clips) + " clips"};
+  }
+  auto joined = [&](int32_t r) {
+    return clip_group.empty() || clip_group[t.src_clip[r]] == clip_group[t.dst_clip[r]];
+  };
   const int32_t rows = static_cast<int32_t>(t.size());
 
   auto node_of = [&](int32_t clip, int32_t frame) {
@@ -178,9 +186,11 @@ Status MotionGraphBuilder::set_library(const CandidateTable& t,
       return Error{"graph: candidate row " + std::to_string(r) +
                    " names a frame without a full window"};
     }
-    ++begin[node_of(a, t.src_frame[r]) + 1];
+    if (joined(r)) ++begin[node_of(a, t.src_frame[r]) + 1];
   }
   for (int32_t v = 0; v < nodes; ++v) begin[v + 1] += begin[v];
+  const int32_t entries = begin[nodes];
+  lib->left_out_rows = rows - entries;
 
   lib->frame_counts.assign(frame_counts.begin(), frame_counts.end());
   lib->node_clip.resize(nodes);
@@ -188,21 +198,23 @@ Status MotionGraphBuilder::set_library(const CandidateTable& t,
     std::fill(lib->node_clip.begin() + lib->clip_node_begin[c],
               lib->node_clip.begin() + lib->clip_node_begin[c + 1], c);
   }
-  resize_on_huge_pages(lib->row, rows);
-  resize_on_huge_pages(lib->next_node, rows);
-  resize_on_huge_pages(lib->dst_clip, rows);
-  resize_on_huge_pages(lib->posture, rows);
-  resize_on_huge_pages(lib->s_body, rows);
-  resize_on_huge_pages(lib->s_effort, rows);
-  resize_on_huge_pages(lib->s_shape, rows);
-  resize_on_huge_pages(lib->s_space, rows);
+  resize_on_huge_pages(lib->row, entries);
+  resize_on_huge_pages(lib->next_node, entries);
+  resize_on_huge_pages(lib->dst_clip, entries);
+  resize_on_huge_pages(lib->posture, entries);
+  resize_on_huge_pages(lib->s_body, entries);
+  resize_on_huge_pages(lib->s_effort, entries);
+  resize_on_huge_pages(lib->s_shape, entries);
+  resize_on_huge_pages(lib->s_space, entries);
   // Entries of one node in (destination clip, destination frame) order: the table's own order
   // when it is sorted, restored here when it is not, so graphs never depend on row order.
   std::vector<int32_t> order;
-  resize_on_huge_pages(order, rows);
+  resize_on_huge_pages(order, entries);
   {
     std::vector<int32_t> fill(begin.begin(), begin.end() - 1);
-    for (int32_t r = 0; r < rows; ++r) order[fill[node_of(t.src_clip[r], t.src_frame[r])]++] = r;
+    for (int32_t r = 0; r < rows; ++r) {
+      if (joined(r)) order[fill[node_of(t.src_clip[r], t.src_frame[r])]++] = r;
+    }
   }
   auto by_destination = [&](int32_t x, int32_t y) {
     if (t.dst_clip[x] != t.dst_clip[y]) return t.dst_clip[x] < t.dst_clip[y];
@@ -213,7 +225,7 @@ Status MotionGraphBuilder::set_library(const CandidateTable& t,
     const auto first = order.begin() + begin[v], last = order.begin() + begin[v + 1];
     if (!std::is_sorted(first, last, by_destination)) std::sort(first, last, by_destination);
   }
-  resize_on_huge_pages(entry_node_, rows);
+  resize_on_huge_pages(entry_node_, entries);
   for (int32_t v = 0; v < nodes; ++v) {
     for (int32_t k = begin[v]; k < begin[v + 1]; ++k) {
       const int32_t r = order[k];
@@ -232,8 +244,8 @@ Status MotionGraphBuilder::set_library(const CandidateTable& t,
 
   // Reverse index (entries by the node they continue at) and the playable mask.
   lib->in_begin.assign(static_cast<size_t>(nodes) + 1, 0);
-  resize_on_huge_pages(playable_, rows);
-  for (int32_t k = 0; k < rows; ++k) {
+  resize_on_huge_pages(playable_, entries);
+  for (int32_t k = 0; k < entries; ++k) {
     const int32_t next = lib->next_node[k];
     playable_[k] = next >= 0;
     if (next >= 0) ++lib->in_begin[next + 1];
@@ -251,7 +263,7 @@ Status MotionGraphBuilder::set_library(const CandidateTable& t,
       lib->in_src[q] = v;
     }
   }
-  resize_on_huge_pages(style_, rows);
+  resize_on_huge_pages(style_, entries);
   std::fill(std::begin(style_key_), std::end(style_key_), -1.0f);
   // Chunks of consecutive clips with about equal numbers of entries, two per pool thread.
   const int32_t wanted = pool_ ? 2 * pool_->thread_count() : 1;
@@ -259,7 +271,7 @@ Status MotionGraphBuilder::set_library(const CandidateTable& t,
   for (int32_t c = 0; c < clips; ++c) {
     const int64_t done = begin[lib->clip_node_begin[c + 1]];
     const int64_t goal =
-        static_cast<int64_t>(rows) * static_cast<int64_t>(chunk_clip_begin_.size()) / wanted;
+        static_cast<int64_t>(entries) * static_cast<int64_t>(chunk_clip_begin_.size()) / wanted;
     if (c + 1 < clips && done >= goal && static_cast<int32_t>(chunk_clip_begin_.size()) < wanted) {
       chunk_clip_begin_.push_back(c + 1);
     }
@@ -550,7 +562,8 @@ Status MotionGraphBuilder::build(const GraphParams& params, MotionGraph& out) {
   }
   GraphStats& st = out.stats;
   st = GraphStats{};
-  st.candidates = rows;
+  st.candidates = rows + lib.left_out_rows;
+  st.left_out = lib.left_out_rows;
   st.passing = playable + unplayable;
   st.unplayable = unplayable;
   st.transitions_kept = playable - removed;
@@ -573,9 +586,10 @@ Status MotionGraphBuilder::build(const GraphParams& params, MotionGraph& out) {
 
 Result<MotionGraph> build_motion_graph(const CandidateTable& table,
                                        std::span<const int32_t> frame_counts,
-                                       const GraphParams& params) {
+                                       const GraphParams& params,
+                                       std::span<const int32_t> clip_group) {
   MotionGraphBuilder builder;
-  if (Status s = builder.set_library(table, frame_counts); !s) return s.error();
+  if (Status s = builder.set_library(table, frame_counts, clip_group); !s) return s.error();
   MotionGraph graph;
   if (Status s = builder.build(params, graph); !s) return s.error();
   return graph;

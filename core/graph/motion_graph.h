@@ -73,6 +73,8 @@ Status validate_graph_params(const GraphParams& params);
 struct GraphStats {
   /// Rows of the candidate table.
   int64_t candidates = 0;
+  /// Rows left out because they join clips of different groups (see set_library).
+  int64_t left_out = 0;
   /// Rows that pass the thresholds of the method (the edges before pruning).
   int64_t passing = 0;
   /// Passing rows whose destination is the last valid anchor of its clip (no frame with a
@@ -107,6 +109,8 @@ struct GraphStats {
 struct GraphLibrary {
   /// Frames of each clip of the library.
   std::vector<int32_t> frame_counts;
+  /// Candidate rows left out because they join clips of different groups (see set_library).
+  int64_t left_out_rows = 0;
   /// Node of the first valid frame of each clip, plus the node count at the end; clip c's
   /// frame f is node clip_node_begin[c] + f − kWindowHalfWidth.
   std::vector<int32_t> clip_node_begin;
@@ -206,8 +210,12 @@ class MotionGraphBuilder {
   /// pool that is busy with an analysis waits for it: give interactive rebuilds an idle pool.
   explicit MotionGraphBuilder(ThreadPool* pool = nullptr) : pool_(pool) {}
   /// Validates and copies the library: every row names clips in range and frames with a full
-  /// window. Rows may come in any order. On error the builder keeps no library.
-  Status set_library(const CandidateTable& table, std::span<const int32_t> frame_counts);
+  /// window. Rows may come in any order. With `clip_group` (one number per clip), rows between
+  /// clips of different groups are left out, e.g. between skeletons a dance cannot blend (see
+  /// skeleton_groups); entries keep their row numbers in `table`. On error the builder keeps no
+  /// library.
+  Status set_library(const CandidateTable& table, std::span<const int32_t> frame_counts,
+                     std::span<const int32_t> clip_group = {});
   /// True once set_library succeeded.
   bool has_library() const { return library_ != nullptr; }
   /// Rebuilds `out` for `params`. Fails on invalid parameters or without a library.
@@ -265,6 +273,7 @@ class MotionGraphBuilder {
 /// One-off convenience: validates, builds and returns a graph (tests, command-line tools).
 Result<MotionGraph> build_motion_graph(const CandidateTable& table,
                                        std::span<const int32_t> frame_counts,
-                                       const GraphParams& params);
+                                       const GraphParams& params,
+                                       std::span<const int32_t> clip_group = {});
 
 }  // namespace ks

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "core/synthesis/skeleton_groups.h"
+
 namespace ks {
 
 namespace {
@@ -16,14 +18,6 @@ Quat yaw(double theta) {
 
 Vec3 place(const FloorTransform& t, const Vec3& p) {
   return yaw(t.theta) * p + Vec3(t.x, 0.0, t.z);
-}
-
-bool same_hierarchy(const Skeleton& a, const Skeleton& b) {
-  if (a.joints.size() != b.joints.size()) return false;
-  for (size_t j = 0; j < a.joints.size(); ++j) {
-    if (a.joints[j].parent != b.joints[j].parent) return false;
-  }
-  return true;
 }
 
 }  // namespace
@@ -64,7 +58,7 @@ Result<Clip> bake_composition(const Composition& c, std::span<const Clip> clips,
   if (joints == 0) return Error{"blend: clip '" + first.name + "' has no joint"};
   for (const CompositionSegment& s : c.segments) {
     const Clip& clip = clips[s.clip];
-    if (!same_hierarchy(clip.skeleton, first.skeleton) || clip.fps != first.fps) {
+    if (!blendable(clip, first)) {
       return Error{"blend: clip '" + clip.name + "' has another skeleton or frame rate than '" +
                    first.name + "'"};
     }

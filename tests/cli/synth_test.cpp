@@ -363,3 +363,28 @@ TEST_CASE("synth -o .bvh reads back to the baked clip's world positions; assimp 
   std::filesystem::remove(bvh);
   std::filesystem::remove(project);
 }
+
+TEST_CASE("synth on a library of two skeletons never cuts between them, so every dance bakes") {
+  KS_REQUIRE_CMU();
+  // Boxing_Toes has 21 joints, 01_01 and 01_03 have 31: candidates join them (the posture
+  // stage compares canonical joints), but no dance may use one.
+  const std::string ksa = test::analysed(
+      "synth_mixed.ksa",
+      {test::cmu_bvh("01_01.bvh"), test::cmu_bvh("01_03.bvh"), test::cmu_bvh("Boxing_Toes.bvh")});
+  const std::string json = test::temp_path("mixed.json"), bvh = test::temp_path("mixed.bvh");
+  for (const char* seed : {"1", "2", "3", "4"}) {
+    test::CommandResult r = test::run_cli(
+        {"synth", ksa, "--method", "mg", "--transitions", "12", "--seed", seed, "-o", json});
+    REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+    const nlohmann::json j = nlohmann::json::parse(test::read_text(json));
+    for (const auto& t : j["transitions"]) {
+      const bool from_boxing = t["src_clip"] == 2, to_boxing = t["dst_clip"] == 2;
+      CHECK(from_boxing == to_boxing);
+    }
+    r = test::run_cli(
+        {"synth", ksa, "--method", "mg", "--transitions", "12", "--seed", seed, "-o", bvh});
+    CHECK_MESSAGE(r.exit_code == 0, r.err);
+  }
+  std::filesystem::remove(json);
+  std::filesystem::remove(bvh);
+}

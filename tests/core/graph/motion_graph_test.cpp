@@ -472,3 +472,29 @@ TEST_CASE("the Motion Graph reduction matches the brute force on dense tables as
     }
   }
 }
+
+TEST_CASE("clip groups leave out the rows between groups; entries keep their row numbers") {
+  // Clips 0 and 1 share a skeleton, clip 2 has another: of rows 0 → 1, 1 → 0, 0 → 2 and
+  // 2 → 1 only the first two may become transitions.
+  const std::vector<int32_t> frames = {120, 120, 120};
+  ks::CandidateTable t;
+  t.push_back(row(0, 40, 1, 30, 0.95f));
+  t.push_back(row(1, 80, 0, 20, 0.95f));
+  t.push_back(row(0, 60, 2, 50, 0.99f));
+  t.push_back(row(2, 70, 1, 40, 0.99f));
+  const std::vector<int32_t> groups = {0, 0, 1};
+  ks::GraphParams p;
+  p.method = ks::GraphMethod::mg;
+  ks::Result<ks::MotionGraph> g = ks::build_motion_graph(t, frames, p, groups);
+  REQUIRE(g.ok());
+  CHECK(g->stats.candidates == 4);
+  CHECK(g->stats.left_out == 2);
+  CHECK(g->library->row == std::vector<int32_t>{0, 1});
+  // Clips 0 and 1 form a cycle through both rows; clip 2 is cut off.
+  CHECK(kept_rows(*g) == std::vector<int>{0, 1});
+  CHECK_FALSE(g->kept(2, 60));
+  CHECK(g->kept(0, 40));
+
+  const std::vector<int32_t> too_few = {0, 0};
+  CHECK_FALSE(ks::build_motion_graph(t, frames, p, too_few).ok());
+}
