@@ -2,7 +2,7 @@
 // Where the panels go by default: the library and below it the analysis down the left, the graph
 // (thresholds, weights and live counts) down the right, the timeline (playback, the dance's
 // segments and the alternatives at a cut) along the bottom, and the 3D viewport in the rest.
-// Plain arithmetic, so tests can find the viewport and the timeline in a screenshot.
+// A strip along the top is left to the main menu bar. Plain arithmetic, so tests can find the viewport and the timeline in a screenshot.
 
 namespace ks::ui {
 
@@ -38,7 +38,8 @@ struct PanelLayout {
 };
 
 /// The default layout for a window of this size (in window coordinates) at this UI scale
-/// (1 on a standard screen, 2 on a hi-DPI one).
-PanelLayout default_layout(float width, float height, float ui_scale);
+/// (1 on a standard screen, 2 on a hi-DPI one). The top `top` pixels are left to the main menu
+/// bar: the panels and the viewport start below it, the timeline stays at the bottom.
+PanelLayout default_layout(float width, float height, float ui_scale, float top = 0.0f);
 
 }  // namespace ks::ui

@@ -6,10 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "core/io/export_frames.h"
-#include "core/io/gltf_export.h"
+#include "core/io/clip_export.h"
 #include "core/io/project_file.h"
-#include "core/motion/bvh.h"
 
 namespace ks::cli {
 
@@ -92,22 +90,12 @@ int bake_and_save(const AnalysedLibrary& library, const Composition& composition
     std::fprintf(stderr, "%s: %s\n", library.path.c_str(), baked.error().message.c_str());
     return 1;
   }
-  FrameSelection frames;
-  frames.fps = options.fps;
-  Result<Clip> selected = select_frames(*baked, frames, options.name);
-  if (!selected) {
-    std::fprintf(stderr, "%s: %s\n", path.c_str(), selected.error().message.c_str());
-    return 1;
-  }
-  Status saved = Ok{};
-  if (output_format(path) == OutputFormat::glb) {
-    GltfExportOptions gltf;
-    gltf.mesh = options.mesh;
-    saved = save_glb(*selected, path, gltf);
-  } else {
-    saved = save_bvh(*selected, path, {options.units_per_metre});
-  }
-  if (!saved) {
+  // The same writer as the desktop program's export (core/io/clip_export).
+  ClipExportOptions out;
+  out.frames.fps = options.fps;
+  out.mesh = options.mesh;
+  out.units_per_metre = options.units_per_metre;
+  if (Status saved = save_clip_file(*baked, path, out); !saved) {
     std::fprintf(stderr, "%s\n", saved.error().message.c_str());
     return 1;
   }

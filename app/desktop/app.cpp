@@ -8,6 +8,7 @@
 #include <ctime>
 #include <filesystem>
 #include <future>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -28,16 +29,23 @@
 #include "app/desktop/dance_composer.h"
 #include "app/desktop/gl_window.h"
 #include "app/desktop/heatmap_job.h"
+#include "app/desktop/project_session.h"
+#include "app/desktop/recent_projects.h"
 #include "app/desktop/screenshot.h"
 #include "app/desktop/stage.h"
+#include "core/io/clip_export.h"
+#include "core/io/project_file.h"
 #include "core/synthesis/style_guide.h"
 #include "core/synthesis/transition_blend.h"
 #include "render/camera.h"
 #include "render/rgba_texture.h"
 #include "ui/analysis_panel.h"
+#include "ui/export_dialog.h"
+#include "ui/file_dialog.h"
 #include "ui/graph_panel.h"
 #include "ui/heatmap_panel.h"
 #include "ui/library_panel.h"
+#include "ui/main_menu.h"
 #include "ui/panel_layout.h"
 #include "ui/segment_colours.h"
 #include "ui/timeline_geometry.h"
@@ -96,8 +104,13 @@ class DesktopApp {
       for (int i = 0; i < count; ++i) app->dropped_.emplace_back(paths[i]);
     });
     start_imgui();
-    add_to_library(options_.inputs.empty() ? std::vector<std::string>{kDefaultLibrary}
-                                           : options_.inputs);
+    recent_ = load_recent_projects(recent_projects_file());
+    if (options_.project) {
+      open_project(*options_.project);
+    } else {
+      add_to_library(options_.inputs.empty() ? std::vector<std::string>{kDefaultLibrary}
+                                             : options_.inputs);
+    }
   }
 
   // Runs the frame loop; returns the exit code.
@@ -137,6 +150,7 @@ class DesktopApp {
         glfwSetWindowShouldClose(window_, GLFW_TRUE);
       }
     }
+    autosave(std::numeric_limits<double>::infinity());  // unsaved edits outlive the window
     stop_analysis();
     report_frame_times();
     return 0;
@@ -247,7 +261,6 @@ class DesktopApp {
     single_segment_ = {{0, 0, std::max(clip.frame_count - 1, 0)}};
     single_starts_ = {0, clip.frame_count};
     show(clip, true);
-    glfwSetWindowTitle(window_, ("Kinesphere - " + clip.name).c_str());
   }
 
   // Puts `clip` in the viewport: from its first frame with the camera framing it, or, for an
@@ -310,6 +323,7 @@ class DesktopApp {
       std::fprintf(stderr, "kinesphere: %s\n", graph_message_.c_str());
       return;
     }
+    restore_pending_dance();  // an opened project's dance, with its history
     clip_names_.clear();
     for (const LibraryClip& clip : composer_->analysis()->clips) clip_names_.push_back(clip.name);
     colours_ = ui::clip_colours(clip_names_);
@@ -480,7 +494,6 @@ class DesktopApp {
     for (const CompositionTransition& t : dance.transitions) cut_scores_.push_back(t.score);
     if (const Clip* baked = composer_->dance()) {
       show(*baked, from_start);
-      glfwSetWindowTitle(window_, "Kinesphere - dance");
     } else if (!composer_->bake_error().empty()) {
       dance_message_ = "The dance cannot be played: " + composer_->bake_error();
     }
@@ -628,7 +641,8 @@ class DesktopApp {
     // The first frame leaves the arrangement from ImGui's ini alone; later resizes lay out anew.
     relayout_ = resized && display_size_.x > 0.0f;
     display_size_ = io.DisplaySize;
-    layout_ = ui::default_layout(io.DisplaySize.x, io.DisplaySize.y, ui_scale_);
+    layout_ =
+        ui::default_layout(io.DisplaySize.x, io.DisplaySize.y, ui_scale_, ui::main_menu_height());
 
     const ui::TimelineRequest keys = ui::apply_timeline_keys(transport_);
     if (showing_dance_) apply(keys, -1);
@@ -645,6 +659,7 @@ class DesktopApp {
     if (action == ui::AnalysisAction::cancel) job_.cancel();
     draw_composing_panels();
     draw_heatmap();
+    draw_project_menu();
 
     transport_.advance(seconds);
     if (shown_clip() != nullptr) follow_dancer();
@@ -680,6 +695,319 @@ class DesktopApp {
     int width = 0, height = 0;
     glfwGetFramebufferSize(window_, &width, &height);
     glViewport(0, 0, width, height);
+  }
+
+  // --- Projects: the File menu, saving, opening, exporting, autosave -------------------------
+  // (what a project holds and the bookkeeping are in project_session; this wires them up).
+
+  enum class FilePurpose { open_project, save_project, add_clips, export_gltf, export_bvh };
+
+  void set_status(const std::string& message, bool failed) {
+    status_ = message;
+    status_failed_ = failed;
+    std::fprintf(stderr, "kinesphere: %s\n", message.c_str());
+  }
+
+  SessionState session_state() const {
+    SessionState s;
+    s.library = library_inputs_;
+    s.analysis = job_.cache_file();
+    s.graph = graph_settings_;
+    s.blend = project_.blend;
+    const CompositionEditor* editor = composer_->editor();
+    if (editor != nullptr && !editor->composition().empty()) {
+      s.dance = SessionDance{dance_name_, editor->composition(), editor->undo_history(),
+                             editor->redo_history()};
+    } else if (pending_dance_) {
+      s.dance = *pending_dance_;  // opened, its analysis still running
+    }
+    return s;
+  }
+
+  void remember_recent(const std::string& path) {
+    recent_ = add_recent_project(std::move(recent_), path);
+    if (options_.screenshot) return;  // a screenshot run leaves the user's list alone
+    if (Status saved = save_recent_projects(recent_projects_file(), recent_); !saved) {
+      std::fprintf(stderr, "kinesphere: %s\n", saved.error().message.c_str());
+    }
+  }
+
+  void write_project(const std::string& path) {
+    const Project project = project_from_session(session_state(), project_);
+    if (Status saved = save_project(project, path); !saved) {
+      set_status(saved.error().message, true);
+      return;
+    }
+    project_ = project;
+    project_path_ = std::filesystem::absolute(path).lexically_normal().string();
+    tracker_.mark_saved();
+    std::error_code ec;
+    std::filesystem::remove(autosave_path(project_path_), ec);  // older than the save now
+    remember_recent(project_path_);
+    set_status("Saved " + project_path_, false);
+  }
+
+  // Forgets the library, the analysis adopted from it and the dance, before another is loaded.
+  void reset_library() {
+    if (preparing_.valid()) preparing_.get();  // its worker reads the library being replaced
+    heatmap_job_.cancel();
+    library_ = ClipLibrary{};
+    library_inputs_.clear();
+    composer_ = std::make_unique<DanceComposer>();
+    adopted_ = nullptr;
+    showing_dance_ = false;
+    shown_dance_version_ = -1;
+    current_ = -1;
+    preview_clip_.reset();
+    clip_names_.clear();
+    dance_segments_.clear();
+    cut_scores_.clear();
+    alternatives_.clear();
+    alternatives_cut_ = -2;
+    graph_message_.clear();
+    dance_message_.clear();
+    pending_dance_.reset();
+  }
+
+  void new_project() {
+    reset_library();
+    project_ = Project{};
+    project_path_.clear();
+    dance_name_ = kDefaultDanceName;
+    graph_settings_ = ui::GraphSettings{};
+    add_to_library({kDefaultLibrary});
+    settle_ = Settle::saved;
+  }
+
+  // Opens a project; when its autosave is newer, the user is asked first which one to open.
+  void open_project(const std::string& path, bool offer_autosave = true) {
+    if (offer_autosave && !options_.screenshot && autosave_is_newer(path)) {
+      autosave_offer_ = path;
+      return;
+    }
+    Result<Project> loaded = load_project(path);
+    if (!loaded) {
+      set_status(loaded.error().message, true);
+      return;
+    }
+    apply_project(*loaded, path, false);
+  }
+
+  // Makes `project` the session (its library is analysed, or its saved analysis loaded; the
+  // dance comes back with its history once the analysis is ready, see restore_pending_dance).
+  // Saving goes to `path`; a restored autosave counts as unsaved.
+  void apply_project(const Project& project, const std::string& path, bool from_autosave) {
+    reset_library();
+    SessionState s = session_from_project(project);
+    graph_settings_ = s.graph;
+    project_ = project;
+    project_path_ = std::filesystem::absolute(path).lexically_normal().string();
+    dance_name_ = s.dance ? s.dance->name : kDefaultDanceName;
+    pending_dance_ = std::move(s.dance);
+    std::fprintf(stderr, "kinesphere: opened project %s (%zu library inputs%s)\n",
+                 project_path_.c_str(), s.library.size(),
+                 from_autosave ? ", from its autosave" : "");
+    add_to_library(s.library);
+    remember_recent(project_path_);
+    settle_ = from_autosave ? Settle::changed : Settle::saved;
+    status_.clear();
+  }
+
+  // Called once the composer of an opened project's analysis is ready.
+  void restore_pending_dance() {
+    if (!pending_dance_) return;
+    SessionDance d = std::move(*pending_dance_);
+    pending_dance_.reset();
+    if (d.current.empty()) return;
+    const size_t undo = d.undo.size(), redo = d.redo.size();
+    if (Status s = composer_->restore(std::move(d.current), std::move(d.undo), std::move(d.redo));
+        !s) {
+      dance_message_ = "The project's dance does not fit its library: " + s.error().message;
+      std::fprintf(stderr, "kinesphere: %s\n", dance_message_.c_str());
+      return;
+    }
+    std::fprintf(stderr,
+                 "kinesphere: restored dance \"%s\" of the project: %zu transitions, %" PRId64
+                 " frames, %zu undo and %zu redo steps\n",
+                 d.name.c_str(), composer_->composition().transitions.size(),
+                 composer_->composition().frame_count(), undo, redo);
+  }
+
+  std::string project_folder() const {
+    if (project_path_.empty()) return "";
+    return std::filesystem::path(project_path_).parent_path().string();
+  }
+
+  std::string project_stem() const {
+    return project_path_.empty() ? "untitled"
+                                 : std::filesystem::path(project_path_).stem().string();
+  }
+
+  void ask_for_file(FilePurpose purpose) {
+    file_purpose_ = purpose;
+    ui::FileDialogConfig c;
+    c.folder = project_folder();
+    const auto save_as = [&](const char* title, const char* extension, const char* confirm) {
+      c.title = title;
+      c.mode = ui::FileDialogMode::save;
+      c.extensions = {extension};
+      c.default_extension = extension;
+      c.name = project_stem() + extension;
+      c.confirm = confirm;
+    };
+    switch (purpose) {
+      case FilePurpose::open_project:
+        c.title = "Open project";
+        c.extensions = {".json"};
+        break;
+      case FilePurpose::save_project:
+        save_as("Save project as", ".json", "Save");
+        break;
+      case FilePurpose::add_clips:
+        c.title = "Add clips";
+        c.mode = ui::FileDialogMode::add_inputs;
+        c.extensions = {".bvh"};
+        c.confirm = "Add";
+        break;
+      case FilePurpose::export_gltf:
+        save_as("Export glTF", ".glb", "Next");
+        break;
+      case FilePurpose::export_bvh:
+        save_as("Export BVH", ".bvh", "Next");
+        break;
+    }
+    file_dialog_.open(std::move(c));
+  }
+
+  void chose_file(const std::string& path) {
+    switch (file_purpose_) {
+      case FilePurpose::open_project:
+        open_project(path);
+        break;
+      case FilePurpose::save_project:
+        write_project(path);
+        break;
+      case FilePurpose::add_clips:
+        dropped_.push_back(path);  // joins as a dropped file does
+        tracker_.mark_changed();
+        break;
+      case FilePurpose::export_gltf:
+      case FilePurpose::export_bvh:
+        if (const Clip* dance = composer_->dance()) {
+          export_dialog_.open(path, file_purpose_ == FilePurpose::export_gltf, dance->frame_count,
+                              static_cast<int>(dance->fps));
+        }
+        break;
+    }
+  }
+
+  // Writes the dance through the same core functions as kinesphere-cli (atomic).
+  void export_dance(const ui::ExportSettings& e) {
+    const Clip* dance = composer_->dance();
+    if (dance == nullptr) {
+      export_dialog_.finish(false, "There is no dance to export.");
+      return;
+    }
+    ClipExportOptions options;
+    options.frames.first = e.first;
+    options.frames.last = e.last;
+    options.frames.fps = e.fps == static_cast<int>(dance->fps) ? 0.0 : e.fps;
+    options.mesh = e.gltf && e.mesh;
+    const Status saved = save_clip_file(*dance, e.path, options);
+    export_dialog_.finish(saved.ok(), saved ? "" : saved.error().message);
+    if (saved) {
+      set_status("Exported frames " + std::to_string(e.first) + "-" + std::to_string(e.last) +
+                     " at " + std::to_string(e.fps) + " fps to " + e.path,
+                 false);
+    } else {
+      set_status(saved.error().message, true);
+    }
+  }
+
+  void draw_autosave_offer() {
+    if (autosave_offer_.empty()) return;
+    constexpr const char* kTitle = "Restore autosave?";
+    if (!ImGui::IsPopupOpen(kTitle)) ImGui::OpenPopup(kTitle);
+    if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    ImGui::Text("%s has an autosave newer than the project file.", autosave_offer_.c_str());
+    ImGui::TextUnformatted("It holds changes made after the last save.");
+    std::string open;
+    bool from_autosave = false;
+    if (ImGui::Button("Restore the autosave")) {
+      open = autosave_offer_;
+      from_autosave = true;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Open the saved project")) open = autosave_offer_;
+    if (!open.empty()) {
+      autosave_offer_.clear();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+    if (open.empty()) return;
+    if (!from_autosave) {
+      open_project(open, false);
+      return;
+    }
+    Result<Project> autosaved = load_project(autosave_path(open));
+    if (!autosaved) {
+      set_status(autosaved.error().message + " (opening the saved project)", true);
+      open_project(open, false);
+      return;
+    }
+    apply_project(*autosaved, open, true);
+  }
+
+  void autosave(double now) {
+    if (options_.screenshot || !tracker_.autosave_due(now)) return;
+    tracker_.mark_autosaved(now);
+    const std::string path = autosave_path(project_path_);
+    if (path.empty()) return;
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
+    if (Status s = save_project(project_from_session(session_state(), project_), path); !s) {
+      set_status("Autosave failed: " + s.error().message, true);
+    } else {
+      std::fprintf(stderr, "kinesphere: autosaved to %s\n", path.c_str());
+    }
+  }
+
+  // The File menu and its dialogs; once per frame, after the panels.
+  void draw_project_menu() {
+    ui::MainMenuView view;
+    view.recent = recent_;
+    view.can_export = composer_->dance() != nullptr;
+    view.status = &status_;
+    view.status_failed = status_failed_;
+    const ui::MainMenuRequest asked = ui::draw_main_menu(view);
+    if (asked.new_project) new_project();
+    if (asked.open) ask_for_file(FilePurpose::open_project);
+    if (!asked.open_recent.empty()) open_project(asked.open_recent);
+    if (asked.save && !project_path_.empty()) write_project(project_path_);
+    if (asked.save_as || (asked.save && project_path_.empty())) {
+      ask_for_file(FilePurpose::save_project);
+    }
+    if (asked.add_clips) ask_for_file(FilePurpose::add_clips);
+    if (asked.export_gltf && view.can_export) ask_for_file(FilePurpose::export_gltf);
+    if (asked.export_bvh && view.can_export) ask_for_file(FilePurpose::export_bvh);
+    if (asked.quit) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+    if (std::optional<std::string> path = file_dialog_.draw()) chose_file(*path);
+    if (std::optional<ui::ExportSettings> e = export_dialog_.draw()) export_dance(*e);
+    draw_autosave_offer();
+
+    // Unsaved changes: what the title shows and what the autosave writes.
+    tracker_.observe(composer_.get(), composer_->dance_version(), graph_settings_);
+    if (settle_ != Settle::none && !preparing_.valid() && pending_dance_ == std::nullopt) {
+      if (settle_ == Settle::saved) tracker_.mark_saved();
+      if (settle_ == Settle::changed) tracker_.mark_changed();
+      settle_ = Settle::none;
+    }
+    autosave(glfwGetTime());
+    const std::string title = window_title(project_path_, tracker_.dirty());
+    if (title != title_) {
+      glfwSetWindowTitle(window_, title.c_str());
+      title_ = title;
+    }
   }
 
   int take_screenshot() {
@@ -753,6 +1081,22 @@ class DesktopApp {
   StyleWeights heatmap_uploaded_weights_;
   int heatmap_kept_graph_ = -1;       // graph_version() the marks were made for (-1: redo)
   std::optional<Clip> preview_clip_;  // the transition preview shown in the viewport
+  // The project: its file, what the program does not edit of it, the menu and its dialogs.
+  enum class Settle { none, saved, changed };  // how an opened session counts once it is ready
+  Project project_;           // as last opened or saved (kept fields: joint map, labels, ...)
+  std::string project_path_;  // absolute; empty while unsaved
+  std::string dance_name_ = kDefaultDanceName;
+  std::optional<SessionDance> pending_dance_;  // restored once the analysis is ready
+  Settle settle_ = Settle::none;
+  ChangeTracker tracker_;
+  std::vector<std::string> recent_;
+  ui::FileDialog file_dialog_;
+  FilePurpose file_purpose_ = FilePurpose::open_project;
+  ui::ExportDialog export_dialog_;
+  std::string autosave_offer_;  // the project whose newer autosave the user is asked about
+  std::string status_;          // the last save or export message, in the menu bar
+  bool status_failed_ = false;
+  std::string title_;
   // The background preparation of a new analysis; declared last, so that it is waited for
   // before anything it reads goes away.
   std::future<PreparedComposer> preparing_;

@@ -207,6 +207,16 @@ Status DanceComposer::take_alternative(int cut, const ui::TransitionAlternative&
   return s;
 }
 
+Status DanceComposer::restore(Composition current, std::vector<Composition> undo,
+                              std::vector<Composition> redo) {
+  if (!editor_) return Error{"no analysis"};
+  if (Status s = editor_->restore(std::move(current), std::move(undo), std::move(redo)); !s) {
+    return s;
+  }
+  dance_changed();
+  return Ok{};
+}
+
 bool DanceComposer::undo() {
   if (!editor_ || !editor_->undo()) return false;
   dance_changed();

@@ -85,6 +85,11 @@ class DanceComposer {
   bool undo();
   /// Restores the last undone edit; false when there is none.
   bool redo();
+  /// Replaces the dance and its whole undo/redo history (a saved project's), validated against
+  /// the library; on error nothing changes.
+  Status restore(Composition current, std::vector<Composition> undo, std::vector<Composition> redo);
+  /// The edit history, or nullptr before set_library (see CompositionEditor::undo_history).
+  const CompositionEditor* editor() const { return editor_ ? &*editor_ : nullptr; }
   /// Whether there is an edit to undo.
   bool can_undo() const { return editor_ && editor_->can_undo(); }
   /// Whether there is an undone edit to restore.

@@ -1,5 +1,6 @@
 #include "app/desktop/desktop_options.h"
 
+#include <cctype>
 #include <charconv>
 #include <string_view>
 
@@ -14,10 +15,20 @@ bool parse_int(std::string_view text, int low, int high, int& value) {
 
 constexpr int kMaxWindowSide = 16384;
 
+// A project is a .json file (any case); everything else is a clip or a folder of clips.
+bool is_project_file(std::string_view arg) {
+  if (arg.size() <= 5) return false;
+  std::string ext(arg.substr(arg.size() - 5));
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".json";
+}
+
 }  // namespace
 
 const char* usage() {
-  return "usage: kinesphere [INPUT...] [--screenshot OUT.png] [--frames N] [--window WxH]\n"
+  return "usage: kinesphere [PROJECT.json | INPUT...] [--screenshot OUT.png] [--frames N]\n"
+         "                  [--window WxH]\n"
+         "  PROJECT.json       a project to open (its library, sliders and dances)\n"
          "  INPUT              BVH files or folders (searched for *.bvh); default: the CMU\n"
          "                     samples in /usr/share/assimp/models/BVH\n"
          "  --screenshot FILE  wait for the analysis, render N frames, save the window as a\n"
@@ -63,9 +74,19 @@ Result<DesktopOptions> parse_options(int argc, const char* const* argv) {
       }
     } else if (arg.starts_with("-") && arg != "-") {
       return Error{"unknown option '" + std::string(arg) + "'"};
+    } else if (is_project_file(arg)) {
+      if (options.project) {
+        return Error{"only one project can be opened, got '" + *options.project + "' and '" +
+                     std::string(arg) + "'"};
+      }
+      options.project = std::string(arg);
     } else {
       options.inputs.emplace_back(arg);
     }
+  }
+  if (options.project && !options.inputs.empty()) {
+    return Error{"a project brings its own library: give '" + *options.project +
+                 "' without clips (add them from File > Add clips...)"};
   }
   options.close_after_frames = frames_given && !options.screenshot;
   return options;

@@ -1,6 +1,6 @@
 #pragma once
-// The command line of the desktop program: kinesphere [INPUT...] [--screenshot OUT.png]
-// [--frames N] [--window WxH].
+// The command line of the desktop program: kinesphere [PROJECT.json | INPUT...]
+// [--screenshot OUT.png] [--frames N] [--window WxH].
 
 #include <optional>
 #include <string>
@@ -14,6 +14,8 @@ namespace ks::desktop {
 struct DesktopOptions {
   /// BVH files and folders to load; empty means the default library.
   std::vector<std::string> inputs;
+  /// A project file to open (an argument ending in .json); its library replaces `inputs`.
+  std::optional<std::string> project;
   /// When set, wait for the analysis, render `frames` frames, save the window to this PNG and
   /// exit.
   std::optional<std::string> screenshot;

@@ -167,4 +167,26 @@ bool CompositionEditor::redo() {
   return true;
 }
 
+Status CompositionEditor::restore(Composition current, std::vector<Composition> undo,
+                                  std::vector<Composition> redo) {
+  if (Status s = validate_composition(current, frame_counts_); !s) return s;
+  for (size_t k = 0; k < undo.size(); ++k) {
+    if (Status s = validate_composition(undo[k], frame_counts_); !s) {
+      return Error{"undo step " + std::to_string(k + 1) + ": " + s.error().message};
+    }
+  }
+  for (size_t k = 0; k < redo.size(); ++k) {
+    if (Status s = validate_composition(redo[k], frame_counts_); !s) {
+      return Error{"redo step " + std::to_string(k + 1) + ": " + s.error().message};
+    }
+  }
+  if (undo.size() > history_limit_) {
+    undo.erase(undo.begin(), undo.end() - static_cast<std::ptrdiff_t>(history_limit_));
+  }
+  current_ = std::move(current);
+  undo_ = std::move(undo);
+  redo_ = std::move(redo);
+  return Ok{};
+}
+
 }  // namespace ks

@@ -131,6 +131,15 @@ class CompositionEditor {
   /// Restores the last undone edit; false when there is nothing to redo.
   bool redo();
 
+  /// The undo snapshots, oldest first: undo() goes back to undo_history().back().
+  const std::vector<Composition>& undo_history() const { return undo_; }
+  /// The redo snapshots: redo() restores redo_history().back().
+  const std::vector<Composition>& redo_history() const { return redo_; }
+  /// Replaces the dance and its whole history (e.g. from a saved project). Every state is
+  /// validated against the library's frame counts; on error nothing changes. An undo history
+  /// longer than the limit keeps its newest steps.
+  Status restore(Composition current, std::vector<Composition> undo, std::vector<Composition> redo);
+
  private:
   Status commit(Composition next);
 

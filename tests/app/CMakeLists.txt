@@ -1,7 +1,7 @@
 # Desktop app tests. Unit tests of the UI logic that needs no window:
 foreach(test_name transport_test panel_layout_test orbit_camera_test stage_timer_test
                   timeline_geometry_test segment_colours_test timeline_keys_test
-                  transition_alternatives_test heatmap_geometry_test)
+                  transition_alternatives_test heatmap_geometry_test file_listing_test)
   add_executable(${test_name} ${test_name}.cpp)
   target_link_libraries(${test_name} PRIVATE ks_test_main kinesphere_ui)
   doctest_discover_tests(${test_name} TEST_PREFIX "${test_name}: ")
@@ -15,10 +15,12 @@ add_library(ks_desktop_logic STATIC
   ${PROJECT_SOURCE_DIR}/app/desktop/analysis_view.cpp
   ${PROJECT_SOURCE_DIR}/app/desktop/clip_library.cpp
   ${PROJECT_SOURCE_DIR}/app/desktop/dance_composer.cpp
-  ${PROJECT_SOURCE_DIR}/app/desktop/desktop_options.cpp)
+  ${PROJECT_SOURCE_DIR}/app/desktop/desktop_options.cpp
+  ${PROJECT_SOURCE_DIR}/app/desktop/project_session.cpp
+  ${PROJECT_SOURCE_DIR}/app/desktop/recent_projects.cpp)
 target_link_libraries(ks_desktop_logic PUBLIC kinesphere_ui kinesphere_core PRIVATE ks_flags)
 foreach(test_name desktop_options_test analysis_cache_location_test analysis_job_test
-                  dance_composer_test)
+                  dance_composer_test project_session_test)
   add_executable(${test_name} ${test_name}.cpp)
   target_link_libraries(${test_name} PRIVATE ks_test_main ks_desktop_logic)
   doctest_discover_tests(${test_name} TEST_PREFIX "${test_name}: ")
@@ -30,11 +32,12 @@ add_executable(desktop_screenshot_test desktop_screenshot_test.cpp)
 target_link_libraries(desktop_screenshot_test PRIVATE kinesphere_ui doctest::doctest ks_flags)
 target_compile_definitions(desktop_screenshot_test PRIVATE
   KS_DESKTOP_APP="$<TARGET_FILE:kinesphere>"
+  KS_CLI="$<TARGET_FILE:kinesphere-cli>"
   KS_APP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   KS_CMU_BVH="/usr/share/assimp/models/BVH"
   KS_BAD_BVH="${PROJECT_SOURCE_DIR}/tests/data/bad"
   KS_SHARED_MOCAP="${KS_SHARED_MOCAP}")
-add_dependencies(desktop_screenshot_test kinesphere)
+add_dependencies(desktop_screenshot_test kinesphere kinesphere-cli)
 
 add_test(NAME desktop_screenshot COMMAND desktop_screenshot_test)
 # 77: xvfb-run is not installed, so nothing could be drawn (the test says so).

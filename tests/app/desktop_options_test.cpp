@@ -77,3 +77,22 @@ TEST_CASE("--window sets the window size, tiny sizes included") {
   REQUIRE(one.ok());
   CHECK(one->window_width == 1);
 }
+
+TEST_CASE("a .json argument is a project to open, alone") {
+  const auto project = parse({"work/Duet.JSON", "--screenshot", "out.png"});
+  REQUIRE(project.ok());
+  REQUIRE(project->project.has_value());
+  CHECK(*project->project == "work/Duet.JSON");
+  CHECK(project->inputs.empty());
+  CHECK(*project->screenshot == "out.png");
+
+  CHECK_FALSE(parse({"a.bvh"})->project.has_value());
+  CHECK_FALSE(parse({".json"})->project.has_value());  // a file called ".json" is no project name
+
+  const auto two = parse({"a.json", "b.json"});
+  REQUIRE_FALSE(two.ok());
+  CHECK(two.error().message.find("b.json") != std::string::npos);
+  const auto mixed = parse({"a.json", "clips/"});
+  REQUIRE_FALSE(mixed.ok());
+  CHECK(mixed.error().message.find("a.json") != std::string::npos);
+}

@@ -49,6 +49,9 @@ int run(const std::string& command) {
 // or writes the user's cache.
 const fs::path kTestCache = fs::path(KS_APP_TEST_DIR) / "cache";
 
+// The main menu bar's height at UI scale 1: the 15 px DejaVu font plus ImGui's frame padding.
+constexpr float kMenuBarHeight = 21.0f;
+
 // Runs kinesphere under Xvfb with `arguments` (and `environment` assignments before the
 // command), saving stderr to `log`; returns the exit status.
 int run_under_xvfb(const std::string& arguments, const fs::path& log,
@@ -178,9 +181,10 @@ void check_dancer_is_shown(const fs::path& png) {
   }
   CHECK_MESSAGE(colours.size() > 100, "the screenshot is (nearly) blank");
 
-  const ks::ui::Rect viewport = ks::ui::default_layout(static_cast<float>(image.width),
-                                                       static_cast<float>(image.height), 1.0f)
-                                    .viewport;
+  const ks::ui::Rect viewport =
+      ks::ui::default_layout(static_cast<float>(image.width), static_cast<float>(image.height),
+                             1.0f, kMenuBarHeight)
+          .viewport;
   const BonePixels bones = find_bones(image, viewport);
   MESSAGE("bone pixels: " << bones.inside << " in the viewport, " << bones.outside << " outside");
   REQUIRE_MESSAGE(bones.inside > 2000, "the skeleton is not drawn in the viewport");
@@ -433,4 +437,38 @@ int main(int argc, char** argv) {
     return 77;
   }
   return 0;
+}
+
+TEST_CASE("a project made by kinesphere-cli synth opens with its dance and its history") {
+  if (!have_xvfb()) return;
+  const fs::path folder = fs::path(KS_APP_TEST_DIR) / "project_open";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  const fs::path ksa = folder / "cmu.ksa", project = folder / "duet.json";
+  const std::string cli = quoted(KS_CLI) + " ";
+  REQUIRE(run(cli + "analyze " + quoted(KS_CMU_BVH) + " -o " + quoted(ksa.string()) +
+              " 2> /dev/null") == 0);
+  // Two dances into the same composition: the first becomes its undo step.
+  for (const char* seed : {"3", "4"}) {
+    REQUIRE(run(cli + "synth " + quoted(ksa.string()) + " --transitions 5 --seed " + seed + " -o " +
+                quoted((folder / "dance.json").string()) + " --project " +
+                quoted(project.string()) + " 2> /dev/null") == 0);
+  }
+  const fs::path png = folder / "project_open.png";
+  const fs::path log = folder / "project_open.log";
+  const std::string environment = "XDG_CACHE_HOME=" + quoted(kTestCache.string()) +
+                                  " XDG_CONFIG_HOME=" + quoted((folder / "config").string()) + " ";
+  const int status = run_app_under_xvfb(quoted(project.string()), png, log, environment);
+  const std::string errors = read_text(log);
+  CHECK_MESSAGE(status == 0, "kinesphere exited with " << status << ": " << errors);
+  CHECK_MESSAGE(contains(errors, "opened project " + project.string()), errors);
+  CHECK_MESSAGE(contains(errors, "restored dance \"dance\" of the project: 5 transitions"), errors);
+  CHECK_MESSAGE(contains(errors, "1 undo and 0 redo steps"), errors);
+  CHECK_MESSAGE(contains(errors, "composed a dance of 5 transitions"), errors);
+  CHECK_MESSAGE(!contains(errors, "cannot be played"), errors);
+  check_dancer_is_shown(png);
+  // A missing project is reported, and the program still starts.
+  const fs::path missing = folder / "missing.json";
+  CHECK(run_app_under_xvfb(quoted(missing.string()), png, log, environment) == 0);
+  CHECK_MESSAGE(contains(read_text(log), "missing.json"), read_text(log));
 }

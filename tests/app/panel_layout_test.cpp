@@ -4,6 +4,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <array>
 #include <utility>
 
@@ -79,4 +80,29 @@ TEST_CASE("a tiny or empty window gives no panel a negative size") {
       CHECK(r.height >= 0.0f);
     }
   }
+}
+
+TEST_CASE("a menu bar along the top: the panels start below it, the timeline stays at the bottom") {
+  for (const auto& [w, h] : std::array<std::pair<float, float>, 3>{
+           {{1280.0f, 720.0f}, {1600.0f, 900.0f}, {200.0f, 150.0f}}}) {
+    CAPTURE(w);
+    const float top = 21.0f;
+    const PanelLayout plain = default_layout(w, h, 1.0f);
+    const PanelLayout l = default_layout(w, h, 1.0f, top);
+    const float menu = std::min(top, 0.1f * h);  // never more than a tenth of a tiny window
+    CHECK(l.library.y == doctest::Approx(menu));
+    CHECK(l.graph.y == doctest::Approx(menu));
+    CHECK(l.viewport.y == doctest::Approx(menu));
+    CHECK(area(l.library) + area(l.analysis) + area(l.graph) + area(l.timeline) +
+              area(l.viewport) ==
+          doctest::Approx(w * (h - menu)));
+    CHECK(l.analysis.y == doctest::Approx(l.library.y + l.library.height));
+    CHECK(l.timeline.y == doctest::Approx(l.viewport.y + l.viewport.height));
+    CHECK(l.timeline.y == doctest::Approx(plain.timeline.y));
+    CHECK(l.timeline.height == doctest::Approx(plain.timeline.height));
+    CHECK(l.viewport.height == doctest::Approx(plain.viewport.height - menu));
+    CHECK(l.graph.height == doctest::Approx(l.viewport.height));
+  }
+  // A negative offset is no offset.
+  CHECK(default_layout(1280.0f, 720.0f, 1.0f, -5.0f).library.y == 0.0f);
 }

@@ -168,3 +168,43 @@ TEST_CASE("the history keeps at most its limit of undo steps") {
   CHECK(undone == 3);
   CHECK(editor.composition().segments[0].last == 41);  // the oldest states were dropped
 }
+
+TEST_CASE("the history can be read and restored, as a saved project does") {
+  ks::CompositionEditor editor(kFrames, 3);
+  REQUIRE(editor.start({0, 20, 30}).ok());
+  REQUIRE(editor.append(cut(0, 25, 1, 40), 60).ok());
+  REQUIRE(editor.append(cut(1, 50, 2, 10), 90).ok());
+  REQUIRE(editor.undo());
+  CHECK(editor.undo_history().size() == 2);  // the empty start, then one segment
+  CHECK(editor.undo_history().front().empty());
+  REQUIRE(editor.redo_history().size() == 1);
+  CHECK(editor.redo_history().back().segments.size() == 3);
+
+  ks::CompositionEditor copy(kFrames, 3);
+  REQUIRE(copy.restore(editor.composition(), editor.undo_history(), editor.redo_history()).ok());
+  CHECK(copy.composition().segments.size() == 2);
+  REQUIRE(copy.redo());
+  CHECK(copy.composition().segments.size() == 3);
+  REQUIRE(copy.undo());
+  REQUIRE(copy.undo());
+  CHECK(copy.composition().segments.size() == 1);
+
+  // A bad state anywhere in the history refuses the whole restore and changes nothing.
+  ks::Composition bad;
+  bad.segments = {{5, 0, 10}};
+  const ks::Status refused = copy.restore(editor.composition(), {bad}, {});
+  REQUIRE_FALSE(refused.ok());
+  CHECK(refused.error().message.find("undo step 1") != std::string::npos);
+  CHECK_FALSE(copy.restore(bad, {}, {}).ok());
+  CHECK_FALSE(copy.restore(editor.composition(), {}, {bad}).ok());
+  CHECK(copy.composition().segments.size() == 1);
+  CHECK(copy.can_redo());
+
+  // An undo history longer than the limit keeps its newest steps.
+  std::vector<ks::Composition> long_history(5);
+  for (int k = 0; k < 5; ++k) long_history[static_cast<size_t>(k)].segments = {{0, 0, 10 + k}};
+  REQUIRE(copy.restore(editor.composition(), long_history, {}).ok());
+  REQUIRE(copy.undo_history().size() == 3);
+  CHECK(copy.undo_history().front().segments[0].last == 12);
+  CHECK_FALSE(copy.can_redo());
+}

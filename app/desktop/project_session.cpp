@@ -1,0 +1,141 @@
+#include "app/desktop/project_session.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+
+namespace ks::desktop {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string absolute_path(const std::string& path) {
+  if (path.empty()) return path;
+  std::error_code ec;
+  const fs::path p = fs::absolute(path, ec);
+  return (ec ? fs::path(path) : p).lexically_normal().string();
+}
+
+}  // namespace
+
+Project project_from_session(const SessionState& state, const Project& base) {
+  Project p = base;
+  p.library.clear();
+  for (const std::string& input : state.library) p.library.push_back(absolute_path(input));
+  // The project's own analysis file is kept while it is of the same library (the program's
+  // saved analysis lives in a cache folder that may be cleared); a changed library has only the
+  // program's.
+  if (p.library != base.library || p.analysis.empty()) p.analysis = absolute_path(state.analysis);
+  p.graph = state.graph.params;
+  p.policy.kind = state.graph.policy;
+  p.policy.seed = state.graph.seed;
+  p.policy.guide = nullptr;  // a project keeps options, never the guide
+  p.blend = state.blend;
+  if (state.dance) {
+    ProjectComposition* entry = p.find(state.dance->name);
+    if (entry == nullptr) {
+      p.compositions.push_back({state.dance->name, {}, {}, {}});
+      entry = &p.compositions.back();
+    }
+    entry->composition = state.dance->current;
+    entry->history = state.dance->undo;
+    entry->redo = state.dance->redo;
+  }
+  return p;
+}
+
+SessionState session_from_project(const Project& project, const std::string& dance_name) {
+  SessionState s;
+  s.library = project.library;
+  s.analysis = project.analysis;
+  s.graph.params = project.graph;
+  s.graph.policy = project.policy.kind;
+  s.graph.seed = project.policy.seed;
+  s.blend = project.blend;
+  const ProjectComposition* entry = project.find(dance_name);
+  if (entry == nullptr && !project.compositions.empty()) entry = &project.compositions.front();
+  if (entry != nullptr) {
+    s.dance = SessionDance{entry->name, entry->composition, entry->history, entry->redo};
+    if (!entry->composition.transitions.empty()) {
+      s.graph.transitions =
+          std::clamp(static_cast<int>(entry->composition.transitions.size()), 1, 200);
+    }
+  }
+  return s;
+}
+
+std::string autosave_path(const std::string& project_path) {
+  if (project_path.empty()) {
+    fs::path folder;
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg != '\0') {
+      folder = xdg;
+    } else if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') {
+      folder = fs::path(home) / ".cache";
+    } else {
+      return "";
+    }
+    return (folder / "kinesphere" / "autosave.json").string();
+  }
+  fs::path p(project_path);
+  std::string name = p.filename().string();
+  if (p.extension() == ".json") name = p.stem().string();
+  return (p.parent_path() / (name + ".autosave.json")).string();
+}
+
+bool autosave_is_newer(const std::string& project_path) {
+  if (project_path.empty()) return false;
+  std::error_code ec;
+  const fs::file_time_type autosaved = fs::last_write_time(autosave_path(project_path), ec);
+  if (ec) return false;
+  const fs::file_time_type saved = fs::last_write_time(project_path, ec);
+  return ec || autosaved > saved;
+}
+
+bool same_settings(const ui::GraphSettings& a, const ui::GraphSettings& b) {
+  const GraphParams &p = a.params, &q = b.params;
+  return p.t_mg == q.t_mg && p.t_lma == q.t_lma && p.w_body == q.w_body &&
+         p.w_effort == q.w_effort && p.w_shape == q.w_shape && p.w_space == q.w_space &&
+         p.method == q.method && a.policy == b.policy && a.transitions == b.transitions &&
+         a.seed == b.seed;
+}
+
+void ChangeTracker::observe(const void* composer, int dance_version,
+                            const ui::GraphSettings& graph) {
+  const bool changed = seen_ && (composer != composer_ || dance_version != dance_version_ ||
+                                 !same_settings(graph, graph_));
+  composer_ = composer;
+  dance_version_ = dance_version;
+  graph_ = graph;
+  seen_ = true;
+  if (changed) mark_changed();
+}
+
+void ChangeTracker::mark_saved() {
+  dirty_ = false;
+  autosave_pending_ = false;
+}
+
+void ChangeTracker::mark_changed() {
+  dirty_ = true;
+  autosave_pending_ = true;
+}
+
+bool ChangeTracker::autosave_due(double now, double interval) const {
+  return autosave_pending_ && now - last_autosave_ >= interval;
+}
+
+void ChangeTracker::mark_autosaved(double now) {
+  autosave_pending_ = false;
+  last_autosave_ = now;
+}
+
+std::string window_title(const std::string& project_path, bool dirty) {
+  std::string name = "untitled";
+  if (!project_path.empty()) {
+    const fs::path p(project_path);
+    name = p.extension() == ".json" ? p.stem().string() : p.filename().string();
+  }
+  return "Kinesphere - " + name + (dirty ? " *" : "");
+}
+
+}  // namespace ks::desktop

@@ -1,0 +1,102 @@
+#include "ui/export_dialog.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+
+namespace ks::ui {
+namespace {
+
+constexpr const char* kTitle = "Export dance";
+const ImVec4 kErrorColour(1.0f, 0.45f, 0.4f, 1.0f);
+
+}  // namespace
+
+void ExportDialog::open(const std::string& path, bool gltf, int frame_count, int fps) {
+  settings_.path = path;
+  settings_.gltf = gltf;
+  frame_count_ = std::max(frame_count, 1);
+  settings_.first = 0;
+  settings_.last = frame_count_ - 1;
+  if (settings_.fps <= 0) settings_.fps = fps;
+  error_.clear();
+  open_ = true;
+  opening_ = true;
+  closing_ = false;
+}
+
+void ExportDialog::finish(bool ok, const std::string& message) {
+  if (ok) {
+    closing_ = true;
+  } else {
+    error_ = message;
+  }
+}
+
+std::optional<ExportSettings> ExportDialog::draw() {
+  if (!open_) return std::nullopt;
+  if (opening_) {
+    ImGui::OpenPopup(kTitle);
+    opening_ = false;
+  }
+  const ImGuiViewport* screen = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(screen->WorkPos.x + screen->WorkSize.x * 0.5f,
+                                 screen->WorkPos.y + screen->WorkSize.y * 0.5f),
+                          ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  bool keep = true;
+  if (!ImGui::BeginPopupModal(kTitle, &keep, ImGuiWindowFlags_AlwaysAutoResize)) {
+    open_ = false;
+    return std::nullopt;
+  }
+  std::optional<ExportSettings> asked;
+  ImGui::Text("%s: %s", settings_.gltf ? "glTF" : "BVH", settings_.path.c_str());
+  ImGui::Separator();
+  if (settings_.gltf) {
+    ImGui::Checkbox("Skinned bone mesh", &settings_.mesh);
+  } else {
+    ImGui::TextDisabled("BVH holds the skeleton and its motion only");
+  }
+  const int last_frame = frame_count_ - 1;
+  ImGui::SetNextItemWidth(240.0f);
+  if (ImGui::DragIntRange2("Frames", &settings_.first, &settings_.last, 1.0f, 0, last_frame,
+                           "first %d", "last %d")) {
+    settings_.first = std::clamp(settings_.first, 0, last_frame);
+    settings_.last = std::clamp(settings_.last, settings_.first, last_frame);
+  }
+  ImGui::SameLine();
+  if (ImGui::SmallButton("All")) {
+    settings_.first = 0;
+    settings_.last = last_frame;
+  }
+  ImGui::TextDisabled("%d frames, %.2f s of the dance", settings_.last - settings_.first + 1,
+                      (settings_.last - settings_.first + 1) / 30.0);
+  ImGui::SetNextItemWidth(240.0f);
+  if (ImGui::InputInt("Frame rate (fps)", &settings_.fps)) {
+    settings_.fps = std::clamp(settings_.fps, 1, 240);
+  }
+  if (!error_.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 480.0f);
+    ImGui::TextUnformatted(error_.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::PopStyleColor();
+  }
+  ImGui::Separator();
+  if (ImGui::Button("Export")) {
+    error_.clear();
+    asked = settings_;
+  }
+  ImGui::SameLine();
+  const bool cancel =
+      ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
+  if (cancel || closing_) {
+    open_ = false;
+    closing_ = false;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+  if (!keep) open_ = false;
+  return asked;
+}
+
+}  // namespace ks::ui

@@ -1,0 +1,50 @@
+#pragma once
+// The export modal: where the dance goes (.glb or .bvh, chosen with the file dialog before),
+// with or without the skinned mesh (glTF only), which frames of the dance and at which rate.
+// The panel only asks; the program bakes and writes through core/io/clip_export.
+
+#include <optional>
+#include <string>
+
+namespace ks::ui {
+
+/// What the user asked to export.
+struct ExportSettings {
+  /// The file to write (.glb or .bvh).
+  std::string path;
+  /// True for glTF (.glb), false for BVH.
+  bool gltf = true;
+  /// glTF only: write the skinned bone mesh.
+  bool mesh = true;
+  /// First frame of the dance to write.
+  int first = 0;
+  /// Last frame of the dance to write (inclusive).
+  int last = 0;
+  /// Output frame rate (the dance plays at 30).
+  int fps = 30;
+};
+
+/// One modal export dialog; open() it, draw() it every frame, finish() each export it asked for.
+class ExportDialog {
+ public:
+  /// Shows the dialog for a dance of `frame_count` frames at `fps`, to be written to `path`
+  /// (the whole dance is selected first; mesh and rate are kept from the last export).
+  void open(const std::string& path, bool gltf, int frame_count, int fps);
+  /// True while the dialog is shown.
+  bool is_open() const { return open_; }
+  /// Draws the dialog when open; returns the settings in the frame the user presses Export.
+  std::optional<ExportSettings> draw();
+  /// Tells the dialog how the export it asked for went: on success it closes, on failure it
+  /// stays open showing `message`.
+  void finish(bool ok, const std::string& message);
+
+ private:
+  ExportSettings settings_;
+  int frame_count_ = 0;
+  std::string error_;
+  bool open_ = false;
+  bool opening_ = false;
+  bool closing_ = false;
+};
+
+}  // namespace ks::ui

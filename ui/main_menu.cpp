@@ -1,0 +1,67 @@
+#include "ui/main_menu.h"
+
+#include <imgui.h>
+
+#include <filesystem>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+namespace ks::ui {
+namespace {
+
+const ImVec4 kErrorColour(1.0f, 0.45f, 0.4f, 1.0f);
+
+// The GLFW backend of ImGui 1.86 files keys under their GLFW codes.
+bool pressed(int glfw_key) {
+  return ImGui::IsKeyPressed(glfw_key, false);
+}
+
+}  // namespace
+
+float main_menu_height() {
+  return ImGui::GetFrameHeight();
+}
+
+MainMenuRequest draw_main_menu(const MainMenuView& view) {
+  MainMenuRequest r;
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.KeyCtrl && !io.WantTextInput && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
+    if (pressed(GLFW_KEY_S)) (io.KeyShift ? r.save_as : r.save) = true;
+    if (pressed(GLFW_KEY_O) && !io.KeyShift) r.open = true;
+  }
+  if (!ImGui::BeginMainMenuBar()) return r;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("New project", nullptr, false, !view.busy)) r.new_project = true;
+    if (ImGui::MenuItem("Open project...", "Ctrl+O", false, !view.busy)) r.open = true;
+    if (ImGui::BeginMenu("Recent projects", !view.recent.empty() && !view.busy)) {
+      for (const std::string& path : view.recent) {
+        const std::string name = std::filesystem::path(path).filename().string();
+        if (ImGui::MenuItem(name.c_str())) r.open_recent = path;
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", path.c_str());
+      }
+      ImGui::EndMenu();
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Save", "Ctrl+S")) r.save = true;
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) r.save_as = true;
+    ImGui::Separator();
+    if (ImGui::MenuItem("Add clips...", nullptr, false, !view.busy)) r.add_clips = true;
+    ImGui::Separator();
+    if (ImGui::MenuItem("Export glTF...", nullptr, false, view.can_export)) r.export_gltf = true;
+    if (ImGui::MenuItem("Export BVH...", nullptr, false, view.can_export)) r.export_bvh = true;
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit")) r.quit = true;
+    ImGui::EndMenu();
+  }
+  if (view.status != nullptr && !view.status->empty()) {
+    ImGui::Separator();
+    if (view.status_failed) ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
+    ImGui::TextUnformatted(view.status->c_str());
+    if (view.status_failed) ImGui::PopStyleColor();
+  }
+  ImGui::EndMainMenuBar();
+  return r;
+}
+
+}  // namespace ks::ui

@@ -1,0 +1,54 @@
+#pragma once
+// The main menu bar along the top of the window: File (new, open, save, save as, recent
+// projects, add clips, export glTF and BVH, quit) and, at the right, the last message of a save
+// or an export. The menu only asks; the program does the work.
+
+#include <span>
+#include <string>
+
+namespace ks::ui {
+
+/// What the menu shows this frame.
+struct MainMenuView {
+  /// Recent projects, newest first.
+  std::span<const std::string> recent;
+  /// True when there is a dance to export.
+  bool can_export = false;
+  /// True while the library cannot change (a dance is being prepared from it).
+  bool busy = false;
+  /// The last message for the user (a save, an export), or empty.
+  const std::string* status = nullptr;
+  /// True when `status` reports a failure (drawn in red).
+  bool status_failed = false;
+};
+
+/// What the user asked for this frame.
+struct MainMenuRequest {
+  /// File > New project.
+  bool new_project = false;
+  /// File > Open project... (or Ctrl+O).
+  bool open = false;
+  /// File > Save (or Ctrl+S).
+  bool save = false;
+  /// File > Save As... (or Ctrl+Shift+S).
+  bool save_as = false;
+  /// File > Recent projects > one of them: its path, else empty.
+  std::string open_recent;
+  /// File > Add clips...
+  bool add_clips = false;
+  /// File > Export glTF...
+  bool export_gltf = false;
+  /// File > Export BVH...
+  bool export_bvh = false;
+  /// File > Quit.
+  bool quit = false;
+};
+
+/// Draws the menu bar and reads its shortcuts (while no text field has the keyboard).
+MainMenuRequest draw_main_menu(const MainMenuView& view);
+
+/// Height of the menu bar in window coordinates for the current font and style (valid between
+/// ImGui::NewFrame and ImGui::Render).
+float main_menu_height();
+
+}  // namespace ks::ui
