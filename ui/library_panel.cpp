@@ -29,18 +29,20 @@ void clip_tooltip(const LoadedClip& loaded) {
 }
 
 void clip_table(const LibraryListing& listing, int& picked) {
+  const bool labelled = !listing.labels.empty();
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                 ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollY;
   // Leave room below the table for the failures and the hint.
   const float table_height = listing.failed.empty() ? -ImGui::GetFrameHeightWithSpacing()
                                                     : ImGui::GetContentRegionAvail().y * 0.6f;
-  if (!ImGui::BeginTable("clips", 5, flags, ImVec2(0.0f, table_height))) return;
+  if (!ImGui::BeginTable("clips", labelled ? 6 : 5, flags, ImVec2(0.0f, table_height))) return;
   ImGui::TableSetupScrollFreeze(0, 1);
   ImGui::TableSetupColumn("Clip", ImGuiTableColumnFlags_WidthStretch);
   ImGui::TableSetupColumn("Frames");
   ImGui::TableSetupColumn("FPS");
   ImGui::TableSetupColumn("Joints");
   ImGui::TableSetupColumn("Length");
+  if (labelled) ImGui::TableSetupColumn("Label");
   ImGui::TableHeadersRow();
   for (int i = 0; i < static_cast<int>(listing.clips.size()); ++i) {
     const LoadedClip& loaded = listing.clips[static_cast<size_t>(i)];
@@ -62,11 +64,24 @@ void clip_table(const LibraryListing& listing, int& picked) {
     ImGui::Text("%d", loaded.clip.joint_count());
     ImGui::TableNextColumn();
     ImGui::Text("%.1f s", loaded.clip.duration());
+    if (labelled) {
+      ImGui::TableNextColumn();
+      const size_t k = static_cast<size_t>(i);
+      if (k < listing.labels.size() && !listing.labels[k].empty()) {
+        ImGui::TextUnformatted(listing.labels[k].c_str());
+      } else {
+        ImGui::TextDisabled("none");
+        if (ImGui::IsItemHovered()) {
+          ImGui::SetTooltip(
+              "The label rule gives this clip no style; the evaluation leaves it out.");
+        }
+      }
+    }
   }
   ImGui::EndTable();
 }
 
-void failure_list(const LibraryListing& listing) {
+void failure_list(const LibraryListing& listing, int& fix) {
   ImGui::Separator();
   ImGui::TextColored(kErrorColour, "Could not open %d file%s",
                      static_cast<int>(listing.failed.size()),
@@ -81,10 +96,21 @@ void failure_list(const LibraryListing& listing) {
     ImGui::EndChild();
     return;
   }
-  for (const FailedFile& failed : listing.failed) {
+  for (size_t k = 0; k < listing.failed.size(); ++k) {
+    const FailedFile& failed = listing.failed[k];
     const std::string name = std::filesystem::path(failed.path).filename().string();
     ImGui::TextColored(kErrorColour, "%s", name.c_str());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", failed.path.c_str());
+    if (k < listing.fixable.size() && listing.fixable[k] != 0) {
+      ImGui::SameLine();
+      ImGui::PushID(static_cast<int>(k));
+      if (ImGui::SmallButton("Fix joints...")) fix = static_cast<int>(k);
+      if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip(
+            "Kinesphere could not tell which joint is which body part. Pick them yourself.");
+      }
+      ImGui::PopID();
+    }
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextUnformatted(failed.message.c_str());
     ImGui::PopTextWrapPos();
@@ -94,20 +120,26 @@ void failure_list(const LibraryListing& listing) {
 
 }  // namespace
 
-int draw_library_panel(const LibraryListing& listing, const Rect& rect, bool relayout) {
+LibraryAction draw_library_panel_actions(const LibraryListing& listing, const Rect& rect,
+                                         bool relayout) {
   place_next_panel(rect, relayout);
-  int picked = -1;
+  LibraryAction action;
+  int& picked = action.picked;
   if (ImGui::Begin("Library")) {
     if (listing.clips.empty()) {
       ImGui::TextWrapped("No clips yet.");
     } else {
       clip_table(listing, picked);
     }
-    if (!listing.failed.empty()) failure_list(listing);
+    if (!listing.failed.empty()) failure_list(listing, action.fix_failed);
     ImGui::TextDisabled("Drop BVH files or folders here to add them.");
   }
   ImGui::End();
-  return picked;
+  return action;
+}
+
+int draw_library_panel(const LibraryListing& listing, const Rect& rect, bool relayout) {
+  return draw_library_panel_actions(listing, rect, relayout).picked;
 }
 
 }  // namespace ks::ui

@@ -2,6 +2,7 @@
 // The library panel: the clips that are loaded, with their facts, and the files that could not
 // be opened, each with the reason.
 
+#include <cstdint>
 #include <span>
 #include <string>
 
@@ -26,7 +27,25 @@ struct LibraryListing {
   std::span<const FailedFile> failed;
   /// Index of the clip in the viewport, or -1.
   int current = -1;
+  /// Style label of each clip under the evaluation's label rule ("" for none), parallel to
+  /// `clips`; empty when no rule is set (the column is then not shown).
+  std::span<const std::string> labels = {};
+  /// Per failed file: 1 when its joints could not be matched and the fix-it editor can help
+  /// (ui/joint_map_fixit.h, joint_map_fixable), parallel to `failed`; may be empty.
+  std::span<const uint8_t> fixable = {};
 };
+
+/// What the user asked for in the library panel this frame.
+struct LibraryAction {
+  /// Index of the clip picked to play, or -1.
+  int picked = -1;
+  /// Index (into LibraryListing::failed) of the file whose joints the user wants to fix, or -1.
+  int fix_failed = -1;
+};
+
+/// Draws the library panel at `rect` (see place_next_panel). Returns what the user asked for.
+LibraryAction draw_library_panel_actions(const LibraryListing& listing, const Rect& rect,
+                                         bool relayout);
 
 /// Draws the library panel at `rect` (see place_next_panel). Returns the index of the clip the
 /// user picked to play, or -1 when nothing was picked this frame.

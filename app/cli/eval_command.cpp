@@ -6,6 +6,7 @@
 // compared from the same start. Runs are independent items on the shared pool, each writing its
 // own slot, so the figures do not depend on the thread count.
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -17,6 +18,7 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "app/cli/graph_options.h"
+#include "core/eval/evaluation.h"
 #include "core/eval/label_distance.h"
 #include "core/eval/metrics.h"
 #include "core/eval/style_labels.h"
@@ -36,13 +38,9 @@ constexpr const char* kUsage =
     "[--tlma X] [--weights b,e,s,p] [--blend K] [--beam N] [--threads N] "
     "[--example FILE.bvh [--example-labels SPEC|label@frame,...]] [--json]";
 
-constexpr GraphMethod kMethods[] = {GraphMethod::mg, GraphMethod::lmamg, GraphMethod::lmamg27};
+constexpr auto& kMethods = kEvaluationMethods;
 constexpr int kMethodCount = 3;
-// Dance frames of the C-45 stretch (LMA_SPEC §10.4).
-constexpr int64_t kStretchFrames = 1000;
-// Mean forced interval of the policies (80 … 100 frames): an example of F frames is followed
-// for F / 90 transitions (3600 frames: 40, the paper's "about 39").
-constexpr int64_t kMeanInterval = 90;
+constexpr int64_t kStretchFrames = kEvaluationStretchFrames;
 
 int usage_error(const std::string& message) {
   std::fprintf(stderr, "kinesphere-cli eval: %s\n", message.c_str());
@@ -70,29 +68,7 @@ bool read_count(const ParsedArgs& parsed, const std::string& option, double lo, 
   return true;
 }
 
-// What one method measured.
-struct MethodResult {
-  MotionGraph graph;
-  std::vector<Composition> runs;
-  std::vector<PolicyStats> stats;
-  std::vector<TransitionScore> scores;
-  RunSummary summary;
-  EdgeLabelScore edges;
-  SmoothnessScore smoothness;
-  int64_t stretch_edges = 0;
-  // Style drift of each run (1 − S from the dance's first window, mean over its transitions).
-  std::vector<double> drift;
-};
-
-// Mean and sample standard deviation (0 for one value).
-std::pair<double, double> mean_and_sd(std::span<const double> v) {
-  double mean = 0.0, ss = 0.0;
-  for (double x : v) mean += x / static_cast<double>(v.size());
-  for (double x : v) ss += (x - mean) * (x - mean);
-  return {mean, v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : 0.0};
-}
-
-nlohmann::ordered_json method_json(const MethodResult& m, const ClipLabels& labels) {
+nlohmann::ordered_json method_json(const MethodEvaluation& m, const ClipLabels& labels) {
   nlohmann::ordered_json per_label = nlohmann::ordered_json::object();
   for (size_t l = 0; l < labels.names.size(); ++l) {
     const LabelEdgeShare& p = m.edges.per_label[l];
@@ -212,13 +188,9 @@ int eval_command(const Args& args) {
     return error("labels: '" + *label_spec + "' gives no clip of " + lib->path + " a label");
   }
   if (!table) table = unit_label_distances(labels->names);
-  Result<std::vector<double>> matrix = label_distance_matrix(*table, labels->names);
-  if (!matrix) return error(matrix.error().message);
-  LabelCosts costs;
-  costs.clip_label = labels->clip_label;
-  costs.label_count = static_cast<int32_t>(labels->names.size());
-  costs.distance = std::move(*matrix);
-  if (Status s = validate_label_costs(costs, a.clips.size()); !s) return error(s.error().message);
+  Result<LabelCosts> made_costs = make_label_costs(*labels, *table, a.clips.size());
+  if (!made_costs) return error(made_costs.error().message);
+  const LabelCosts costs = std::move(*made_costs);
 
   // The guide of the guided policies, and the example with its expected labels over time
   // (a schedule label@frame,…, or one label for the whole example from --example-labels SPEC or,
@@ -260,118 +232,32 @@ int eval_command(const Args& args) {
   const StyleGuide guide = std::move(*made_guide);
   policy.guide = &guide;
 
-  // The three graphs at the same thresholds and weights.
-  ThreadPool& pool = shared_thread_pool();
-  MotionGraphBuilder builder(&pool);
-  if (Status s = builder.set_library(a.candidates, lib->frame_counts); !s) {
-    return error(lib->path + ": " + s.error().message);
-  }
-  // LMA MG* drops SPACE: with SPACE-only weights it has no weight left and is left out.
-  MethodResult methods[kMethodCount];
-  GraphParams p27 = params;
-  p27.method = GraphMethod::lmamg27;
-  const int method_count = validate_graph_params(p27).ok() ? kMethodCount : kMethodCount - 1;
-  for (int m = 0; m < method_count; ++m) {
-    GraphParams p = params;
-    p.method = kMethods[m];
-    if (Status s = builder.build(p, methods[m].graph); !s) return error(s.error().message);
-    methods[m].runs.resize(runs);
-    methods[m].stats.resize(runs);
-  }
-  const MotionGraph* all_graphs[kMethodCount] = {&methods[0].graph, &methods[1].graph,
-                                                 &methods[2].graph};
-  const std::span<const MotionGraph* const> graphs(all_graphs, method_count);
-  std::vector<StartFrame> starts(runs);
-  for (int64_t r = 0; r < runs; ++r) {
-    Result<StartFrame> s = common_start(graphs, static_cast<uint64_t>(seed + r));
-    if (!s) return error(lib->path + ": " + s.error().message);
-    starts[r] = *s;
-  }
-
-  // Runs: one item per (method, run), each writing its own slot.
-  std::vector<std::string> failures(kMethodCount * runs);
-  pool.parallel_for(method_count * runs, [&](int64_t item, int) {
-    const int m = static_cast<int>(item / runs);
-    const int64_t r = item % runs;
-    PolicyOptions o = policy;
-    o.seed = static_cast<uint64_t>(seed + r);
-    if (o.kind != PolicyKind::example) {  // example starts where the example's first window fits
-      o.start_clip = starts[r].clip;
-      o.start_frame = starts[r].frame;
-    }
-    Result<Composition> c = compose(methods[m].graph, a.candidates, o,
-                                    static_cast<int>(transitions), &methods[m].stats[r]);
-    if (!c) {
-      failures[item] = c.error().message;
-      return;
-    }
-    methods[m].runs[r] = std::move(*c);
-  });
-  for (const std::string& f : failures) {
-    if (!f.empty()) return error(lib->path + ": " + f);
-  }
-
-  // By-example divergence: the example policy, R runs per method, for the example's length.
-  std::vector<std::vector<double>> divergence(kMethodCount, std::vector<double>(runs, 0.0));
-  std::vector<std::vector<int64_t>> divergence_scored(kMethodCount, std::vector<int64_t>(runs));
-  int64_t example_transitions = 0;
-  if (example) {
-    example_transitions = std::max<int64_t>(1, example->frame_count / kMeanInterval);
-    pool.parallel_for(method_count * runs, [&](int64_t item, int) {
-      const int m = static_cast<int>(item / runs);
-      const int64_t r = item % runs;
-      PolicyOptions o = policy;
-      o.kind = PolicyKind::example;
-      o.seed = static_cast<uint64_t>(seed + r);
-      Result<Composition> c =
-          compose(methods[m].graph, a.candidates, o, static_cast<int>(example_transitions));
-      if (!c) {
-        failures[item] = c.error().message;
-        return;
-      }
-      divergence[m][r] = example_divergence(*c, costs, *schedule, &divergence_scored[m][r]);
-    });
-    for (const std::string& f : failures) {
-      if (!f.empty()) return error(*example_path + ": " + f);
-    }
-  }
-
-  // Smoothness reference: per-frame velocity changes inside every library clip.
-  std::vector<std::vector<Vec3>> clip_positions;
-  // A cut's figure is the largest change over blend + 2 frames (cut − 1 … cut + blend), so
-  // clips are also summarised by their largest change over stretches of that length.
-  std::vector<double> clip_changes, clip_window_maxima;
-  for (const CanonicalMotion& cm : lib->canonical) {
-    clip_positions.push_back(cm.positions);
-    const std::vector<double> v = velocity_changes(cm.positions, kRoleCount, 30.0);
-    if (v.size() <= 2) continue;
-    const std::span<const double> inner(v.data() + 1, v.size() - 2);
-    clip_changes.insert(clip_changes.end(), inner.begin(), inner.end());
-    const std::vector<double> w = window_maxima(inner, static_cast<int>(blend) + 2);
-    clip_window_maxima.insert(clip_window_maxima.end(), w.begin(), w.end());
-  }
-  for (int mi = 0; mi < method_count; ++mi) {
-    MethodResult& m = methods[mi];
-    std::vector<double> jumps;
-    for (const Composition& c : m.runs) {
-      m.scores.push_back(score_transitions(c, costs));
-      const std::vector<Vec3> dance =
-          dance_positions(c, clip_positions, kRoleCount, static_cast<int>(blend));
-      const std::vector<double> changes = velocity_changes(dance, kRoleCount, 30.0);
-      const std::vector<double> j = transition_jumps(c, changes, static_cast<int>(blend));
-      jumps.insert(jumps.end(), j.begin(), j.end());
-    }
-    m.summary = summarize_runs(m.scores);
-    const StyleWeights weights = guide_weights(m.graph.params);
-    for (const Composition& c : m.runs) {
-      Result<double> d = style_drift(c, guide, weights);
-      if (!d) return error(lib->path + ": " + d.error().message);
-      m.drift.push_back(*d);
-    }
-    m.edges = score_graph_edges(m.graph, costs);
-    m.smoothness = score_smoothness(jumps, clip_changes, clip_window_maxima);
-    m.stretch_edges = transitions_along(m.graph, methods[0].runs[0], 0, kStretchFrames);
-  }
+  // The three graphs at the same thresholds and weights, the runs and their scores.
+  EvaluationInput input;
+  input.candidates = &a.candidates;
+  input.frame_counts = lib->frame_counts;
+  input.canonical = lib->canonical;
+  input.guide = &guide;
+  input.costs = &costs;
+  input.params = params;
+  input.policy = policy;
+  input.runs = runs;
+  input.transitions = transitions;
+  input.seed = seed;
+  input.blend = static_cast<int>(blend);
+  input.example = example ? &*example : nullptr;
+  input.schedule = schedule ? &*schedule : nullptr;
+  input.library_name = lib->path;
+  input.example_name = example_path ? *example_path : std::string();
+  Result<Evaluation> evaluated = run_evaluation(input);
+  if (!evaluated) return error(evaluated.error().message);
+  const Evaluation& ev = *evaluated;
+  const int method_count = ev.method_count;
+  const std::array<MethodEvaluation, 3>& methods = ev.methods;
+  const std::vector<StartFrame>& starts = ev.starts;
+  const std::vector<double>& clip_changes = ev.clip_changes;
+  const std::vector<double>& clip_window_maxima = ev.clip_window_maxima;
+  const int64_t example_transitions = ev.example_transitions;
   const double chance = same_label_chance(costs);
   const double reduction =
       edge_reduction(methods[0].graph.stats.passing, methods[1].graph.stats.passing);
@@ -387,7 +273,7 @@ int eval_command(const Args& args) {
   // Mean and sample standard deviation of each method's divergence over the runs.
   double divergence_mean[kMethodCount] = {}, divergence_sd[kMethodCount] = {};
   for (int m = 0; m < method_count && example; ++m) {
-    std::tie(divergence_mean[m], divergence_sd[m]) = mean_and_sd(divergence[m]);
+    std::tie(divergence_mean[m], divergence_sd[m]) = mean_and_sd(methods[m].divergence);
   }
 
   if (parsed->has("--json")) {
@@ -445,8 +331,8 @@ int eval_command(const Args& args) {
       for (int m = 0; m < method_count; ++m) {
         d[graph_method_name(kMethods[m])] = {{"divergence", divergence_mean[m]},
                                              {"sd", divergence_sd[m]},
-                                             {"runs", divergence[m]},
-                                             {"scored", divergence_scored[m]}};
+                                             {"runs", methods[m].divergence},
+                                             {"scored", methods[m].divergence_scored}};
       }
       j["divergence"] = d;
     }
@@ -466,7 +352,7 @@ int eval_command(const Args& args) {
   std::printf("%-8s %8s %8s %8s %8s %10s %10s %8s %8s %8s\n", "method", "cost", "cost_sd", "same",
               "edge_same", "edges", "cross", "jump_p50", "jump_p95", "drift");
   for (int m = 0; m < method_count; ++m) {
-    const MethodResult& r = methods[m];
+    const MethodEvaluation& r = methods[m];
     std::printf("%-8s %8.4f %8.4f %8.3f %8.3f %10lld %10lld %8.3f %8.3f %8.4f\n",
                 graph_method_name(kMethods[m]), r.summary.cost, r.summary.cost_sd,
                 r.summary.same_label_share, r.edges.same_label_share(),

@@ -9,8 +9,10 @@
 #include <filesystem>
 #include <future>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <span>
 #include <string>
 #include <vector>
@@ -27,6 +29,7 @@
 #include "app/desktop/analysis_view.h"
 #include "app/desktop/clip_library.h"
 #include "app/desktop/dance_composer.h"
+#include "app/desktop/evaluation_job.h"
 #include "app/desktop/gl_window.h"
 #include "app/desktop/heatmap_job.h"
 #include "app/desktop/project_session.h"
@@ -40,10 +43,13 @@
 #include "render/camera.h"
 #include "render/rgba_texture.h"
 #include "ui/analysis_panel.h"
+#include "ui/evaluation_panel.h"
 #include "ui/export_dialog.h"
 #include "ui/file_dialog.h"
 #include "ui/graph_panel.h"
 #include "ui/heatmap_panel.h"
+#include "ui/joint_map_editor.h"
+#include "ui/joint_map_fixit.h"
 #include "ui/library_panel.h"
 #include "ui/main_menu.h"
 #include "ui/panel_layout.h"
@@ -231,6 +237,7 @@ class DesktopApp {
     request.inputs = library_inputs_;
     request.cache_folder = analysis_cache_folder();
     request.use_cache = use_cache;
+    request.options.load.overrides = analysis_overrides();
     job_.start(std::move(request));
   }
 
@@ -632,6 +639,176 @@ class DesktopApp {
     followed_root_ = root;
   }
 
+  // The library panel's facts that need work: the clips' labels under the evaluation's rule
+  // (again whenever the rule or the clips change) and which failed files the joint editor can
+  // fix (each file read once, with core's BVH reader).
+  void refresh_library_facts() {
+    if (labelled_for_clips_ != library_.clips().size()) relabel();
+    for (size_t i = failed_fixable_.size(); i < library_.failed().size(); ++i) {
+      failed_fixable_.push_back(ui::joint_map_fixable(library_.failed()[i].path) ? 1 : 0);
+    }
+  }
+
+  // The label of every loaded clip under the rule as typed, for the library's label column and
+  // the panel's count; a rule that does not parse (a bad regex, an unreadable CSV) says why.
+  void relabel() {
+    labelled_for_clips_ = library_.clips().size();
+    clip_labels_.clear();
+    evaluation_rule_message_.clear();
+    labelled_clips_ = -1;
+    label_count_ = 0;
+    const std::string& rule = evaluation_settings_.label_rule;
+    if (rule.empty() || rule == "regex:") return;  // nothing typed yet
+    Result<std::vector<std::string>> names = clip_label_names(rule, library_.paths());
+    if (!names) {
+      evaluation_rule_message_ = names.error().message;
+      return;
+    }
+    clip_labels_ = std::move(names).value();
+    std::set<std::string> distinct;
+    labelled_clips_ = 0;
+    for (const std::string& name : clip_labels_) {
+      if (name.empty()) continue;
+      ++labelled_clips_;
+      distinct.insert(name);
+    }
+    label_count_ = static_cast<int>(distinct.size());
+  }
+
+  // The evaluation window: folded over the left half of the 3D view by default (the similarity
+  // map takes the right half); a normal, movable ImGui window.
+  void draw_evaluation() {
+    evaluation_job_.poll();
+    ui::EvaluationView view;
+    if (composer_->has_library()) {
+      switch (evaluation_job_.state()) {
+        case EvaluationJobState::idle:
+          view.status = ui::EvaluationStatus::idle;
+          break;
+        case EvaluationJobState::running:
+          view.status = ui::EvaluationStatus::running;
+          break;
+        case EvaluationJobState::finished:
+          view.status = ui::EvaluationStatus::finished;
+          break;
+        case EvaluationJobState::failed:
+          view.status = ui::EvaluationStatus::failed;
+          break;
+        case EvaluationJobState::cancelled:
+          view.status = ui::EvaluationStatus::cancelled;
+          break;
+      }
+      view.progress = evaluation_job_.progress();
+      view.figures = evaluation_job_.result();
+      view.message = evaluation_job_.message();
+      if (!evaluation_message_.empty()) {
+        view.status = ui::EvaluationStatus::failed;
+        view.message = evaluation_message_;
+      }
+    }
+    view.rule_message = evaluation_rule_message_;
+    view.labelled_clips = labelled_clips_;
+    view.label_count = label_count_;
+    view.clip_count = static_cast<int>(library_.clips().size());
+    view.policy = policy_name(PolicyKind::highest);
+    const ui::Rect& v = layout_.viewport;
+    const ui::Rect rect{v.x, v.y, 0.5f * v.width, 0.6f * v.height};
+    const ui::EvaluationAction action =
+        ui::draw_evaluation_panel(evaluation_settings_, view, rect, relayout_);
+    if (action.labels_changed) relabel();
+    if (action.cancel) evaluation_job_.cancel();
+    if (action.run) start_evaluation();
+  }
+
+  // Evaluates the analysed library with the graph panel's thresholds and weights (seed 1 and the
+  // highest-P walk, as `kinesphere-cli eval` does by default, so the figures can be compared).
+  void start_evaluation() {
+    evaluation_message_.clear();
+    Result<EvaluationRequest> request =
+        make_evaluation_request(job_.result(), library_.clips(), library_.paths());
+    if (!request) {
+      evaluation_message_ = request.error().message;
+      return;
+    }
+    request->label_rule = evaluation_settings_.label_rule;
+    request->distances_path = evaluation_settings_.distances_path;
+    request->params = graph_settings_.params;
+    request->runs = evaluation_settings_.runs;
+    request->transitions = evaluation_settings_.transitions;
+    evaluation_job_.start(std::move(request).value());
+  }
+
+  // Opens the joint editor on a failed file (its skeleton read again, with the joints picked
+  // for it before, if any).
+  void open_joint_fix(int failed_index) {
+    const std::string path = library_.failed()[static_cast<size_t>(failed_index)].path;
+    const auto known = joint_fixes_.find(path);
+    Result<ui::JointMapFix> fix = ui::make_joint_map_fix(
+        path, known != joint_fixes_.end() ? known->second : JointMapOverrides{});
+    if (!fix) {
+      status_ = fix.error().message;
+      status_failed_ = true;
+      return;
+    }
+    joint_fix_ = std::move(fix).value();
+    joint_fix_open_ = true;
+  }
+
+  void draw_joint_fix() {
+    if (!joint_fix_) return;
+    const ui::JointMapEditorAction action = ui::draw_joint_map_editor(*joint_fix_, joint_fix_open_);
+    if (action.apply) apply_joint_fix(action.path, action.overrides);
+    if (!joint_fix_open_) joint_fix_.reset();
+  }
+
+  // Reloads a fixed file with its picked joints; it joins the library, and the library is
+  // analysed again (with the picks, when the whole library can take them, see
+  // analysis_overrides).
+  void apply_joint_fix(const std::string& path, const JointMapOverrides& overrides) {
+    joint_fixes_[path] = overrides;
+    LoadOptions load;
+    load.overrides = overrides;
+    const std::vector<ui::FailedFile>& failed = library_.failed();
+    const auto it = std::find_if(failed.begin(), failed.end(),
+                                 [&](const ui::FailedFile& f) { return f.path == path; });
+    if (it == failed.end()) return;
+    const size_t k = static_cast<size_t>(it - failed.begin());
+    const int added = library_.retry(k, load);
+    failed_fixable_.clear();  // indices moved; refresh_library_facts() reads them again
+    if (added < 0) {
+      status_ = library_.failed()[k].message;
+      status_failed_ = true;
+      return;
+    }
+    select(added);
+    if (analysis_overrides().joints.empty()) {
+      status_ = path +
+                " plays with its joints; the analysis needs one joint map for the whole "
+                "library, and these joints are not in every clip, so it leaves this file out";
+      status_failed_ = true;
+    }
+    start_analysis(true);
+  }
+
+  // The picked joints of every fixed file, as one map for the analysis (which reads every file
+  // with the same overrides): only when the fixes agree and every loaded clip has the joints
+  // they name, since a clip without one of them would fail to map. Otherwise none.
+  JointMapOverrides analysis_overrides() const {
+    JointMapOverrides merged;
+    for (const auto& [path, fix] : joint_fixes_) {
+      for (const auto& [role, name] : fix.joints) {
+        const auto [at, inserted] = merged.joints.emplace(role, name);
+        if (!inserted && at->second != name) return {};
+      }
+    }
+    for (const LoadedClip& clip : library_.clips()) {
+      for (const auto& [role, name] : merged.joints) {
+        if (clip.clip.skeleton.find(name) < 0) return {};
+      }
+    }
+    return merged;
+  }
+
   void draw_frame(double seconds) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
@@ -648,9 +825,12 @@ class DesktopApp {
     if (showing_dance_) apply(keys, -1);
     viewport_input_.update(camera_, layout_.viewport);
     const std::vector<LoadedClip>& clips = library_.clips();
-    const int picked =
-        ui::draw_library_panel({clips, library_.failed(), current_}, layout_.library, relayout_);
-    if (picked >= 0) select(picked);
+    refresh_library_facts();
+    const ui::LibraryAction library_action = ui::draw_library_panel_actions(
+        {clips, library_.failed(), current_, clip_labels_, failed_fixable_}, layout_.library,
+        relayout_);
+    if (library_action.picked >= 0) select(library_action.picked);
+    if (library_action.fix_failed >= 0) open_joint_fix(library_action.fix_failed);
     if (job_.poll()) report_analysis();
     adopt_analysis();
     const ui::AnalysisAction action =
@@ -659,6 +839,8 @@ class DesktopApp {
     if (action == ui::AnalysisAction::cancel) job_.cancel();
     draw_composing_panels();
     draw_heatmap();
+    draw_evaluation();
+    draw_joint_fix();
     draw_project_menu();
 
     transport_.advance(seconds);
@@ -1081,6 +1263,19 @@ class DesktopApp {
   StyleWeights heatmap_uploaded_weights_;
   int heatmap_kept_graph_ = -1;       // graph_version() the marks were made for (-1: redo)
   std::optional<Clip> preview_clip_;  // the transition preview shown in the viewport
+  // The evaluation (run off the UI thread; the panel only asks) and the clips' labels.
+  EvaluationJob evaluation_job_;
+  ui::EvaluationSettings evaluation_settings_;
+  std::string evaluation_message_;        // why the last request could not be made
+  std::string evaluation_rule_message_;   // what is wrong with the label rule as typed
+  std::vector<std::string> clip_labels_;  // library order; empty without a rule
+  size_t labelled_for_clips_ = 0;         // the clip count clip_labels_ was made for
+  int labelled_clips_ = -1, label_count_ = 0;
+  // The joint editor of a failed file, and the joints picked for each fixed file.
+  std::vector<uint8_t> failed_fixable_;  // per library_.failed(): the editor can fix it
+  std::optional<ui::JointMapFix> joint_fix_;
+  bool joint_fix_open_ = false;
+  std::map<std::string, JointMapOverrides> joint_fixes_;
   // The project: its file, what the program does not edit of it, the menu and its dialogs.
   enum class Settle { none, saved, changed };  // how an opened session counts once it is ready
   Project project_;           // as last opened or saved (kept fields: joint map, labels, ...)

@@ -15,19 +15,37 @@ int ClipLibrary::add(const std::vector<std::string>& inputs) {
   return clips_.size() > before ? static_cast<int>(before) : -1;
 }
 
-void ClipLibrary::load(const std::string& path) {
+Result<LoadedClip> ClipLibrary::try_load(const std::string& path, const LoadOptions& options) {
   try {
-    Result<LoadedClip> loaded = load_clip(path);
-    if (loaded) {
-      clips_.push_back(std::move(loaded).value());
-      paths_.push_back(path);
-    } else {
-      failed_.push_back({path, loaded.error().message});
-    }
+    return load_clip(path, options);
   } catch (const std::exception& e) {
     // The loader reports bad input as values; this is for running out of memory on a huge file.
-    failed_.push_back({path, path + ": " + e.what()});
+    return Error{path + ": " + e.what()};
   }
+}
+
+void ClipLibrary::load(const std::string& path) {
+  Result<LoadedClip> loaded = try_load(path, LoadOptions{});
+  if (loaded) {
+    clips_.push_back(std::move(loaded).value());
+    paths_.push_back(path);
+  } else {
+    failed_.push_back({path, loaded.error().message});
+  }
+}
+
+int ClipLibrary::retry(size_t failed_index, const LoadOptions& options) {
+  if (failed_index >= failed_.size()) return -1;
+  const std::string path = failed_[failed_index].path;
+  Result<LoadedClip> loaded = try_load(path, options);
+  if (!loaded) {
+    failed_[failed_index].message = loaded.error().message;
+    return -1;
+  }
+  failed_.erase(failed_.begin() + static_cast<std::ptrdiff_t>(failed_index));
+  clips_.push_back(std::move(loaded).value());
+  paths_.push_back(path);
+  return static_cast<int>(clips_.size()) - 1;
 }
 
 }  // namespace ks::desktop

@@ -16,6 +16,10 @@ class ClipLibrary {
   /// that do not exist, are recorded with their error. Returns the index of the first clip
   /// added, or -1 when none was.
   int add(const std::vector<std::string>& inputs);
+  /// Loads failed file `failed_index` again with `options` (e.g. joint map overrides from the
+  /// fix-it editor). On success it leaves the failed list and joins the clips, and its clip index
+  /// is returned; otherwise its message is replaced by the new error and -1 is returned.
+  int retry(size_t failed_index, const LoadOptions& options);
 
   /// The loaded clips.
   const std::vector<LoadedClip>& clips() const { return clips_; }
@@ -26,6 +30,7 @@ class ClipLibrary {
 
  private:
   void load(const std::string& path);
+  Result<LoadedClip> try_load(const std::string& path, const LoadOptions& options);
 
   std::vector<LoadedClip> clips_;
   std::vector<std::string> paths_;

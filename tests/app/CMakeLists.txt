@@ -1,7 +1,8 @@
 # Desktop app tests. Unit tests of the UI logic that needs no window:
 foreach(test_name transport_test panel_layout_test orbit_camera_test stage_timer_test
                   timeline_geometry_test segment_colours_test timeline_keys_test
-                  transition_alternatives_test heatmap_geometry_test file_listing_test)
+                  transition_alternatives_test heatmap_geometry_test file_listing_test
+                  joint_map_fixit_test)
   add_executable(${test_name} ${test_name}.cpp)
   target_link_libraries(${test_name} PRIVATE ks_test_main kinesphere_ui)
   doctest_discover_tests(${test_name} TEST_PREFIX "${test_name}: ")
@@ -16,11 +17,12 @@ add_library(ks_desktop_logic STATIC
   ${PROJECT_SOURCE_DIR}/app/desktop/clip_library.cpp
   ${PROJECT_SOURCE_DIR}/app/desktop/dance_composer.cpp
   ${PROJECT_SOURCE_DIR}/app/desktop/desktop_options.cpp
+  ${PROJECT_SOURCE_DIR}/app/desktop/evaluation_job.cpp
   ${PROJECT_SOURCE_DIR}/app/desktop/project_session.cpp
   ${PROJECT_SOURCE_DIR}/app/desktop/recent_projects.cpp)
 target_link_libraries(ks_desktop_logic PUBLIC kinesphere_ui kinesphere_core PRIVATE ks_flags)
 foreach(test_name desktop_options_test analysis_cache_location_test analysis_job_test
-                  dance_composer_test project_session_test)
+                  dance_composer_test project_session_test evaluation_job_test)
   add_executable(${test_name} ${test_name}.cpp)
   target_link_libraries(${test_name} PRIVATE ks_test_main ks_desktop_logic)
   doctest_discover_tests(${test_name} TEST_PREFIX "${test_name}: ")

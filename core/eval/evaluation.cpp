@@ -1,0 +1,252 @@
+#include "core/eval/evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+#include <utility>
+
+#include "core/motion/joint_map.h"
+
+namespace ks {
+namespace {
+
+// Mean forced interval of the policies (80 … 100 frames): an example of F frames is followed
+// for F / 90 transitions (3600 frames: 40, the paper's "about 39").
+constexpr int64_t kMeanInterval = 90;
+
+std::string named(const std::string& name, const std::string& message) {
+  return name.empty() ? message : name + ": " + message;
+}
+
+MethodFigures figures(const MethodEvaluation& m, size_t label_count) {
+  MethodFigures f;
+  f.cost = m.summary.cost;
+  f.cost_sd = m.summary.cost_sd;
+  f.same_label_share = m.summary.same_label_share;
+  f.edge_same_label_share = m.edges.same_label_share();
+  f.edge_chance = m.edges.chance;
+  f.edges = m.graph.stats.transitions_kept;
+  f.edges_passing = m.graph.stats.passing;
+  std::tie(f.drift, f.drift_sd) = mean_and_sd(m.drift);
+  for (size_t l = 0; l < label_count && l < m.edges.per_label.size(); ++l) {
+    f.label_edges.push_back(m.edges.per_label[l].edges);
+    f.label_edge_share.push_back(m.edges.per_label[l].share());
+  }
+  return f;
+}
+
+}  // namespace
+
+Result<LabelCosts> make_label_costs(const ClipLabels& labels, const LabelDistances& table,
+                                    size_t clip_count) {
+  Result<std::vector<double>> matrix = label_distance_matrix(table, labels.names);
+  if (!matrix) return matrix.error();
+  LabelCosts costs;
+  costs.clip_label = labels.clip_label;
+  costs.label_count = static_cast<int32_t>(labels.names.size());
+  costs.distance = std::move(*matrix);
+  if (Status s = validate_label_costs(costs, clip_count); !s) return s.error();
+  return costs;
+}
+
+std::pair<double, double> mean_and_sd(std::span<const double> v) {
+  double mean = 0.0, ss = 0.0;
+  for (double x : v) mean += x / static_cast<double>(v.size());
+  for (double x : v) ss += (x - mean) * (x - mean);
+  return {mean, v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : 0.0};
+}
+
+Result<Evaluation> run_evaluation(const EvaluationInput& in) {
+  if (in.candidates == nullptr || in.guide == nullptr || in.costs == nullptr) {
+    return Error{"evaluation: the candidate table, style guide and label costs are required"};
+  }
+  if (in.runs < 1 || in.transitions < 1 || in.blend < 1) {
+    return Error{"evaluation: runs, transitions and the blend window must be at least 1"};
+  }
+  if (in.example != nullptr && in.schedule == nullptr) {
+    return Error{"evaluation: an example needs its label schedule"};
+  }
+  if (in.canonical.size() != in.frame_counts.size()) {
+    return Error{named(in.library_name, "the canonical motions do not match the clips")};
+  }
+  const int64_t runs = in.runs;
+  const int blend = in.blend;
+  const LabelCosts& costs = *in.costs;
+  PolicyOptions policy = in.policy;
+  policy.guide = in.guide;
+
+  Evaluation ev;
+  ThreadPool& pool = in.pool != nullptr ? *in.pool : shared_thread_pool();
+  MotionGraphBuilder builder(&pool);
+  if (Status s = builder.set_library(*in.candidates, in.frame_counts); !s) {
+    return Error{named(in.library_name, s.error().message)};
+  }
+  // LMA MG* drops SPACE: with SPACE-only weights it has no weight left and is left out.
+  constexpr int kMethodCount = static_cast<int>(kEvaluationMethods.size());
+  GraphParams p27 = in.params;
+  p27.method = GraphMethod::lmamg27;
+  ev.method_count = validate_graph_params(p27).ok() ? kMethodCount : kMethodCount - 1;
+  const int method_count = ev.method_count;
+  for (int m = 0; m < method_count; ++m) {
+    if (cancel_requested(in.cancel)) {
+      ev.cancelled = true;
+      return ev;
+    }
+    GraphParams p = in.params;
+    p.method = kEvaluationMethods[m];
+    if (Status s = builder.build(p, ev.methods[m].graph); !s) return s.error();
+    ev.methods[m].runs.resize(runs);
+    ev.methods[m].stats.resize(runs);
+  }
+  const MotionGraph* all_graphs[kMethodCount] = {&ev.methods[0].graph, &ev.methods[1].graph,
+                                                 &ev.methods[2].graph};
+  const std::span<const MotionGraph* const> graphs(all_graphs, method_count);
+  ev.starts.resize(runs);
+  for (int64_t r = 0; r < runs; ++r) {
+    Result<StartFrame> s = common_start(graphs, static_cast<uint64_t>(in.seed + r));
+    if (!s) return Error{named(in.library_name, s.error().message)};
+    ev.starts[r] = *s;
+  }
+
+  // Runs: one item per (method, run), each writing its own slot.
+  std::vector<std::string> failures(kMethodCount * runs);
+  const bool ran = pool.parallel_for(
+      method_count * runs,
+      [&](int64_t item, int) {
+        const int m = static_cast<int>(item / runs);
+        const int64_t r = item % runs;
+        PolicyOptions o = policy;
+        o.seed = static_cast<uint64_t>(in.seed + r);
+        if (o.kind != PolicyKind::example) {  // example starts where its first window fits
+          o.start_clip = ev.starts[r].clip;
+          o.start_frame = ev.starts[r].frame;
+        }
+        Result<Composition> c = compose(ev.methods[m].graph, *in.candidates, o,
+                                        static_cast<int>(in.transitions), &ev.methods[m].stats[r]);
+        if (!c) {
+          failures[item] = c.error().message;
+          return;
+        }
+        ev.methods[m].runs[r] = std::move(*c);
+      },
+      in.cancel, in.progress);
+  if (!ran) {
+    ev.cancelled = true;
+    return ev;
+  }
+  for (const std::string& f : failures) {
+    if (!f.empty()) return Error{named(in.library_name, f)};
+  }
+
+  // By-example divergence: the example policy, R runs per method, for the example's length.
+  if (in.example != nullptr) {
+    for (int m = 0; m < method_count; ++m) {
+      ev.methods[m].divergence.assign(runs, 0.0);
+      ev.methods[m].divergence_scored.assign(runs, 0);
+    }
+    ev.example_transitions = std::max<int64_t>(1, in.example->frame_count / kMeanInterval);
+    const bool followed = pool.parallel_for(
+        method_count * runs,
+        [&](int64_t item, int) {
+          const int m = static_cast<int>(item / runs);
+          const int64_t r = item % runs;
+          PolicyOptions o = policy;
+          o.kind = PolicyKind::example;
+          o.seed = static_cast<uint64_t>(in.seed + r);
+          Result<Composition> c = compose(ev.methods[m].graph, *in.candidates, o,
+                                          static_cast<int>(ev.example_transitions));
+          if (!c) {
+            failures[item] = c.error().message;
+            return;
+          }
+          MethodEvaluation& me = ev.methods[m];
+          me.divergence[r] = example_divergence(*c, costs, *in.schedule, &me.divergence_scored[r]);
+        },
+        in.cancel);
+    if (!followed) {
+      ev.cancelled = true;
+      return ev;
+    }
+    for (const std::string& f : failures) {
+      if (!f.empty()) return Error{named(in.example_name, f)};
+    }
+  }
+
+  // Smoothness reference: per-frame velocity changes inside every library clip. A cut's figure
+  // is the largest change over blend + 2 frames (cut − 1 … cut + blend), so clips are also
+  // summarised by their largest change over stretches of that length.
+  std::vector<std::vector<Vec3>> clip_positions;
+  for (const CanonicalMotion& cm : in.canonical) {
+    clip_positions.push_back(cm.positions);
+    const std::vector<double> v = velocity_changes(cm.positions, kRoleCount, 30.0);
+    if (v.size() <= 2) continue;
+    const std::span<const double> inner(v.data() + 1, v.size() - 2);
+    ev.clip_changes.insert(ev.clip_changes.end(), inner.begin(), inner.end());
+    const std::vector<double> w = window_maxima(inner, blend + 2);
+    ev.clip_window_maxima.insert(ev.clip_window_maxima.end(), w.begin(), w.end());
+  }
+  for (int mi = 0; mi < method_count; ++mi) {
+    if (cancel_requested(in.cancel)) {
+      ev.cancelled = true;
+      return ev;
+    }
+    MethodEvaluation& m = ev.methods[mi];
+    std::vector<double> jumps;
+    for (const Composition& c : m.runs) {
+      m.scores.push_back(score_transitions(c, costs));
+      const std::vector<Vec3> dance = dance_positions(c, clip_positions, kRoleCount, blend);
+      const std::vector<double> changes = velocity_changes(dance, kRoleCount, 30.0);
+      const std::vector<double> j = transition_jumps(c, changes, blend);
+      jumps.insert(jumps.end(), j.begin(), j.end());
+    }
+    m.summary = summarize_runs(m.scores);
+    const StyleWeights weights = guide_weights(m.graph.params);
+    for (const Composition& c : m.runs) {
+      Result<double> d = style_drift(c, *in.guide, weights);
+      if (!d) return Error{named(in.library_name, d.error().message)};
+      m.drift.push_back(*d);
+    }
+    m.edges = score_graph_edges(m.graph, costs);
+    m.smoothness = score_smoothness(jumps, ev.clip_changes, ev.clip_window_maxima);
+    m.stretch_edges =
+        transitions_along(m.graph, ev.methods[0].runs[0], 0, kEvaluationStretchFrames);
+  }
+  return ev;
+}
+
+EvaluationFigures evaluation_figures(const Evaluation& evaluation, const ClipLabels& labels,
+                                     const LabelCosts& costs, const LabelDistances& table, int runs,
+                                     int transitions) {
+  EvaluationFigures out;
+  out.method_count = evaluation.method_count;
+  for (int m = 0; m < evaluation.method_count; ++m) {
+    out.methods[m] = figures(evaluation.methods[m], labels.names.size());
+  }
+  out.chance = same_label_chance(costs);
+  const GraphStats& mg = evaluation.methods[0].graph.stats;
+  const GraphStats& lma = evaluation.methods[1].graph.stats;
+  out.edge_reduction = edge_reduction(mg.passing, lma.passing);
+  out.edge_reduction_kept = edge_reduction(mg.transitions_kept, lma.transitions_kept);
+  out.edge_reduction_lmamg27 =
+      evaluation.method_count > 2
+          ? edge_reduction(mg.passing, evaluation.methods[2].graph.stats.passing)
+          : 0.0;
+  out.label_names = labels.names;
+  out.label_clips = labels.label_clip_count;
+  const EdgeLabelScore& edges = evaluation.methods[0].edges;
+  for (size_t l = 0; l < labels.names.size(); ++l) {
+    out.label_chance.push_back(l < edges.per_label.size() ? edges.per_label[l].chance : 0.0);
+  }
+  for (int32_t l : labels.clip_label) {
+    out.clip_labels.push_back(l >= 0 ? labels.names[l] : std::string());
+  }
+  out.unlabelled = labels.unlabelled;
+  out.unmatched_entries = labels.unmatched_entries;
+  out.unused_distance_labels = unused_table_labels(table, labels.names);
+  out.distances = table.source.empty() ? "0/1" : table.source;
+  out.runs = runs;
+  out.transitions = transitions;
+  return out;
+}
+
+}  // namespace ks

@@ -1,0 +1,251 @@
+#include "ui/evaluation_panel.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "ui/panel_placement.h"
+
+namespace ks::ui {
+namespace {
+
+const ImVec4 kErrorColour(1.0f, 0.45f, 0.40f, 1.0f);
+const ImVec4 kPaperColour(0.65f, 0.65f, 0.70f, 1.0f);
+constexpr const char* kMethodNames[3] = {"MG", "LMA MG", "LMA MG*"};
+
+void hint(const char* text) {
+  if (!ImGui::IsItemHovered()) return;
+  ImGui::BeginTooltip();
+  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 26.0f);
+  ImGui::TextUnformatted(text);
+  ImGui::PopTextWrapPos();
+  ImGui::EndTooltip();
+}
+
+// One row of the results table: a name with its tooltip, a cell per method, the paper's value.
+template <typename Cell>
+void result_row(const char* name, const char* tooltip, const EvaluationFigures& f,
+                const char* paper, Cell cell) {
+  ImGui::TableNextRow();
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted(name);
+  hint(tooltip);
+  for (int m = 0; m < 3; ++m) {
+    ImGui::TableNextColumn();
+    if (m < f.method_count) {
+      cell(f.methods[static_cast<size_t>(m)]);
+    } else {
+      ImGui::TextDisabled("-");
+      hint("LMA MG* leaves out SPACE; with only SPACE weighted it has nothing left to compare.");
+    }
+  }
+  ImGui::TableNextColumn();
+  ImGui::TextColored(kPaperColour, "%s", paper);
+}
+
+void results_table(const EvaluationFigures& f) {
+  const ImGuiTableFlags flags =
+      ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit;
+  if (!ImGui::BeginTable("results", 5, flags)) return;
+  ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthStretch);
+  for (const char* name : kMethodNames) ImGui::TableSetupColumn(name);
+  ImGui::TableSetupColumn("Paper");
+  ImGui::TableHeadersRow();
+  result_row("Cost of a cut",
+             "How far apart, in style, the two clips of a cut are, averaged over the cuts the "
+             "dances take (0: always the same style; with the 0/1 distances, the share of cuts "
+             "that change style). Lower keeps the dance in character. In brackets: how much it "
+             "varies from one run to the next.",
+             f, "0.35 / 0.24 / 0.26",
+             [](const MethodFigures& m) { ImGui::Text("%.3f (%.3f)", m.cost, m.cost_sd); });
+  result_row("Cuts within a style",
+             "How often a cut lands in a clip of the same style, over the cuts the dances take.", f,
+             "-", [](const MethodFigures& m) { ImGui::Text("%.1f %%", 100 * m.same_label_share); });
+  result_row("Links within a style",
+             "Of all the links the graph offers between two different clips, how many join two "
+             "clips of the same style: what any dance made from the graph can choose from.",
+             f, "14 / 31 %",
+             [](const MethodFigures& m) { ImGui::Text("%.1f %%", 100 * m.edge_same_label_share); });
+  result_row("Links", "How many transitions the graph keeps: the choices a dance has.", f,
+             "3544 / 579",
+             [](const MethodFigures& m) { ImGui::Text("%lld", static_cast<long long>(m.edges)); });
+  result_row("Style drift",
+             "How far, in feel, the dance wanders from the way it started (0: it stays the same; "
+             "1: as far as it gets). Needs no labels.",
+             f, "-", [](const MethodFigures& m) { ImGui::Text("%.3f", m.drift); });
+  ImGui::EndTable();
+  ImGui::TextColored(kPaperColour,
+                     "Paper: emotion distances (costs compare by order only), links of one clip.");
+}
+
+void per_label_table(const EvaluationFigures& f) {
+  if (!ImGui::CollapsingHeader("Links within each style")) return;
+  hint(
+      "For the clips of each style: how many of the graph's links to other clips stay in that "
+      "style. Chance is what random links would give.");
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
+                                ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollY;
+  const float height = ImGui::GetTextLineHeightWithSpacing() *
+                       std::min<float>(12.0f, static_cast<float>(f.label_names.size()) + 1.5f);
+  if (!ImGui::BeginTable("per_label", 6, flags, ImVec2(0.0f, height))) return;
+  ImGui::TableSetupScrollFreeze(0, 1);
+  ImGui::TableSetupColumn("Style", ImGuiTableColumnFlags_WidthStretch);
+  ImGui::TableSetupColumn("Clips");
+  for (const char* name : kMethodNames) ImGui::TableSetupColumn(name);
+  ImGui::TableSetupColumn("Chance");
+  ImGui::TableHeadersRow();
+  for (size_t l = 0; l < f.label_names.size(); ++l) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(f.label_names[l].c_str());
+    ImGui::TableNextColumn();
+    ImGui::Text("%d", l < f.label_clips.size() ? f.label_clips[l] : 0);
+    for (int m = 0; m < 3; ++m) {
+      ImGui::TableNextColumn();
+      const MethodFigures& mf = f.methods[static_cast<size_t>(m)];
+      if (m < f.method_count && l < mf.label_edge_share.size()) {
+        ImGui::Text("%.1f %%", 100 * mf.label_edge_share[l]);
+        if (ImGui::IsItemHovered()) {
+          ImGui::SetTooltip("%lld links leave clips of this style",
+                            static_cast<long long>(mf.label_edges[l]));
+        }
+      } else {
+        ImGui::TextDisabled("-");
+      }
+    }
+    ImGui::TableNextColumn();
+    ImGui::Text("%.1f %%", l < f.label_chance.size() ? 100 * f.label_chance[l] : 0.0);
+  }
+  ImGui::EndTable();
+}
+
+void figures_section(const EvaluationFigures& f, bool stale) {
+  if (stale) ImGui::TextDisabled("The last results, from before the current run:");
+  ImGui::Text("%d run%s of %d cuts per graph; distances %s.", f.runs, f.runs == 1 ? "" : "s",
+              f.transitions, f.distances.c_str());
+  results_table(f);
+  ImGui::Text("Chance of a cut within a style: %.1f %%", 100 * f.chance);
+  hint("What cuts between randomly chosen clips would give, from how many clips each style has.");
+  ImGui::Text("Links the LMA threshold removes: %.1f %% (paper 83.7 %%)", 100 * f.edge_reduction);
+  hint(
+      "Of the Motion Graph's links, how many the LMA graph drops because the two moments do not "
+      "feel alike, at the same pose threshold.");
+  per_label_table(f);
+  if (!f.unlabelled.empty() || !f.unmatched_entries.empty() || !f.unused_distance_labels.empty()) {
+    if (ImGui::TreeNode("Label notes")) {
+      if (!f.unlabelled.empty()) {
+        ImGui::Text("%d clip%s without a label (left out):", static_cast<int>(f.unlabelled.size()),
+                    f.unlabelled.size() == 1 ? "" : "s");
+        for (const std::string& s : f.unlabelled) ImGui::BulletText("%s", s.c_str());
+      }
+      if (!f.unmatched_entries.empty()) {
+        ImGui::Text("Label rows naming no clip:");
+        for (const std::string& s : f.unmatched_entries) ImGui::BulletText("%s", s.c_str());
+      }
+      if (!f.unused_distance_labels.empty()) {
+        ImGui::Text("Distance labels no clip has:");
+        for (const std::string& s : f.unused_distance_labels) ImGui::BulletText("%s", s.c_str());
+      }
+      ImGui::TreePop();
+    }
+  }
+}
+
+}  // namespace
+
+EvaluationAction draw_evaluation_panel(EvaluationSettings& settings, const EvaluationView& view,
+                                       const Rect& rect, bool relayout) {
+  EvaluationAction action;
+  place_next_panel(rect, relayout);
+  ImGui::SetNextWindowCollapsed(settings.folded_at_start, ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Evaluation")) {
+    ImGui::End();
+    return action;
+  }
+  if (view.status == EvaluationStatus::no_analysis) {
+    ImGui::TextWrapped("The evaluation compares the graphs once the library is analysed.");
+    ImGui::End();
+    return action;
+  }
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextUnformatted(
+      "Does the LMA graph keep a dance in its style better than the Motion Graph? Give each "
+      "clip a style label and compare.");
+  ImGui::PopTextWrapPos();
+
+  ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 6.0f);
+  if (ImGui::InputTextWithHint("Labels", "regex:", &settings.label_rule)) {
+    action.labels_changed = true;
+  }
+  hint(
+      "How each clip's style is found: regex:PATTERN, whose first group in brackets is taken "
+      "from the file name, or the path of a CSV file with rows file,label.");
+  if (ImGui::SmallButton("Use file names like dataset-1_<action>_<style>_<take>")) {
+    settings.label_rule = kDatasetOneLabelRule;
+    action.labels_changed = true;
+  }
+  hint("The Bandai-Namco dataset-1 names: the style is the third part of the file name.");
+  if (!view.rule_message.empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(kErrorColour, "%.*s", static_cast<int>(view.rule_message.size()),
+                       view.rule_message.data());
+    ImGui::PopTextWrapPos();
+  } else if (view.labelled_clips >= 0) {
+    ImGui::TextDisabled("%d of %d clips labelled, %d style%s", view.labelled_clips, view.clip_count,
+                        view.label_count, view.label_count == 1 ? "" : "s");
+  }
+  ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 6.0f);
+  ImGui::InputTextWithHint("Distances", "0 same style, 1 different", &settings.distances_path);
+  hint(
+      "Optional: a CSV table of how far apart two styles are (e.g. the paper's emotion table, "
+      "assets/emotion_distances.csv). Without it every change of style costs 1.");
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
+  if (ImGui::InputInt("Runs", &settings.runs)) settings.runs = std::clamp(settings.runs, 1, 1000);
+  hint("How many dances each graph makes; more runs give steadier numbers.");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+  if (ImGui::InputInt("Cuts", &settings.transitions, 100, 1000)) {
+    settings.transitions = std::clamp(settings.transitions, 1, 1000000);
+  }
+  hint("How many cuts each dance has.");
+
+  const bool running = view.status == EvaluationStatus::running;
+  const bool can_run = !running && view.rule_message.empty() && !settings.label_rule.empty();
+  ImGui::BeginDisabled(!can_run);
+  if (ImGui::Button("Run")) action.run = true;
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    ImGui::SetTooltip(settings.label_rule.empty()
+                          ? "Give a label rule first."
+                          : "Build the three graphs with the current sliders and make the dances "
+                            "(each graph's dance starts from the same moment).");
+  }
+  if (running) {
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) action.cancel = true;
+    ImGui::SameLine();
+    ImGui::ProgressBar(static_cast<float>(view.progress), ImVec2(-1.0f, 0.0f));
+  } else if (!view.policy.empty()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("walking rule: %.*s", static_cast<int>(view.policy.size()),
+                        view.policy.data());
+  }
+  if (view.status == EvaluationStatus::failed && !view.message.empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(kErrorColour, "%.*s", static_cast<int>(view.message.size()),
+                       view.message.data());
+    ImGui::PopTextWrapPos();
+  } else if (view.status == EvaluationStatus::cancelled) {
+    ImGui::TextDisabled("Cancelled.");
+  }
+  if (view.figures != nullptr) {
+    ImGui::Separator();
+    figures_section(*view.figures, view.status != EvaluationStatus::finished);
+  }
+  ImGui::End();
+  return action;
+}
+
+}  // namespace ks::ui

@@ -1,0 +1,87 @@
+#pragma once
+// The evaluation panel: how the Motion Graph, the LMA Motion Graph and LMA MG* (without SPACE)
+// compare on the loaded library when its clips carry style labels (the paper's §10 figures:
+// transition cost, same-style shares of the cuts and of the graph's edges, edge reduction, style
+// drift), with the paper's own numbers as a reference. The user gives the label rule (a
+// `regex:` over file names or a `file,label` CSV), optionally a label distance CSV, the number
+// of runs and transitions, and presses Run. The panel only shows and asks: the evaluation runs
+// elsewhere (app/desktop/evaluation_job.h) and the program decides what Run does.
+
+#include <string>
+#include <string_view>
+
+#include "core/eval/evaluation.h"
+#include "ui/panel_layout.h"
+
+namespace ks::ui {
+
+/// The label rule for Bandai-Namco dataset-1 file names (dataset-1_<action>_<style>_<take>).
+inline constexpr const char* kDatasetOneLabelRule = "regex:dataset-1_[^_]+_([^_]+)_";
+
+/// The user's choices in the panel; kept by the program between frames and edited by the panel.
+struct EvaluationSettings {
+  /// The label rule: `regex:PATTERN` or the path of a `file,label` CSV (empty: none yet).
+  std::string label_rule;
+  /// Path of a label distance CSV matrix; empty for 0 (same label) / 1 (different).
+  std::string distances_path;
+  /// Runs per method (R), 1 … 1000.
+  int runs = 3;
+  /// Transitions per run (N), 1 … 1e6.
+  int transitions = 1000;
+  /// Whether the window starts folded to its title bar (it covers part of the stage).
+  bool folded_at_start = true;
+};
+
+/// Where the evaluation is.
+enum class EvaluationStatus {
+  /// There is no analysed library yet.
+  no_analysis,
+  /// Nothing was run yet (or the last run was replaced by a new rule).
+  idle,
+  /// A run is working.
+  running,
+  /// `figures` holds the last run's figures.
+  finished,
+  /// The last run failed (see message).
+  failed,
+  /// The last run was cancelled.
+  cancelled,
+};
+
+/// What the panel shows this frame.
+struct EvaluationView {
+  /// Where the evaluation is.
+  EvaluationStatus status = EvaluationStatus::no_analysis;
+  /// Fraction done while running, in [0, 1].
+  double progress = 0.0;
+  /// The last finished figures, or nullptr (shown, marked stale, while a new run works).
+  const EvaluationFigures* figures = nullptr;
+  /// Why the last run failed, when it did (CSV errors name file and line).
+  std::string_view message;
+  /// What is wrong with the label rule as typed (e.g. a bad regex), or empty.
+  std::string_view rule_message;
+  /// Clips the rule as typed gives a label (−1: not known).
+  int labelled_clips = -1;
+  /// Distinct labels the rule as typed gives (valid with labelled_clips).
+  int label_count = 0;
+  /// Analysed clips.
+  int clip_count = 0;
+  /// Name of the walking rule the runs use, for the legend (e.g. "highest").
+  std::string_view policy;
+};
+
+/// What the user asked for in the panel this frame.
+struct EvaluationAction {
+  /// Run was pressed: start an evaluation with the settings.
+  bool run = false;
+  /// Cancel was pressed: stop the running evaluation.
+  bool cancel = false;
+  /// The label rule changed (typed, or filled by the dataset button): relabel the library.
+  bool labels_changed = false;
+};
+
+/// Draws the panel at `rect` (see place_next_panel). Returns what the user asked for.
+EvaluationAction draw_evaluation_panel(EvaluationSettings& settings, const EvaluationView& view,
+                                       const Rect& rect, bool relayout);
+
+}  // namespace ks::ui
