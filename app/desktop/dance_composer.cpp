@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 
+#include "core/synthesis/skeleton_groups.h"
 #include "core/synthesis/transition_blend.h"
 #include "ui/graph_panel.h"
 
@@ -16,29 +17,6 @@ std::string same_file_key(const std::string& path) {
   std::error_code ec;
   const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
   return ec ? path : canonical.string();
-}
-
-// Clips that can be blended into one another share the joint hierarchy: a group number each.
-std::vector<int> skeleton_groups(std::span<const Clip> clips) {
-  std::vector<int> group(clips.size(), -1);
-  std::vector<size_t> first_of_group;
-  for (size_t i = 0; i < clips.size(); ++i) {
-    const Skeleton& s = clips[i].skeleton;
-    for (size_t g = 0; g < first_of_group.size() && group[i] < 0; ++g) {
-      const Skeleton& t = clips[first_of_group[g]].skeleton;
-      bool same =
-          s.joints.size() == t.joints.size() && clips[i].fps == clips[first_of_group[g]].fps;
-      for (size_t j = 0; same && j < s.joints.size(); ++j) {
-        same = s.joints[j].parent == t.joints[j].parent;
-      }
-      if (same) group[i] = static_cast<int>(g);
-    }
-    if (group[i] < 0) {
-      group[i] = static_cast<int>(first_of_group.size());
-      first_of_group.push_back(i);
-    }
-  }
-  return group;
 }
 
 }  // namespace
@@ -81,29 +59,17 @@ Status DanceComposer::set_library(std::shared_ptr<const CachedAnalysis> analysis
   }
   std::vector<int32_t> frame_counts;
   for (const Clip& clip : clips) frame_counts.push_back(clip.frame_count);
-  // A transition between two skeletons could never be played: leave such rows out, so every
-  // dance the graphs allow can be baked (a copy only for libraries that mix skeletons).
-  const std::vector<int> group = skeleton_groups(clips);
+  // A transition between two skeletons could never be played: the graphs leave such rows out,
+  // so every dance they allow can be baked.
+  const std::vector<int32_t> group = skeleton_groups(clips);
   const CandidateTable& all = analysis->candidates;
-  filtered_.clear();
   mixed_rows_ = 0;
+  for (size_t k = 0; k < all.size(); ++k) {
+    const auto a = static_cast<size_t>(all.src_clip[k]), b = static_cast<size_t>(all.dst_clip[k]);
+    mixed_rows_ += a < group.size() && b < group.size() && group[a] != group[b];
+  }
+  if (Status s = builder_.set_library(all, frame_counts, group); !s) return s;
   table_ = &all;
-  if (std::any_of(group.begin(), group.end(), [](int g) { return g != 0; })) {
-    for (size_t k = 0; k < all.size(); ++k) {
-      const size_t a = static_cast<size_t>(all.src_clip[k]),
-                   b = static_cast<size_t>(all.dst_clip[k]);
-      if (a < group.size() && b < group.size() && group[a] != group[b]) {
-        ++mixed_rows_;
-      } else {
-        filtered_.push_back(all.row(k));
-      }
-    }
-    table_ = &filtered_;
-  }
-  if (Status s = builder_.set_library(*table_, frame_counts); !s) {
-    table_ = nullptr;
-    return s;
-  }
   analysis_ = std::move(analysis);
   clips_ = std::move(clips);
   editor_.emplace(std::move(frame_counts));
@@ -119,7 +85,9 @@ Status DanceComposer::rebuild(const GraphParams& params) {
   mg.method = GraphMethod::mg;
   GraphParams lma = params;
   lma.method = ui::compared_lma_method(params.method);
-  Status built = builder_.build(mg, mg_);
+  // The Motion Graph reads only T_MG: the style sliders leave it as it is.
+  const bool mg_current = built_ && mg_.params.t_mg == params.t_mg;
+  Status built = mg_current ? Status(Ok{}) : builder_.build(mg, mg_);
   if (built) built = builder_.build(lma, lma_);
   rebuild_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   built_ = static_cast<bool>(built);

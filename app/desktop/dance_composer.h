@@ -48,15 +48,15 @@ class DanceComposer {
   const CachedAnalysis* analysis() const { return analysis_.get(); }
   /// The library's clips, in the analysis's order.
   std::span<const Clip> clips() const { return clips_; }
-  /// The candidate table the graphs are built from: the analysis's, without the transitions
-  /// between clips of different skeletons (a dance cannot blend those).
+  /// The candidate table the graphs are built from (the analysis's; the graphs leave out the
+  /// rows between clips of different skeletons, which a dance cannot blend).
   const CandidateTable& table() const { return *table_; }
   /// How many candidate transitions join clips of different skeletons and were left out.
   int64_t mixed_skeleton_rows() const { return mixed_rows_; }
 
-  /// Rebuilds the Motion Graph and the LMA graph compared with it (ui::compared_lma_method of
-  /// params.method) from the sliders; the dance walks the graph of params.method. The dance is
-  /// left as it is.
+  /// Rebuilds the Motion Graph (only when T_MG changed) and the LMA graph compared with it
+  /// (ui::compared_lma_method of params.method) from the sliders; the dance walks the graph of
+  /// params.method. The dance is left as it is.
   Status rebuild(const GraphParams& params);
   /// True once a rebuild succeeded.
   bool has_graphs() const { return built_; }
@@ -114,8 +114,7 @@ class DanceComposer {
 
   std::shared_ptr<const CachedAnalysis> analysis_;
   std::vector<Clip> clips_;
-  const CandidateTable* table_ = nullptr;  // the analysis's table, or filtered_
-  CandidateTable filtered_;
+  const CandidateTable* table_ = nullptr;  // the analysis's table
   int64_t mixed_rows_ = 0;
   // Rebuilds run on the calling thread and one helper of the composer's own pool, never on the
   // program's pool, which an analysis may keep busy.

@@ -188,11 +188,12 @@ TEST_CASE("clips of another skeleton: no cut joins them, so every dance can be b
   DanceComposer c;
   REQUIRE(c.set_library(cached, std::move(*clips)).ok());
   CHECK(c.mixed_skeleton_rows() == across);
-  CHECK(c.table().size() + static_cast<size_t>(across) == cached->candidates.size());
+  CHECK(c.table().size() == cached->candidates.size());  // row numbers stay the analysis's
   ks::GraphParams p;
   p.method = ks::GraphMethod::mg;
   p.t_mg = 0.6;
   REQUIRE(c.rebuild(p).ok());
+  CHECK(c.walked().stats.left_out == across);
   REQUIRE(c.generate({}, 4).ok());
   const ks::Composition& dance = c.composition();
   for (const auto& s : dance.segments) CHECK(s.clip == dance.segments.front().clip);
