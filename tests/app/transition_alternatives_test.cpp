@@ -7,17 +7,13 @@
 
 #include <vector>
 
+#include "tests/candidate_fixtures.h"
+
 namespace {
 
-ks::Candidate row(int32_t a, int32_t i, int32_t b, int32_t j, float p) {
-  ks::Candidate c;
-  c.src_clip = a;
-  c.src_frame = i;
-  c.dst_clip = b;
-  c.dst_frame = j;
-  c.posture = p;
-  c.s_body = c.s_effort = c.s_shape = c.s_space = p;
-  return c;
+// Rows whose style similarities equal their P.
+ks::Candidate row(int a, int i, int b, int j, float p) {
+  return ks::test::row(a, i, b, j, p, p);
 }
 
 // Two clips of 200 frames. Clip 0 leaves for clip 1 at frames 60, 62 (twice), 70 and 100; clip 1

@@ -14,16 +14,7 @@ using namespace ks;
 
 namespace {
 
-Candidate row(int a, int i, int b, int j, float p, float s) {
-  Candidate c;
-  c.src_clip = a;
-  c.src_frame = i;
-  c.dst_clip = b;
-  c.dst_frame = j;
-  c.posture = p;
-  c.s_body = c.s_effort = c.s_shape = c.s_space = s;
-  return c;
-}
+using ks::test::row;
 
 // Three clips of 100 frames (windows at 17 … 82); clips 0 and 1 are labelled a, clip 2 b.
 // Every cross-clip pair is linked, so each clip is entered at 21 or higher and left at 70 or

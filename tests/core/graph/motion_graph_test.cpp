@@ -12,22 +12,14 @@
 #include <set>
 #include <vector>
 
+#include "tests/candidate_fixtures.h"
 #include "tests/test_support.h"
 
 namespace {
 
 const float kNaN = std::numeric_limits<float>::quiet_NaN();
 
-ks::Candidate row(int a, int i, int b, int j, float p, float s = 0.9f) {
-  ks::Candidate c;
-  c.src_clip = a;
-  c.src_frame = i;
-  c.dst_clip = b;
-  c.dst_frame = j;
-  c.posture = p;
-  c.s_body = c.s_effort = c.s_shape = c.s_space = s;
-  return c;
-}
+using ks::test::row;
 
 ks::GraphParams params(ks::GraphMethod m, double t_mg, double t_lma) {
   ks::GraphParams p;

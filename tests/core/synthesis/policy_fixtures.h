@@ -13,20 +13,9 @@
 #include "core/analysis/style.h"
 #include "core/graph/motion_graph.h"
 #include "core/motion/canonical_motion.h"
+#include "tests/candidate_fixtures.h"
 
 namespace ks::test {
-
-/// One candidate row with posture P = p and every style similarity = s.
-inline Candidate row(int a, int i, int b, int j, float p, float s) {
-  Candidate c;
-  c.src_clip = a;
-  c.src_frame = i;
-  c.dst_clip = b;
-  c.dst_frame = j;
-  c.posture = p;
-  c.s_body = c.s_effort = c.s_shape = c.s_space = s;
-  return c;
-}
 
 /// Clips of 400 frames (valid 17..382). Every fifth frame i = 20..380 of clip a has a transition
 /// to every clip b with allowed(a, b), landing on frame i up to 200 and on i − 180 after it, with
