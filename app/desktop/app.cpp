@@ -144,6 +144,7 @@ class DesktopApp {
       last_time = now;
 
       const double frame_start = thread_cpu_ms();
+      if (options_.sweep_sliders) sweep_sliders();
       draw_frame(seconds);
       record_frame_time(thread_cpu_ms() - frame_start);
       if (options_.screenshot && ++rendered >= options_.frames) {
@@ -590,6 +591,8 @@ class DesktopApp {
     sync_dance();
   }
 
+  std::vector<double> sweep_ms_;  // --sweep-sliders: wall time of each rebuild
+
   void record_frame_time(double ms) {
     // Frames while a dance plays are what the budget is about; the first one also prepares the
     // baked dance for drawing (once), so it is counted apart.
@@ -606,7 +609,29 @@ class DesktopApp {
     ++dance_frames_;
   }
 
+  // --sweep-sliders: each frame moves Style by one step (and Posture every fourth frame), as
+  // dragging them does, through the same rebuild as the panel, and times it.
+  void sweep_sliders() {
+    if (!composer_->has_graphs()) return;
+    const int step = static_cast<int>(sweep_ms_.size());
+    graph_settings_.params.t_lma = 0.70 + 0.01 * (step % 21);
+    if (step % 4 == 3) graph_settings_.params.t_mg = 0.85 + 0.01 * (step / 4 % 11);
+    const auto start = std::chrono::steady_clock::now();
+    rebuild_graphs();
+    sweep_ms_.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count());
+  }
+
   void report_frame_times() {
+    if (!sweep_ms_.empty()) {
+      std::vector<double> ms = sweep_ms_;
+      std::sort(ms.begin(), ms.end());
+      std::fprintf(stderr,
+                   "kinesphere: slider rebuilds in the frame: median %.2f ms, 90%% %.2f ms, max "
+                   "%.2f ms over %zu frames\n",
+                   ms[ms.size() / 2], ms[ms.size() * 9 / 10], ms.back(), ms.size());
+    }
     if (dance_frames_ < 2) return;
     std::fprintf(
         stderr,

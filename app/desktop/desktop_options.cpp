@@ -27,7 +27,7 @@ bool is_project_file(std::string_view arg) {
 
 const char* usage() {
   return "usage: kinesphere [PROJECT.json | INPUT...] [--screenshot OUT.png] [--frames N]\n"
-         "                  [--window WxH]\n"
+         "                  [--window WxH] [--sweep-sliders]\n"
          "  PROJECT.json       a project to open (its library, sliders and dances)\n"
          "  INPUT              BVH files or folders (searched for *.bvh); default: the CMU\n"
          "                     samples in /usr/share/assimp/models/BVH\n"
@@ -35,7 +35,9 @@ const char* usage() {
          "                     PNG and exit\n"
          "  --frames N         frames to render before the screenshot (default 60); without\n"
          "                     --screenshot, close the window after N frames\n"
-         "  --window WxH       window size in screen coordinates (default 1280x720)\n";
+         "  --window WxH       window size in screen coordinates (default 1280x720)\n"
+         "  --sweep-sliders    move the Posture and Style sliders every frame and report how\n"
+         "                     long the graph rebuilds took\n";
 }
 
 Result<DesktopOptions> parse_options(int argc, const char* const* argv) {
@@ -47,6 +49,8 @@ Result<DesktopOptions> parse_options(int argc, const char* const* argv) {
     auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
     if (arg == "-h" || arg == "--help") {
       options.help = true;
+    } else if (arg == "--sweep-sliders") {
+      options.sweep_sliders = true;
     } else if (arg == "--screenshot") {
       const char* path = value();
       if (path == nullptr) return Error{"--screenshot needs a file name"};

@@ -29,6 +29,9 @@ struct DesktopOptions {
   int window_width = 1280;
   /// Height of the window in screen coordinates.
   int window_height = 720;
+  /// Moves the Posture and Style sliders every frame, as a drag does, and reports how long the
+  /// rebuilds took (for measuring; see docs/PERFORMANCE.md).
+  bool sweep_sliders = false;
   /// True when the user asked for the usage text.
   bool help = false;
 };

@@ -51,6 +51,11 @@ TEST_CASE("no arguments mean the default library in the default window") {
   CHECK_FALSE(options->close_after_frames);
   CHECK(options->window_width == 1280);
   CHECK(options->window_height == 720);
+  CHECK_FALSE(options->sweep_sliders);
+  const auto sweep = parse({"--sweep-sliders", "clips"});
+  REQUIRE(sweep.ok());
+  CHECK(sweep->sweep_sliders);
+  CHECK(sweep->inputs == std::vector<std::string>{"clips"});
 }
 
 TEST_CASE("a screenshot renders N frames; without one, N frames close the window") {
