@@ -1,13 +1,7 @@
 #include "app/desktop/evaluation_job.h"
 
-#include <atomic>
-#include <chrono>
-#include <condition_variable>
-#include <exception>
 #include <filesystem>
-#include <mutex>
 #include <optional>
-#include <thread>
 #include <utility>
 
 #include "core/eval/label_distance.h"
@@ -135,104 +129,34 @@ Result<EvaluationResult> evaluate(const EvaluationRequest& request, StageProgres
   return evaluation_figures(*ev, *labels, *costs, *table, request.runs, request.transitions);
 }
 
-// One run: its request, the counters the UI reads, and what the worker hands back. The worker
-// writes the outcome fields and then sets `ended`; the UI thread reads them only after that.
-struct EvaluationJob::Run {
-  EvaluationRequest request;
-  StageProgress progress;
-  CancelFlag cancel;
-  std::unique_ptr<EvaluationResult> result;
-  bool cancelled = false;
-  std::string error;
-  std::mutex mutex;
-  std::condition_variable ended_signal;
-  std::atomic<bool> ended{false};
-  std::thread thread;
-};
-
 EvaluationJob::EvaluationJob() = default;
 
-EvaluationJob::~EvaluationJob() {
-  cancel();
-  for (auto& run : retired_) run->thread.join();
-  if (current_) current_->thread.join();
-}
+EvaluationJob::~EvaluationJob() = default;
 
 void EvaluationJob::start(EvaluationRequest request) {
-  if (current_) {
-    current_->cancel.request();
-    retired_.push_back(std::move(current_));
-  }
-  current_ = std::make_unique<Run>();
-  current_->request = std::move(request);
-  state_ = EvaluationJobState::running;
-  Run* run = current_.get();
-  current_->thread = std::thread([run] { work(*run); });
+  runs_.start(
+      [request = std::move(request)](StageProgress& progress,
+                                     const CancelFlag& cancel) -> RunOutcome<EvaluationResult> {
+        Result<EvaluationResult> r = evaluate(request, &progress, &cancel);
+        if (cancel.requested()) return std::nullopt;  // whatever it returned, it was stopped
+        return r;
+      });
 }
 
 void EvaluationJob::cancel() {
-  if (current_) current_->cancel.request();
+  runs_.cancel();
 }
 
 bool EvaluationJob::poll() {
-  for (size_t i = 0; i < retired_.size();) {
-    if (retired_[i]->ended.load(std::memory_order_acquire)) {
-      retired_[i]->thread.join();
-      retired_.erase(retired_.begin() + static_cast<std::ptrdiff_t>(i));
-    } else {
-      ++i;
-    }
-  }
-  if (!current_ || !current_->ended.load(std::memory_order_acquire)) return false;
-  Run& run = *current_;
-  run.thread.join();
-  message_.clear();
-  if (run.result) {
-    result_ = std::move(run.result);
-    state_ = EvaluationJobState::finished;
-  } else if (run.cancelled) {
-    state_ = EvaluationJobState::cancelled;
-  } else {
-    message_ = std::move(run.error);
-    state_ = EvaluationJobState::failed;
-  }
-  current_.reset();
-  return true;
+  return runs_.poll();
 }
 
 bool EvaluationJob::wait(double seconds) {
-  if (current_) {
-    std::unique_lock lock(current_->mutex);
-    current_->ended_signal.wait_for(lock, std::chrono::duration<double>(seconds), [this] {
-      return current_->ended.load(std::memory_order_acquire);
-    });
-  }
-  poll();
-  return state_ != EvaluationJobState::running;
+  return runs_.wait(seconds);
 }
 
 double EvaluationJob::progress() const {
-  return current_ ? current_->progress.fraction() : 0.0;
-}
-
-void EvaluationJob::work(Run& run) {
-  try {
-    Result<EvaluationResult> r = evaluate(run.request, &run.progress, &run.cancel);
-    if (run.cancel.requested()) {
-      run.cancelled = true;
-    } else if (!r) {
-      run.error = r.error().message;
-    } else {
-      run.result = std::make_unique<EvaluationResult>(std::move(r).value());
-    }
-  } catch (const std::exception& e) {
-    run.error = e.what();
-  }
-  {
-    std::lock_guard lock(run.mutex);
-    run.ended.store(true, std::memory_order_release);
-  }
-  run.ended_signal.notify_all();
+  return runs_.progress();
 }
 
 }  // namespace ks::desktop

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "app/desktop/background_run.h"
 #include "core/base/result.h"
 #include "core/eval/evaluation.h"
 #include "core/graph/motion_graph.h"
@@ -107,23 +108,16 @@ class EvaluationJob {
   bool wait(double seconds);
 
   /// Where the job is.
-  EvaluationJobState state() const { return state_; }
+  EvaluationJobState state() const { return runs_.state(); }
   /// Fraction of the running run done, in [0, 1] (0 when none runs).
   double progress() const;
   /// The last finished figures, or nullptr.
-  const EvaluationResult* result() const { return result_.get(); }
+  const EvaluationResult* result() const { return runs_.result(); }
   /// Why the last run failed (empty otherwise).
-  const std::string& message() const { return message_; }
+  const std::string& message() const { return runs_.message(); }
 
  private:
-  struct Run;
-  static void work(Run& run);
-
-  std::unique_ptr<Run> current_;
-  std::vector<std::unique_ptr<Run>> retired_;  // cancelled, their threads not yet joined
-  EvaluationJobState state_ = EvaluationJobState::idle;
-  std::unique_ptr<EvaluationResult> result_;
-  std::string message_;
+  BackgroundRun<EvaluationResult, EvaluationJobState> runs_;
 };
 
 }  // namespace ks::desktop

@@ -1,12 +1,6 @@
 #include "app/desktop/heatmap_job.h"
 
-#include <atomic>
-#include <chrono>
-#include <condition_variable>
-#include <exception>
 #include <filesystem>
-#include <mutex>
-#include <thread>
 #include <utility>
 
 #include "core/analysis/lma_features.h"
@@ -69,150 +63,83 @@ Result<HeatmapRequest> make_heatmap_request(const CachedAnalysis& analysis,
   return r;
 }
 
-// One run: its request, the counters the UI reads, and what the worker hands back. The worker
-// writes the outcome fields and then sets `ended`; the UI thread reads them only after that.
-struct HeatmapJob::Run {
-  HeatmapRequest request;
-  StageProgress progress;
-  CancelFlag cancel;
-  std::unique_ptr<PairHeatmap> heatmap;
-  bool cancelled = false;
+namespace {
+
+// One run on the job's thread: canonical joints, style vectors, then the map.
+RunOutcome<PairHeatmap> compute(const HeatmapRequest& r, StageProgress& progress,
+                                const CancelFlag& cancel) {
+  const CanonicalMotion a = canonical_motion(r.motion_a, r.map_a);
+  const CanonicalMotion b = canonical_motion(r.motion_b, r.map_b);
+  PairHeatmapInput in;
+  in.a = &a;
+  in.b = &b;
+  in.clip_a = r.clip_a;
+  in.clip_b = r.clip_b;
+  in.same_clip = r.clip_a == r.clip_b;
+  in.style = r.style.style;
+  in.weights = r.weights;
+  in.distance_min = r.distance_min;
+  in.distance_max = r.distance_max;
+  in.candidates = r.candidates;
+  in.max_cells = r.max_cells;
+  in.pool = r.pool;
+  in.progress = &progress;
+  in.cancel = &cancel;
+  // Style vectors of the two clips with the library's frozen statistics (as the analysis made
+  // them), unless the library has no style stage.
+  StyleVectors va, vb;
   std::string error;
-  std::mutex mutex;
-  std::condition_variable ended_signal;
-  std::atomic<bool> ended{false};
-  std::thread thread;
-};
+  if (r.style_stats.window_count > 0 && !cancel.requested()) {
+    for (auto [motion, out] : {std::pair{&a, &va}, std::pair{&b, &vb}}) {
+      Result<LmaFeatures> f = compute_lma_features(*motion, r.style.lma);
+      Result<StyleVectors> v =
+          f ? style_vectors(*f, r.style_stats, r.style.style) : Result<StyleVectors>(f.error());
+      if (!v) {
+        error = v.error().message;
+        break;
+      }
+      *out = std::move(v).value();
+    }
+    in.style_a = &va;
+    in.style_b = &vb;
+  }
+  if (!error.empty()) return Error{error};
+  if (cancel.requested()) return std::nullopt;
+  Result<PairHeatmap> h = compute_pair_heatmap(in);
+  if (h && h->cancelled) return std::nullopt;
+  return h;
+}
+
+}  // namespace
 
 HeatmapJob::HeatmapJob() = default;
 
-HeatmapJob::~HeatmapJob() {
-  cancel();
-  for (auto& run : retired_) run->thread.join();
-  if (current_) current_->thread.join();
-}
+HeatmapJob::~HeatmapJob() = default;
 
 void HeatmapJob::start(HeatmapRequest request) {
-  if (current_) {
-    current_->cancel.request();
-    retired_.push_back(std::move(current_));
-  }
-  current_ = std::make_unique<Run>();
-  current_->request = std::move(request);
-  state_ = HeatmapJobState::running;
-  Run* run = current_.get();
-  current_->thread = std::thread([run] { work(*run); });
+  runs_.start([request = std::move(request)](StageProgress& progress, const CancelFlag& cancel) {
+    return compute(request, progress, cancel);
+  });
 }
 
 void HeatmapJob::cancel() {
-  if (current_) current_->cancel.request();
+  runs_.cancel();
 }
 
 bool HeatmapJob::poll() {
-  for (size_t i = 0; i < retired_.size();) {
-    if (retired_[i]->ended.load(std::memory_order_acquire)) {
-      retired_[i]->thread.join();
-      retired_.erase(retired_.begin() + static_cast<std::ptrdiff_t>(i));
-    } else {
-      ++i;
-    }
-  }
-  if (!current_ || !current_->ended.load(std::memory_order_acquire)) return false;
-  Run& run = *current_;
-  run.thread.join();
-  message_.clear();
-  if (run.heatmap) {
-    heatmap_ = std::move(run.heatmap);
-    state_ = HeatmapJobState::finished;
-  } else if (run.cancelled) {
-    state_ = HeatmapJobState::cancelled;
-  } else {
-    message_ = std::move(run.error);
-    state_ = HeatmapJobState::failed;
-  }
-  current_.reset();
-  return true;
+  return runs_.poll();
 }
 
 bool HeatmapJob::wait(double seconds) {
-  if (current_) {
-    std::unique_lock lock(current_->mutex);
-    current_->ended_signal.wait_for(lock, std::chrono::duration<double>(seconds), [this] {
-      return current_->ended.load(std::memory_order_acquire);
-    });
-  }
-  poll();
-  return state_ != HeatmapJobState::running;
+  return runs_.wait(seconds);
 }
 
 double HeatmapJob::progress() const {
-  return current_ ? current_->progress.fraction() : 0.0;
+  return runs_.progress();
 }
 
 void HeatmapJob::reweight(const StyleWeights& weights) {
-  if (heatmap_) reweight_pair_heatmap(*heatmap_, weights);
-}
-
-void HeatmapJob::work(Run& run) {
-  const HeatmapRequest& r = run.request;
-  try {
-    const CanonicalMotion a = canonical_motion(r.motion_a, r.map_a);
-    const CanonicalMotion b = canonical_motion(r.motion_b, r.map_b);
-    PairHeatmapInput in;
-    in.a = &a;
-    in.b = &b;
-    in.clip_a = r.clip_a;
-    in.clip_b = r.clip_b;
-    in.same_clip = r.clip_a == r.clip_b;
-    in.style = r.style.style;
-    in.weights = r.weights;
-    in.distance_min = r.distance_min;
-    in.distance_max = r.distance_max;
-    in.candidates = r.candidates;
-    in.max_cells = r.max_cells;
-    in.pool = r.pool;
-    in.progress = &run.progress;
-    in.cancel = &run.cancel;
-    // Style vectors of the two clips with the library's frozen statistics (as the analysis made
-    // them), unless the library has no style stage.
-    StyleVectors va, vb;
-    std::string error;
-    if (r.style_stats.window_count > 0 && !run.cancel.requested()) {
-      for (auto [motion, out] : {std::pair{&a, &va}, std::pair{&b, &vb}}) {
-        Result<LmaFeatures> f = compute_lma_features(*motion, r.style.lma);
-        Result<StyleVectors> v =
-            f ? style_vectors(*f, r.style_stats, r.style.style) : Result<StyleVectors>(f.error());
-        if (!v) {
-          error = v.error().message;
-          break;
-        }
-        *out = std::move(v).value();
-      }
-      in.style_a = &va;
-      in.style_b = &vb;
-    }
-    if (!error.empty()) {
-      run.error = error;
-    } else if (run.cancel.requested()) {
-      run.cancelled = true;
-    } else {
-      Result<PairHeatmap> h = compute_pair_heatmap(in);
-      if (!h) {
-        run.error = h.error().message;
-      } else if (h->cancelled) {
-        run.cancelled = true;
-      } else {
-        run.heatmap = std::make_unique<PairHeatmap>(std::move(h).value());
-      }
-    }
-  } catch (const std::exception& e) {
-    run.error = e.what();
-  }
-  {
-    std::lock_guard lock(run.mutex);
-    run.ended.store(true, std::memory_order_release);
-  }
-  run.ended_signal.notify_all();
+  if (PairHeatmap* map = runs_.result()) reweight_pair_heatmap(*map, weights);
 }
 
 }  // namespace ks::desktop

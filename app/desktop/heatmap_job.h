@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/desktop/background_run.h"
 #include "core/analysis/pair_heatmap.h"
 #include "core/analysis/style_library.h"
 #include "core/io/analysis_cache.h"
@@ -100,26 +101,19 @@ class HeatmapJob {
   bool wait(double seconds);
 
   /// Where the job is.
-  HeatmapJobState state() const { return state_; }
+  HeatmapJobState state() const { return runs_.state(); }
   /// Fraction of the running run done, in [0, 1] (0 when none runs).
   double progress() const;
   /// The last finished map, or nullptr. Its clip_a / clip_b say which pair it shows.
-  const PairHeatmap* heatmap() const { return heatmap_.get(); }
+  const PairHeatmap* heatmap() const { return runs_.result(); }
   /// Recomputes S of the map in hand for new weights (a slider moved); later runs should be
   /// started with the same weights.
   void reweight(const StyleWeights& weights);
   /// Why the last run failed (empty otherwise).
-  const std::string& message() const { return message_; }
+  const std::string& message() const { return runs_.message(); }
 
  private:
-  struct Run;
-  static void work(Run& run);
-
-  std::unique_ptr<Run> current_;
-  std::vector<std::unique_ptr<Run>> retired_;  // cancelled, their threads not yet joined
-  HeatmapJobState state_ = HeatmapJobState::idle;
-  std::unique_ptr<PairHeatmap> heatmap_;
-  std::string message_;
+  BackgroundRun<PairHeatmap, HeatmapJobState> runs_;
 };
 
 }  // namespace ks::desktop

@@ -22,7 +22,8 @@ add_library(ks_desktop_logic STATIC
   ${PROJECT_SOURCE_DIR}/app/desktop/recent_projects.cpp)
 target_link_libraries(ks_desktop_logic PUBLIC kinesphere_ui kinesphere_core PRIVATE ks_flags)
 foreach(test_name desktop_options_test analysis_cache_location_test analysis_job_test
-                  dance_composer_test project_session_test evaluation_job_test)
+                  dance_composer_test project_session_test evaluation_job_test
+                  background_run_test)
   add_executable(${test_name} ${test_name}.cpp)
   target_link_libraries(${test_name} PRIVATE ks_test_main ks_desktop_logic)
   doctest_discover_tests(${test_name} TEST_PREFIX "${test_name}: ")
