@@ -19,8 +19,10 @@ run_suite() {  # build dir, extra CMake arguments...
 echo "== Release build and tests"
 run_suite build/release -DCMAKE_BUILD_TYPE=Release -DKS_BUILD_BENCHMARKS=ON
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
+# Optimised without debug information, which slows compiling and linking the hundred test
+# programs; reports still name the functions (frame pointers are kept).
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  run_suite build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKS_SANITIZE=ON
+  run_suite build/asan -DCMAKE_BUILD_TYPE=Release -DKS_SANITIZE=ON
 
 seconds="${KS_FUZZ_SECONDS:-60}"
 if [ "$seconds" -gt 0 ]; then
