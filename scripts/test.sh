@@ -1,6 +1,7 @@
 #!/bin/sh
-# Installs what is missing, then builds and runs the whole test suite twice (Release, and
-# AddressSanitizer + UndefinedBehaviorSanitizer), then fuzzes the BVH parser for a bounded time.
+# Installs what is missing, builds and runs the whole test suite in Release, runs the core and
+# command-line tests again under AddressSanitizer + UndefinedBehaviorSanitizer, then fuzzes the
+# BVH parser for a bounded time.
 #   KS_FUZZ_SECONDS  fuzzing time (default 60; 0 skips)
 #   KS_JOBS          build and test parallelism (default: number of cores)
 set -eu
@@ -19,10 +20,11 @@ run_suite() {  # build dir, extra CMake arguments...
 echo "== Release build and tests"
 run_suite build/release -DCMAKE_BUILD_TYPE=Release -DKS_BUILD_BENCHMARKS=ON
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
-# Optimised without debug information, which slows compiling and linking the hundred test
-# programs; reports still name the functions (frame pointers are kept).
+# Core and command line only, optimised, without debug information: with the desktop app and
+# debug information the two builds no longer fit CI's 30 minutes on two cores. Reports still
+# name the functions (frame pointers are kept).
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  run_suite build/asan -DCMAKE_BUILD_TYPE=Release -DKS_SANITIZE=ON
+  run_suite build/asan -DCMAKE_BUILD_TYPE=Release -DKS_SANITIZE=ON -DKS_BUILD_APP=OFF
 
 seconds="${KS_FUZZ_SECONDS:-60}"
 if [ "$seconds" -gt 0 ]; then
