@@ -23,6 +23,7 @@ add_executable(bvh_fuzzer
   ${KS_ROOT}/core/motion/unit_scale.cpp
   ${KS_ROOT}/core/motion/resample.cpp
   ${KS_ROOT}/core/io/read_file.cpp
+  ${KS_ROOT}/core/base/huge_pages.cpp
   ${KS_ROOT}/core/io/atomic_file.cpp)
 target_include_directories(bvh_fuzzer PRIVATE ${KS_ROOT})
 target_link_libraries(bvh_fuzzer PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
