@@ -82,15 +82,8 @@ double thread_cpu_ms() {
 // Where ImGui keeps the user's panel arrangement between runs.
 std::string ini_path() {
   namespace fs = std::filesystem;
-  fs::path folder;
-  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg != nullptr && *xdg != '\0') {
-    folder = xdg;
-  } else if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') {
-    folder = fs::path(home) / ".config";
-  } else {
-    return "kinesphere-imgui.ini";
-  }
-  folder /= "kinesphere";
+  const fs::path folder = config_folder();
+  if (folder.empty()) return "kinesphere-imgui.ini";
   std::error_code ec;
   fs::create_directories(folder, ec);
   return (folder / "imgui.ini").string();

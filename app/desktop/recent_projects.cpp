@@ -21,7 +21,7 @@ std::string absolute_path(const std::string& path) {
 
 }  // namespace
 
-std::string recent_projects_file() {
+std::string config_folder() {
   fs::path folder;
   if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg != nullptr && *xdg != '\0') {
     folder = xdg;
@@ -30,7 +30,12 @@ std::string recent_projects_file() {
   } else {
     return "";
   }
-  return (folder / "kinesphere" / "recent.json").string();
+  return (folder / "kinesphere").string();
+}
+
+std::string recent_projects_file() {
+  const std::string folder = config_folder();
+  return folder.empty() ? "" : (fs::path(folder) / "recent.json").string();
 }
 
 std::vector<std::string> load_recent_projects(const std::string& file) {

@@ -13,6 +13,10 @@ namespace ks::desktop {
 /// How many projects the list keeps.
 inline constexpr size_t kRecentProjectsLimit = 10;
 
+/// Kinesphere's settings folder: $XDG_CONFIG_HOME/kinesphere, else ~/.config/kinesphere; empty
+/// when neither variable is set.
+std::string config_folder();
+
 /// The file the list is kept in; empty when neither XDG_CONFIG_HOME nor HOME is set.
 std::string recent_projects_file();
 
