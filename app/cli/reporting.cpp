@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 
 namespace ks::cli {
 

@@ -37,6 +37,7 @@
 #include "app/desktop/screenshot.h"
 #include "app/desktop/stage.h"
 #include "core/io/clip_export.h"
+#include "core/graph/heatmap_kept.h"
 #include "core/io/project_file.h"
 #include "core/synthesis/style_guide.h"
 #include "core/synthesis/transition_blend.h"

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "core/io/atomic_file.h"
-#include "core/io/read_file.h"
+#include "core/base/atomic_file.h"
+#include "core/base/read_file.h"
 
 namespace ks::desktop {
 namespace {

@@ -24,7 +24,6 @@
 #include "core/analysis/candidates.h"
 #include "core/analysis/style.h"
 #include "core/base/result.h"
-#include "core/graph/motion_graph.h"
 #include "core/jobs/progress.h"
 #include "core/jobs/thread_pool.h"
 #include "core/motion/canonical_motion.h"
@@ -179,10 +178,5 @@ Result<PairHeatmap> compute_pair_heatmap(const PairHeatmapInput& input);
 /// Recomputes S of every cell and candidate for new weights (a slider moved); cheap, no
 /// correlation is recomputed. Does nothing without style.
 void reweight_pair_heatmap(PairHeatmap& heatmap, const StyleWeights& weights);
-
-/// Whether each of the heatmap's candidates is a kept transition of `graph` (1) or was filtered
-/// out by the thresholds or the pruning (0). `graph` must have been built from the table the
-/// candidates' rows refer to; a row the graph does not know counts as filtered out.
-std::vector<uint8_t> heatmap_candidates_kept(const PairHeatmap& heatmap, const MotionGraph& graph);
 
 }  // namespace ks

@@ -6,7 +6,7 @@
 #include <set>
 
 #include "core/eval/style_labels.h"
-#include "core/io/read_file.h"
+#include "core/base/read_file.h"
 
 namespace ks {
 

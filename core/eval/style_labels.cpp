@@ -6,7 +6,7 @@
 #include <map>
 #include <regex>
 
-#include "core/io/read_file.h"
+#include "core/base/read_file.h"
 
 namespace ks {
 

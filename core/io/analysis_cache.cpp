@@ -2,9 +2,9 @@
 
 #include <sstream>
 
-#include "core/io/atomic_file.h"
-#include "core/io/byte_stream.h"
-#include "core/io/read_file.h"
+#include "core/base/atomic_file.h"
+#include "core/base/byte_stream.h"
+#include "core/base/read_file.h"
 
 namespace ks {
 

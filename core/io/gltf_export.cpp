@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "core/io/gltf_export_buffer.h"
 #include "core/io/gltf_export_mesh.h"
 #include "core/motion/forward_kinematics.h"

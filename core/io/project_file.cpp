@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "core/io/atomic_file.h"
-#include "core/io/read_file.h"
+#include "core/base/atomic_file.h"
+#include "core/base/read_file.h"
 
 namespace ks {
 

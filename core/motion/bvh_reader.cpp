@@ -6,7 +6,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "core/io/read_file.h"
+#include "core/base/read_file.h"
 #include "core/motion/bvh.h"
 #include "core/motion/euler.h"
 

@@ -4,7 +4,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "core/motion/bvh.h"
 #include "core/motion/euler.h"
 

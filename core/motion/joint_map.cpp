@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/read_file.h"
+#include "core/base/read_file.h"
 
 namespace ks {
 

@@ -84,15 +84,6 @@ Result<StyleGuide> make_style_guide(std::span<const CanonicalMotion> clips,
   return g;
 }
 
-Result<StyleGuide> make_style_guide(const AnalysedLibrary& library, const CanonicalMotion* example,
-                                    const StyleLibraryOptions& o) {
-  if (library.canonical.size() != library.frame_counts.size()) {
-    return Error{"style guide: " + library.path + " was opened without its motions"};
-  }
-  return make_style_guide(library.canonical, library.analysis.style_stats,
-                          library.analysis.distance_min, library.analysis.distance_max, example, o);
-}
-
 StyleWeights guide_weights(const GraphParams& p) {
   StyleWeights w;
   w.w = {p.w_body, p.w_effort, p.w_shape, p.w_space};

@@ -17,7 +17,6 @@
 #include "core/analysis/style_library.h"
 #include "core/base/result.h"
 #include "core/graph/motion_graph.h"
-#include "core/io/analysed_library.h"
 #include "core/motion/canonical_motion.h"
 
 namespace ks {
@@ -64,13 +63,6 @@ Result<std::vector<StyleVectors>> library_style_vectors(std::span<const Canonica
 Result<StyleGuide> make_style_guide(std::span<const CanonicalMotion> clips,
                                     const ZScoreStats& stats, double distance_min,
                                     double distance_max, const CanonicalMotion* example = nullptr,
-                                    const StyleLibraryOptions& options = {});
-
-/// The same from an opened library (which must have been opened with load_motions, and must
-/// outlive the guide's use). The analysis runs with the default style options, so the defaults
-/// here reproduce its vectors.
-Result<StyleGuide> make_style_guide(const AnalysedLibrary& library,
-                                    const CanonicalMotion* example = nullptr,
                                     const StyleLibraryOptions& options = {});
 
 /// The style weights a graph ranks by (its w_* and the lmamg27 ablation); equal weights when all

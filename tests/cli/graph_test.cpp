@@ -8,7 +8,7 @@
 
 #include "core/graph/motion_graph.h"
 #include "core/io/analysis_cache.h"
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "tests/cli/synth_fixtures.h"
 #include "tests/test_support.h"
 

@@ -22,9 +22,9 @@ add_executable(bvh_fuzzer
   ${KS_ROOT}/core/motion/joint_map.cpp
   ${KS_ROOT}/core/motion/unit_scale.cpp
   ${KS_ROOT}/core/motion/resample.cpp
-  ${KS_ROOT}/core/io/read_file.cpp
+  ${KS_ROOT}/core/base/read_file.cpp
   ${KS_ROOT}/core/base/huge_pages.cpp
-  ${KS_ROOT}/core/io/atomic_file.cpp)
+  ${KS_ROOT}/core/base/atomic_file.cpp)
 target_include_directories(bvh_fuzzer PRIVATE ${KS_ROOT})
 target_link_libraries(bvh_fuzzer PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_options(bvh_fuzzer PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined

@@ -11,6 +11,7 @@
 
 #include "core/analysis/library_analysis.h"
 #include "core/analysis/pair_heatmap.h"
+#include "core/graph/heatmap_kept.h"
 #include "core/analysis/posture_distance.h"
 #include "core/analysis/style_library.h"
 #include "core/graph/motion_graph.h"

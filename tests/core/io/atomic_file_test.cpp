@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <random>
 
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "tests/test_support.h"
 
 using namespace ks;

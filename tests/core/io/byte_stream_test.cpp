@@ -1,7 +1,7 @@
 // hash64, the checksum of analysis files and the content key of their inputs: every single-bit
 // change, every length and every seed gives another value; pieces chain.
 
-#include "core/io/byte_stream.h"
+#include "core/base/byte_stream.h"
 
 #include <doctest/doctest.h>
 
