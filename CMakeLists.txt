@@ -16,6 +16,8 @@ option(KS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" 
 option(KS_BUILD_APP "Build the desktop app (needs GLFW, OpenGL, ImGui)" ON)
 option(KS_BUILD_TESTS "Build the test suite" ON)
 option(KS_BUILD_BENCHMARKS "Build the benchmark programs (see docs/PERFORMANCE.md)" OFF)
+option(KS_WERROR "Treat warnings as errors (the CI builds)" OFF)
+option(KS_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
 
 # Flags for project code only: third-party headers come in as SYSTEM includes.
 add_library(ks_flags INTERFACE)
@@ -23,6 +25,18 @@ target_compile_options(ks_flags INTERFACE -Wall -Wextra -fno-math-errno)
 if(KS_NATIVE)
   # GCC 12's own AVX-512 intrinsic headers, inlined through Eigen, trip -Wmaybe-uninitialized.
   target_compile_options(ks_flags INTERFACE -march=native -Wno-maybe-uninitialized)
+endif()
+if(KS_WERROR)
+  target_compile_options(ks_flags INTERFACE -Werror)
+endif()
+if(KS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "KS_FUZZ needs clang: configure with CC=clang CXX=clang++")
+  endif()
+  # Every library is instrumented for coverage; only the fuzzers themselves link libFuzzer.
+  target_compile_options(ks_flags INTERFACE -g -O1 -fsanitize=fuzzer-no-link,address,undefined
+                                            -fno-sanitize-recover=undefined)
+  target_link_options(ks_flags INTERFACE -fsanitize=address,undefined)
 endif()
 if(KS_SANITIZE)
   target_compile_options(ks_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
@@ -55,4 +69,7 @@ if(KS_BUILD_TESTS)
 endif()
 if(KS_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(KS_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,8 +1,23 @@
-# kinesphere_core: everything that is not drawing or UI. No GL, GLFW or ImGui here.
-# Sources are listed by folder so that a new module is picked up by a re-configure.
-file(GLOB_RECURSE KS_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(kinesphere_core STATIC ${KS_CORE_SOURCES})
-target_include_directories(kinesphere_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(kinesphere_core
-  PUBLIC ks_flags Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE PkgConfig::TINYGLTF)
+# The core: one static library per module, each linking only the modules below it, in the order
+# that core/LAYERS.md declares (tests/layers checks every #include against it). No GL, GLFW or
+# ImGui here. A module's sources are its folder's .cpp files, picked up at configure time.
+function(ks_core_module name)
+  cmake_parse_arguments(MODULE "" "" "PUBLIC;PRIVATE" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  add_library(ks_${name} STATIC ${sources})
+  target_link_libraries(ks_${name} PUBLIC ${MODULE_PUBLIC} PRIVATE ${MODULE_PRIVATE})
+endfunction()
+
+ks_core_module(base PUBLIC ks_flags)
+target_include_directories(ks_base PUBLIC ${CMAKE_SOURCE_DIR})
+ks_core_module(jobs PUBLIC ks_base Threads::Threads)
+ks_core_module(motion PUBLIC ks_base Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+ks_core_module(analysis PUBLIC ks_motion ks_jobs)
+ks_core_module(graph PUBLIC ks_analysis)
+ks_core_module(synthesis PUBLIC ks_graph)
+ks_core_module(eval PUBLIC ks_synthesis)
+ks_core_module(io PUBLIC ks_synthesis PRIVATE nlohmann_json::nlohmann_json PkgConfig::TINYGLTF)
+
+# The whole core, for the programs and the end-to-end tests.
+add_library(kinesphere_core INTERFACE)
+target_link_libraries(kinesphere_core INTERFACE ks_io ks_eval)

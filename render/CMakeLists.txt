@@ -2,5 +2,5 @@
 file(GLOB KS_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(kinesphere_render STATIC ${KS_RENDER_SOURCES})
 target_link_libraries(kinesphere_render
-  PUBLIC kinesphere_core glad glm::glm OpenGL::GL
+  PUBLIC ks_motion glad glm::glm OpenGL::GL
   PRIVATE kinesphere_shaders ks_flags)

@@ -1,12 +1,13 @@
-# Tests: doctest files mirroring core/ (tests/core/<module>/<name>_test.cpp), CLI end-to-end
-# tests (tests/cli/*_test.cpp) and the bad-input corpus (tests/data). Each test file is its own
-# executable, so CTest runs them in parallel and one module's tests build without the others.
+# Tests, mirroring the source tree: one doctest executable per module (tests/core/<module>,
+# tests/render, tests/ui, tests/app/desktop, tests/app/cli), whose test cases CTest runs one by
+# one in parallel. A module's tests link that module and what is below it, so code that calls
+# upward fails to link here. tests/layers checks every #include against core/LAYERS.md.
 find_package(doctest REQUIRED)
 include(${doctest_DIR}/doctest.cmake)
 
 get_filename_component(KS_SHARED_MOCAP "${CMAKE_SOURCE_DIR}/../shared/mocap" ABSOLUTE)
 add_library(ks_test_main STATIC test_main.cpp)
-target_link_libraries(ks_test_main PUBLIC kinesphere_core doctest::doctest)
+target_link_libraries(ks_test_main PUBLIC ks_base doctest::doctest)
 target_compile_definitions(ks_test_main PUBLIC
   KS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   KS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -14,18 +15,35 @@ target_compile_definitions(ks_test_main PUBLIC
   KS_CMU_BVH="/usr/share/assimp/models/BVH"
   KS_CLI="$<TARGET_FILE:kinesphere-cli>")
 
-file(GLOB_RECURSE KS_TEST_FILES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
-foreach(test_file ${KS_TEST_FILES})
-  get_filename_component(test_name ${test_file} NAME_WE)
-  add_executable(${test_name} ${test_file})
-  target_link_libraries(${test_name} PRIVATE ks_test_main)
-  if(test_file MATCHES "/cli/")
-    add_dependencies(${test_name} kinesphere-cli)
-  endif()
-  doctest_discover_tests(${test_name} TEST_PREFIX "${test_name}: ")
-endforeach()
+# ks_test_suite(NAME FOLDER LIBRARY...): the executable NAME_tests of FOLDER's *_test.cpp files.
+function(ks_test_suite name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  add_executable(${name}_tests ${sources})
+  target_link_libraries(${name}_tests PRIVATE ks_test_main ${ARGN})
+  doctest_discover_tests(${name}_tests TEST_PREFIX "${name}: ")
+endfunction()
+
+ks_test_suite(base core/base ks_base)
+ks_test_suite(jobs core/jobs ks_jobs)
+ks_test_suite(motion core/motion ks_motion)
+# The heatmap's tests also mark its candidates with a built graph (core/graph/heatmap_kept).
+ks_test_suite(analysis core/analysis ks_analysis ks_graph)
+ks_test_suite(graph core/graph ks_graph)
+ks_test_suite(synthesis core/synthesis ks_synthesis)
+ks_test_suite(eval core/eval ks_eval)
+ks_test_suite(io core/io ks_io)
+# End to end through the real kinesphere-cli (some tests read its outputs back with the core).
+ks_test_suite(cli app/cli kinesphere_core)
+add_dependencies(cli_tests kinesphere-cli)
+
+add_test(NAME layers COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py
+                             ${CMAKE_SOURCE_DIR})
+add_test(NAME layers_self_test
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_test.py)
 
 if(KS_BUILD_APP)
+  ks_test_suite(render render kinesphere_render)
+  ks_test_suite(ui ui kinesphere_ui)
+  ks_test_suite(desktop app/desktop ks_desktop_logic)
   add_subdirectory(app)
 endif()

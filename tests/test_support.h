@@ -24,6 +24,10 @@ inline std::string test_data(const std::string& rel) {
 inline bool exists(const std::string& path) {
   return std::filesystem::exists(path);
 }
+/// Whether a path lies in the shared mocap folder, the only data a test may skip without.
+inline bool is_shared_mocap(const std::string& path) {
+  return path.rfind(std::string(KS_SHARED_MOCAP) + "/", 0) == 0;
+}
 /// A path in the temporary folder unique to this test process (parallel test runs of several
 /// build folders must not share files).
 inline std::string temp_path(const std::string& name) {
@@ -39,13 +43,18 @@ inline std::string temp_path(const std::string& name) {
   REQUIRE_MESSAGE(ks::test::exists(ks::test::cmu_bvh("01_01.bvh")), \
                   "Debian's assimp-testmodels is missing: run scripts/setup.sh")
 
-/// Skips the rest of a test case, with a message, when a data path is absent.
-#define KS_REQUIRE_DATA(path)                         \
-  do {                                                \
-    if (!ks::test::exists(path)) {                    \
-      MESSAGE("skipped: " << (path) << " is absent"); \
-      return;                                         \
-    }                                                 \
+/// Skips the rest of a test case, with a message, when shared motion capture is absent (it lives
+/// outside the repository). Any other data comes with the repository or the project's set-up, so
+/// its absence fails the test.
+#define KS_REQUIRE_DATA(path)                                                          \
+  do {                                                                                 \
+    const std::string ks_required_path_ = (path);                                      \
+    if (!ks::test::exists(ks_required_path_)) {                                        \
+      REQUIRE_MESSAGE(ks::test::is_shared_mocap(ks_required_path_),                    \
+                      ks_required_path_ << " is missing: run scripts/setup.sh");       \
+      MESSAGE("skipped: " << ks_required_path_ << " is absent");                       \
+      return;                                                                          \
+    }                                                                                  \
   } while (0)
 
 #include <cstdlib>

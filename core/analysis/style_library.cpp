@@ -131,4 +131,38 @@ Status fill_style_columns(CandidateTable& table, std::span<const StyleVectors> v
   return Ok{};
 }
 
+Result<std::vector<StyleVectors>> library_style_vectors(std::span<const CanonicalMotion> clips,
+                                                        const ZScoreStats& stats,
+                                                        const StyleLibraryOptions& o) {
+  if (stats.window_count <= 0) {
+    return Error{"style guide: the library has no style statistics (analysed without style?)"};
+  }
+  if (Status s = validate_style_options(o.style); !s) return s.error();
+  std::vector<StyleVectors> out(clips.size());
+  std::vector<Error> errors(clips.size());
+  std::vector<char> failed(clips.size(), 0);
+  // One result slot per clip, so the outcome does not depend on the thread count.
+  ThreadPool& pool = o.pool ? *o.pool : shared_thread_pool();
+  const bool done = pool.parallel_for(
+      static_cast<int64_t>(clips.size()),
+      [&](int64_t c, int) {
+        Result<LmaFeatures> f = compute_lma_features(clips[c], o.lma);
+        Result<StyleVectors> v =
+            f ? style_vectors(*f, stats, o.style) : Result<StyleVectors>(f.error());
+        if (v) {
+          out[c] = std::move(*v);
+        } else {
+          errors[c] = v.error();
+          failed[c] = 1;
+        }
+      },
+      o.cancel);
+  if (!done) return Error{"style guide: cancelled"};
+  for (size_t c = 0; c < clips.size(); ++c) {
+    if (failed[c])
+      return Error{"style guide: clip " + std::to_string(c) + ": " + errors[c].message};
+  }
+  return out;
+}
+
 }  // namespace ks

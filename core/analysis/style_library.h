@@ -55,4 +55,11 @@ Result<StyleVectors> score_example(const CanonicalMotion& clip, const LibrarySty
 Status fill_style_columns(CandidateTable& table, std::span<const StyleVectors> vectors,
                           const StyleLibraryOptions& options = {});
 
+/// Style vectors of every clip's windows: LMA features and frozen-statistics scaling per clip,
+/// one clip per item on options.pool (shared pool when null); the result does not depend on the
+/// thread count. Fails, naming the clip, when one is too short or invalid.
+Result<std::vector<StyleVectors>> library_style_vectors(std::span<const CanonicalMotion> clips,
+                                                        const ZScoreStats& stats,
+                                                        const StyleLibraryOptions& options = {});
+
 }  // namespace ks

@@ -49,13 +49,6 @@ struct StyleGuide {
   int example_frame(int64_t dance_frame) const;
 };
 
-/// Style vectors of every clip's windows: LMA features and frozen-statistics scaling per clip,
-/// one clip per item on options.pool (shared pool when null); the result does not depend on the
-/// thread count. Fails, naming the clip, when one is too short or invalid.
-Result<std::vector<StyleVectors>> library_style_vectors(std::span<const CanonicalMotion> clips,
-                                                        const ZScoreStats& stats,
-                                                        const StyleLibraryOptions& options = {});
-
 /// Builds a guide from the parts of an analysis: library clips (kept by reference), frozen
 /// statistics, posture distance range and an optional example (copied, scored with `stats`).
 /// Fails when the statistics are empty (analysis without the style stage), the distance range is

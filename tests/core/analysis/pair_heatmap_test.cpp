@@ -16,7 +16,6 @@
 #include "core/analysis/style_library.h"
 #include "core/graph/motion_graph.h"
 #include "core/motion/clip_loader.h"
-#include "core/synthesis/style_guide.h"
 #include "tests/core/analysis/posture_test_motions.h"
 #include "tests/test_support.h"
 

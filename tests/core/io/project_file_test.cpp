@@ -293,6 +293,15 @@ TEST_CASE("invalid fields are errors naming the file and the JSON pointer") {
   CHECK(minimal->graph.t_mg == GraphParams{}.t_mg);
 }
 
+// Whether `dir` holds a file besides the project at `path`: a save's temporary file.
+static bool has_other_file(const fs::path& dir, const std::string& path) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    if (e.path() != path) return true;
+  }
+  return false;
+}
+
 TEST_CASE("kill -9 while saving a project, in a loop, leaves the old or the new project") {
   const fs::path dir = fresh_folder("kill");
   const std::string path = (dir / "proj.json").string();
@@ -315,13 +324,25 @@ TEST_CASE("kill -9 while saving a project, in a loop, leaves the old or the new 
   uint64_t before = 1;
   for (int i = 0; i < 30; ++i) {
     const Project a = version(2 * i + 2), b = version(2 * i + 3);
+    // The last kill's temporary file goes, so a file seen below is this child's own.
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.path() != path) fs::remove(e.path());
+    }
     const pid_t child = ::fork();
     REQUIRE(child >= 0);
     if (child == 0) {
       for (unsigned k = 0;; ++k)  // until killed; a failed save exits, which the parent sees
         if (!save_project(k % 2 == 0 ? a : b, path)) ::_exit(3);
     }
-    ::usleep(static_cast<useconds_t>(delay(rng)));
+    if (i % 2 == 0) {
+      ::usleep(static_cast<useconds_t>(delay(rng)));
+    } else {
+      // Every other kill waits for a save's temporary file, so some kills surely land mid-write.
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+      while (!has_other_file(dir, path) && std::chrono::steady_clock::now() < deadline) {
+        ::usleep(20);
+      }
+    }
     ::kill(child, SIGKILL);
     int status = 0;
     ::waitpid(child, &status, 0);
@@ -337,17 +358,13 @@ TEST_CASE("kill -9 while saving a project, in a loop, leaves the old or the new 
     if (seed != before && seed != 2u * i + 2 && seed != 2u * i + 3) ++torn;
     if (seed != before) ++replaced;
     before = seed;
-    size_t others = 0;
-    for (const auto& e : fs::directory_iterator(dir)) others += e.path() != path;
-    if (others == 1) ++mid_save;
+    if (has_other_file(dir, path)) ++mid_save;
   }
   MESSAGE("30 kills: " << mid_save << " mid-save, " << replaced
                        << " after a complete save; one project save takes " << save_us / 1000
                        << " ms");
   CHECK(torn == 0);
-  // Most of a project save is encoding, before the temporary file exists, so kills inside the
-  // write are rarer than in atomic_file_test (which covers them with raw bytes): not required.
-  WARN(mid_save > 0);
+  CHECK(mid_save > 0);
   CHECK(replaced > 0);
   fs::remove_all(dir);
 }

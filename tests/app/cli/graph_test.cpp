@@ -9,7 +9,7 @@
 #include "core/graph/motion_graph.h"
 #include "core/io/analysis_cache.h"
 #include "core/base/atomic_file.h"
-#include "tests/cli/synth_fixtures.h"
+#include "tests/app/cli/synth_fixtures.h"
 #include "tests/test_support.h"
 
 using namespace ks;

@@ -29,7 +29,7 @@ void check_all_roles_mapped(const json& file) {
 
 }  // namespace
 
-TEST_CASE("usage errors exit 2") {
+TEST_CASE("info: usage errors exit 2") {
   CHECK(test::run_cli({"info"}).exit_code == 2);
   CHECK(test::run_cli({"info", "--bogus", "x.bvh"}).exit_code == 2);
   CHECK(test::run_cli({"info", "--scale", "abc", "x.bvh"}).exit_code == 2);

@@ -79,7 +79,7 @@ std::string write_temp(const std::string& name, const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("usage errors exit 2") {
+TEST_CASE("features: usage errors exit 2") {
   CHECK(test::run_cli({"features"}).exit_code == 2);
   CHECK(test::run_cli({"features", "a.bvh"}).exit_code == 2);
   CHECK(test::run_cli({"features", "a.bvh", "b.bvh", "-o", "x.csv"}).exit_code == 2);

@@ -36,7 +36,7 @@ const std::string& cmu_library() {
 
 }  // namespace
 
-TEST_CASE("usage errors exit 2") {
+TEST_CASE("eval: usage errors exit 2") {
   CHECK(test::run_cli({"eval"}).exit_code == 2);
   CHECK(test::run_cli({"eval", "lib.ksa"}).exit_code == 2);  // no --labels
   CHECK(test::run_cli({"eval", "lib.ksa", "--labels"}).exit_code == 2);

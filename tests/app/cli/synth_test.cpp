@@ -15,7 +15,7 @@
 #include "core/io/project_file.h"
 #include "core/motion/bvh.h"
 #include "core/synthesis/transition_blend.h"
-#include "tests/cli/synth_fixtures.h"
+#include "tests/app/cli/synth_fixtures.h"
 #include "tests/gltf/gltf_tools.h"
 #include "tests/gltf/pose_checks.h"
 #include "tests/test_support.h"
