@@ -14,6 +14,8 @@ namespace {
 // for F / 90 transitions (3600 frames: 40, the paper's "about 39").
 constexpr int64_t kMeanInterval = 90;
 
+constexpr int kMethodCount = static_cast<int>(kEvaluationMethods.size());
+
 std::string named(const std::string& name, const std::string& message) {
   return name.empty() ? message : name + ": " + message;
 }
@@ -56,7 +58,10 @@ std::pair<double, double> mean_and_sd(std::span<const double> v) {
   return {mean, v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : 0.0};
 }
 
-Result<Evaluation> run_evaluation(const EvaluationInput& in) {
+namespace {
+
+// What makes an input unusable, before any work.
+Status check_input(const EvaluationInput& in) {
   if (in.candidates == nullptr || in.guide == nullptr || in.costs == nullptr) {
     return Error{"evaluation: the candidate table, style guide and label costs are required"};
   }
@@ -69,49 +74,57 @@ Result<Evaluation> run_evaluation(const EvaluationInput& in) {
   if (in.canonical.size() != in.frame_counts.size()) {
     return Error{named(in.library_name, "the canonical motions do not match the clips")};
   }
-  const int64_t runs = in.runs;
-  const int blend = in.blend;
-  const LabelCosts& costs = *in.costs;
-  PolicyOptions policy = in.policy;
-  policy.guide = in.guide;
+  return Ok{};
+}
 
-  Evaluation ev;
-  ThreadPool& pool = in.pool != nullptr ? *in.pool : shared_thread_pool();
+// The graphs of the methods at the shared sliders and each run's common start. LMA MG* drops
+// SPACE: with SPACE-only weights it has no weight left and is left out.
+Status build_graphs(const EvaluationInput& in, ThreadPool& pool, Evaluation& ev) {
   MotionGraphBuilder builder(&pool);
   if (Status s = builder.set_library(*in.candidates, in.frame_counts); !s) {
     return Error{named(in.library_name, s.error().message)};
   }
-  // LMA MG* drops SPACE: with SPACE-only weights it has no weight left and is left out.
-  constexpr int kMethodCount = static_cast<int>(kEvaluationMethods.size());
   GraphParams p27 = in.params;
   p27.method = GraphMethod::lmamg27;
   ev.method_count = validate_graph_params(p27).ok() ? kMethodCount : kMethodCount - 1;
-  const int method_count = ev.method_count;
-  for (int m = 0; m < method_count; ++m) {
+  for (int m = 0; m < ev.method_count; ++m) {
     if (cancel_requested(in.cancel)) {
       ev.cancelled = true;
-      return ev;
+      return Ok{};
     }
     GraphParams p = in.params;
     p.method = kEvaluationMethods[m];
     if (Status s = builder.build(p, ev.methods[m].graph); !s) return s.error();
-    ev.methods[m].runs.resize(runs);
-    ev.methods[m].stats.resize(runs);
+    ev.methods[m].runs.resize(in.runs);
+    ev.methods[m].stats.resize(in.runs);
   }
   const MotionGraph* all_graphs[kMethodCount] = {&ev.methods[0].graph, &ev.methods[1].graph,
                                                  &ev.methods[2].graph};
-  const std::span<const MotionGraph* const> graphs(all_graphs, method_count);
-  ev.starts.resize(runs);
-  for (int64_t r = 0; r < runs; ++r) {
+  const std::span<const MotionGraph* const> graphs(all_graphs, ev.method_count);
+  ev.starts.resize(in.runs);
+  for (int64_t r = 0; r < in.runs; ++r) {
     Result<StartFrame> s = common_start(graphs, static_cast<uint64_t>(in.seed + r));
     if (!s) return Error{named(in.library_name, s.error().message)};
     ev.starts[r] = *s;
   }
+  return Ok{};
+}
 
-  // Runs: one item per (method, run), each writing its own slot.
+// The first failure of a parallel loop's items, named.
+Status first_failure(const std::vector<std::string>& failures, const std::string& name) {
+  for (const std::string& f : failures) {
+    if (!f.empty()) return Error{named(name, f)};
+  }
+  return Ok{};
+}
+
+// The runs: one item per (method, run), each writing its own slot.
+Status run_dances(const EvaluationInput& in, const PolicyOptions& policy, ThreadPool& pool,
+                  Evaluation& ev) {
+  const int64_t runs = in.runs;
   std::vector<std::string> failures(kMethodCount * runs);
   const bool ran = pool.parallel_for(
-      method_count * runs,
+      ev.method_count * runs,
       [&](int64_t item, int) {
         const int m = static_cast<int>(item / runs);
         const int64_t r = item % runs;
@@ -130,51 +143,47 @@ Result<Evaluation> run_evaluation(const EvaluationInput& in) {
         ev.methods[m].runs[r] = std::move(*c);
       },
       in.cancel, in.progress);
-  if (!ran) {
-    ev.cancelled = true;
-    return ev;
-  }
-  for (const std::string& f : failures) {
-    if (!f.empty()) return Error{named(in.library_name, f)};
-  }
+  if (!ran) ev.cancelled = true;
+  return ran ? first_failure(failures, in.library_name) : Status(Ok{});
+}
 
-  // By-example divergence: the example policy, R runs per method, for the example's length.
-  if (in.example != nullptr) {
-    for (int m = 0; m < method_count; ++m) {
-      ev.methods[m].divergence.assign(runs, 0.0);
-      ev.methods[m].divergence_scored.assign(runs, 0);
-    }
-    ev.example_transitions = std::max<int64_t>(1, in.example->frame_count / kMeanInterval);
-    const bool followed = pool.parallel_for(
-        method_count * runs,
-        [&](int64_t item, int) {
-          const int m = static_cast<int>(item / runs);
-          const int64_t r = item % runs;
-          PolicyOptions o = policy;
-          o.kind = PolicyKind::example;
-          o.seed = static_cast<uint64_t>(in.seed + r);
-          Result<Composition> c = compose(ev.methods[m].graph, *in.candidates, o,
-                                          static_cast<int>(ev.example_transitions));
-          if (!c) {
-            failures[item] = c.error().message;
-            return;
-          }
-          MethodEvaluation& me = ev.methods[m];
-          me.divergence[r] = example_divergence(*c, costs, *in.schedule, &me.divergence_scored[r]);
-        },
-        in.cancel);
-    if (!followed) {
-      ev.cancelled = true;
-      return ev;
-    }
-    for (const std::string& f : failures) {
-      if (!f.empty()) return Error{named(in.example_name, f)};
-    }
+// By-example divergence: the example policy, R runs per method, for the example's length.
+Status follow_example(const EvaluationInput& in, const PolicyOptions& policy, ThreadPool& pool,
+                      Evaluation& ev) {
+  const int64_t runs = in.runs;
+  for (int m = 0; m < ev.method_count; ++m) {
+    ev.methods[m].divergence.assign(runs, 0.0);
+    ev.methods[m].divergence_scored.assign(runs, 0);
   }
+  ev.example_transitions = std::max<int64_t>(1, in.example->frame_count / kMeanInterval);
+  std::vector<std::string> failures(kMethodCount * runs);
+  const bool followed = pool.parallel_for(
+      ev.method_count * runs,
+      [&](int64_t item, int) {
+        const int m = static_cast<int>(item / runs);
+        const int64_t r = item % runs;
+        PolicyOptions o = policy;
+        o.kind = PolicyKind::example;
+        o.seed = static_cast<uint64_t>(in.seed + r);
+        Result<Composition> c = compose(ev.methods[m].graph, *in.candidates, o,
+                                        static_cast<int>(ev.example_transitions));
+        if (!c) {
+          failures[item] = c.error().message;
+          return;
+        }
+        MethodEvaluation& me = ev.methods[m];
+        me.divergence[r] =
+            example_divergence(*c, *in.costs, *in.schedule, &me.divergence_scored[r]);
+      },
+      in.cancel);
+  if (!followed) ev.cancelled = true;
+  return followed ? first_failure(failures, in.example_name) : Status(Ok{});
+}
 
-  // Smoothness reference: per-frame velocity changes inside every library clip. A cut's figure
-  // is the largest change over blend + 2 frames (cut − 1 … cut + blend), so clips are also
-  // summarised by their largest change over stretches of that length.
+// Smoothness reference: per-frame velocity changes inside every library clip. A cut's figure is
+// the largest change over blend + 2 frames (cut − 1 … cut + blend), so clips are also summarised
+// by their largest change over stretches of that length. Returns the clips' joint positions.
+std::vector<std::vector<Vec3>> clip_reference(const EvaluationInput& in, Evaluation& ev) {
   std::vector<std::vector<Vec3>> clip_positions;
   for (const CanonicalMotion& cm : in.canonical) {
     clip_positions.push_back(cm.positions);
@@ -182,34 +191,60 @@ Result<Evaluation> run_evaluation(const EvaluationInput& in) {
     if (v.size() <= 2) continue;
     const std::span<const double> inner(v.data() + 1, v.size() - 2);
     ev.clip_changes.insert(ev.clip_changes.end(), inner.begin(), inner.end());
-    const std::vector<double> w = window_maxima(inner, blend + 2);
+    const std::vector<double> w = window_maxima(inner, in.blend + 2);
     ev.clip_window_maxima.insert(ev.clip_window_maxima.end(), w.begin(), w.end());
   }
-  for (int mi = 0; mi < method_count; ++mi) {
+  return clip_positions;
+}
+
+// Scores one method's runs: labels, smoothness, drift, edges and the C-45 stretch.
+Status score_method(const EvaluationInput& in, const std::vector<std::vector<Vec3>>& positions,
+                    const Evaluation& ev, MethodEvaluation& m) {
+  std::vector<double> jumps;
+  for (const Composition& c : m.runs) {
+    m.scores.push_back(score_transitions(c, *in.costs));
+    const std::vector<Vec3> dance = dance_positions(c, positions, kRoleCount, in.blend);
+    const std::vector<double> changes = velocity_changes(dance, kRoleCount, 30.0);
+    const std::vector<double> j = transition_jumps(c, changes, in.blend);
+    jumps.insert(jumps.end(), j.begin(), j.end());
+  }
+  m.summary = summarize_runs(m.scores);
+  const StyleWeights weights = guide_weights(m.graph.params);
+  for (const Composition& c : m.runs) {
+    Result<double> d = style_drift(c, *in.guide, weights);
+    if (!d) return Error{named(in.library_name, d.error().message)};
+    m.drift.push_back(*d);
+  }
+  m.edges = score_graph_edges(m.graph, *in.costs);
+  m.smoothness = score_smoothness(jumps, ev.clip_changes, ev.clip_window_maxima);
+  m.stretch_edges = transitions_along(m.graph, ev.methods[0].runs[0], 0, kEvaluationStretchFrames);
+  return Ok{};
+}
+
+}  // namespace
+
+Result<Evaluation> run_evaluation(const EvaluationInput& in) {
+  if (Status s = check_input(in); !s) return s.error();
+  PolicyOptions policy = in.policy;
+  policy.guide = in.guide;
+  ThreadPool& pool = in.pool != nullptr ? *in.pool : shared_thread_pool();
+  Evaluation ev;
+  if (Status s = build_graphs(in, pool, ev); !s) return s.error();
+  if (ev.cancelled) return ev;
+  if (Status s = run_dances(in, policy, pool, ev); !s) return s.error();
+  if (ev.cancelled) return ev;
+  if (in.example != nullptr) {
+    if (Status s = follow_example(in, policy, pool, ev); !s) return s.error();
+    if (ev.cancelled) return ev;
+  }
+  const std::vector<std::vector<Vec3>> positions = clip_reference(in, ev);
+  for (int m = 0; m < ev.method_count; ++m) {
     if (cancel_requested(in.cancel)) {
       ev.cancelled = true;
       return ev;
     }
-    MethodEvaluation& m = ev.methods[mi];
-    std::vector<double> jumps;
-    for (const Composition& c : m.runs) {
-      m.scores.push_back(score_transitions(c, costs));
-      const std::vector<Vec3> dance = dance_positions(c, clip_positions, kRoleCount, blend);
-      const std::vector<double> changes = velocity_changes(dance, kRoleCount, 30.0);
-      const std::vector<double> j = transition_jumps(c, changes, blend);
-      jumps.insert(jumps.end(), j.begin(), j.end());
-    }
-    m.summary = summarize_runs(m.scores);
-    const StyleWeights weights = guide_weights(m.graph.params);
-    for (const Composition& c : m.runs) {
-      Result<double> d = style_drift(c, *in.guide, weights);
-      if (!d) return Error{named(in.library_name, d.error().message)};
-      m.drift.push_back(*d);
-    }
-    m.edges = score_graph_edges(m.graph, costs);
-    m.smoothness = score_smoothness(jumps, ev.clip_changes, ev.clip_window_maxima);
-    m.stretch_edges =
-        transitions_along(m.graph, ev.methods[0].runs[0], 0, kEvaluationStretchFrames);
+    MethodEvaluation& method = ev.methods[m];
+    if (Status s = score_method(in, positions, ev, method); !s) return s.error();
   }
   return ev;
 }

@@ -10,6 +10,7 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/read_file.h"
+#include "core/io/transition_json.h"
 
 namespace ks {
 
@@ -356,23 +357,10 @@ std::string to_disk(const std::string& path, const fs::path& folder) {
 }
 
 ordered_json composition_json(const Composition& c) {
-  ordered_json segments = ordered_json::array(), transitions = ordered_json::array();
+  ordered_json segments = ordered_json::array();
   for (const CompositionSegment& s : c.segments)
     segments.push_back({{"clip", s.clip}, {"first", s.first}, {"last", s.last}});
-  for (const CompositionTransition& t : c.transitions) {
-    ordered_json x = {{"candidate_row", t.candidate_row},
-                      {"src_clip", t.src_clip},
-                      {"src_frame", t.src_frame},
-                      {"dst_clip", t.dst_clip},
-                      {"dst_frame", t.dst_frame},
-                      {"theta", t.theta},
-                      {"x0", t.x0},
-                      {"z0", t.z0},
-                      {"score", nullptr}};
-    if (std::isfinite(t.score)) x["score"] = t.score;
-    transitions.push_back(std::move(x));
-  }
-  return {{"segments", std::move(segments)}, {"transitions", std::move(transitions)}};
+  return {{"segments", std::move(segments)}, {"transitions", transitions_json(c)}};
 }
 
 ordered_json project_json(const Project& p, const fs::path& folder) {
