@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/args.h"
+#include "app/cli/command_steps.h"
 #include "app/cli/load_options.h"
 #include "app/cli/terminal_progress.h"
 #include "core/io/analysis_cache.h"
@@ -30,11 +31,7 @@ int analyze_command(const Args& args) {
   if (!parsed) return 2;
   const auto out_path = parsed->get("-o");
   if (parsed->positional.empty() || !out_path) {
-    std::fprintf(stderr,
-                 "kinesphere-cli analyze: usage: analyze INPUT... -o LIB.ksa [--threads N] "
-                 "[--min-posture X] [--no-style] %s [--json]\n",
-                 kLoadOptionsUsage);
-    return 2;
+    return report_failure(usage_line_failure("analyze"));
   }
   LibraryAnalysisOptions options;
   options.style = !parsed->has("--no-style");

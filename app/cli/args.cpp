@@ -12,9 +12,8 @@ std::optional<std::string> ParsedArgs::get(const std::string& option) const {
   return it->second;
 }
 
-std::optional<ParsedArgs> parse_args(const std::string& command, const Args& args,
-                                     const std::set<std::string>& flags,
-                                     const std::set<std::string>& valued) {
+Result<ParsedArgs> read_args(const Args& args, const std::set<std::string>& flags,
+                             const std::set<std::string>& valued) {
   ParsedArgs out;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -22,15 +21,10 @@ std::optional<ParsedArgs> parse_args(const std::string& command, const Args& arg
       if (flags.count(a)) {
         out.flags.insert(a);
       } else if (valued.count(a)) {
-        if (i + 1 >= args.size()) {
-          std::fprintf(stderr, "kinesphere-cli %s: option %s needs a value\n", command.c_str(),
-                       a.c_str());
-          return std::nullopt;
-        }
+        if (i + 1 >= args.size()) return Error{"option " + a + " needs a value"};
         out.values[a] = args[++i];
       } else {
-        std::fprintf(stderr, "kinesphere-cli %s: unknown option %s\n", command.c_str(), a.c_str());
-        return std::nullopt;
+        return Error{"unknown option " + a};
       }
     } else {
       out.positional.push_back(a);
@@ -39,15 +33,32 @@ std::optional<ParsedArgs> parse_args(const std::string& command, const Args& arg
   return out;
 }
 
+Result<double> read_number(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value)) {
+    return Error{option + " expects a number, got '" + text + "'"};
+  }
+  return value;
+}
+
+std::optional<ParsedArgs> parse_args(const std::string& command, const Args& args,
+                                     const std::set<std::string>& flags,
+                                     const std::set<std::string>& valued) {
+  Result<ParsedArgs> parsed = read_args(args, flags, valued);
+  if (parsed) return std::move(*parsed);
+  std::fprintf(stderr, "kinesphere-cli %s: %s\n", command.c_str(), parsed.error().message.c_str());
+  return std::nullopt;
+}
+
 bool parse_number(const std::string& command, const std::string& option, const std::string& text,
                   double& out) {
-  char* end = nullptr;
-  out = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(out)) {
-    std::fprintf(stderr, "kinesphere-cli %s: %s expects a number, got '%s'\n", command.c_str(),
-                 option.c_str(), text.c_str());
+  Result<double> value = read_number(option, text);
+  if (!value) {
+    std::fprintf(stderr, "kinesphere-cli %s: %s\n", command.c_str(), value.error().message.c_str());
     return false;
   }
+  out = *value;
   return true;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/cli/commands.h"
+#include "core/base/result.h"
 
 namespace ks::cli {
 
@@ -21,9 +22,19 @@ struct ParsedArgs {
   /// Options with their value (e.g. "-o" -> "out.csv").
   std::map<std::string, std::string> values;
 
+  /// True when `flag` was given.
   bool has(const std::string& flag) const { return flags.count(flag) > 0; }
+  /// The value of `option`, or nothing when it was not given.
   std::optional<std::string> get(const std::string& option) const;
 };
+
+/// Parses `args` knowing which names are flags and which take a value. Errors say which option
+/// is unknown or lacks its value (without the "kinesphere-cli <command>: " prefix).
+Result<ParsedArgs> read_args(const Args& args, const std::set<std::string>& flags,
+                             const std::set<std::string>& valued);
+
+/// Reads a finite number given to `option`; the error quotes the text.
+Result<double> read_number(const std::string& option, const std::string& text);
 
 /// Parses `args` knowing which names are flags and which take a value. On error prints one
 /// line "kinesphere-cli <command>: ..." to stderr and returns nullopt.

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "app/cli/args.h"
+#include "app/cli/command_steps.h"
 #include "app/cli/csv.h"
 #include "app/cli/reporting.h"
 #include "core/io/analysis_cache.h"
@@ -15,8 +16,7 @@ int candidates_command(const Args& args) {
   if (!parsed) return 2;
   const auto out_path = parsed->get("-o");
   if (parsed->positional.size() != 1 || !out_path) {
-    std::fprintf(stderr, "kinesphere-cli candidates: usage: candidates LIB.ksa -o OUT.csv\n");
-    return 2;
+    return report_failure(usage_line_failure("candidates"));
   }
   Result<CachedAnalysis> a = load_fresh_analysis(parsed->positional[0]);
   if (!a) {

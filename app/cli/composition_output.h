@@ -1,11 +1,11 @@
 #pragma once
 // What synth and export write for a composed dance: its JSON description, the baked clip as
-// .glb or .bvh, and the project file entry holding it. Errors are printed in the CLI's one-line
-// form and returned as exit codes.
+// .glb or .bvh, and the project file entry holding it. Errors are values whose message names the
+// file, as the CLI prints them.
 
-#include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/base/result.h"
 #include "core/graph/motion_graph.h"
 #include "core/io/analysed_library.h"
 #include "core/synthesis/composition.h"
@@ -40,11 +40,10 @@ struct SynthDescription {
   std::string example;
 };
 
-/// The dance as JSON: method, policy, seed, params, blend, frames, segments (clip, name, path,
-/// first, last), transitions (candidate row, src/dst clip and frame, theta, x0, z0, score) and
-/// stats (policy counters, graph edges and frames). Holds no timing, so the same inputs give
-/// the same text.
-nlohmann::ordered_json synth_json(const SynthDescription& d);
+/// The dance as indented JSON: method, policy, seed, params, blend, frames, segments (clip,
+/// name, path, first, last), transitions (core/io/transition_json) and stats (policy counters,
+/// graph edges and frames). Holds no timing, so the same inputs give the same text.
+std::string synth_json(const SynthDescription& d);
 
 /// How a dance is baked and written.
 struct BakeOutputOptions {
@@ -61,15 +60,15 @@ struct BakeOutputOptions {
 };
 
 /// Bakes the dance on the library's motions (opened with load_motions) and writes it as .glb
-/// or .bvh (by the extension of `path`); returns the exit code (0, or 1 after the error).
-int bake_and_save(const AnalysedLibrary& library, const Composition& composition,
-                  const std::string& path, const BakeOutputOptions& options);
+/// or .bvh (by the extension of `path`).
+Status bake_and_save(const AnalysedLibrary& library, const Composition& composition,
+                     const std::string& path, const BakeOutputOptions& options);
 
 /// Stores the dance as composition `name` of the project at `path` (created when absent; an
 /// existing composition of that name is replaced, its old state pushed onto its undo history)
-/// with the library, analysis, sliders, policy and blend window it was made with. Returns the
-/// exit code (0, or 1 after the error, e.g. an existing file that is not a valid project).
-int store_in_project(const std::string& path, const AnalysedLibrary& library,
-                     const SynthDescription& d, const std::string& name);
+/// with the library, analysis, sliders, policy and blend window it was made with. Fails, e.g.,
+/// on an existing file that is not a valid project ("... (not overwritten)").
+Status store_in_project(const std::string& path, const AnalysedLibrary& library,
+                        const SynthDescription& d, const std::string& name);
 
 }  // namespace ks::cli

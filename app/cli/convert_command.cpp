@@ -9,6 +9,7 @@
 #include <string>
 
 #include "app/cli/args.h"
+#include "app/cli/command_steps.h"
 #include "core/io/gltf_export.h"
 #include "core/motion/bvh.h"
 #include "core/motion/joint_map.h"
@@ -18,10 +19,6 @@
 namespace ks::cli {
 
 namespace {
-
-constexpr const char* kUsage =
-    "kinesphere-cli convert: usage: convert IN.bvh -o OUT.glb|OUT.bvh [--no-mesh] "
-    "[--frames FIRST:LAST] [--fps X] [--units-per-metre U] [--scale X]\n";
 
 enum class Format { glb, bvh, unknown };
 
@@ -66,8 +63,7 @@ int convert_command(const Args& args) {
   if (!parsed) return 2;
   const auto output = parsed->get("-o");
   if (parsed->positional.size() != 1 || !output) {
-    std::fputs(kUsage, stderr);
-    return 2;
+    return report_failure(usage_line_failure("convert"));
   }
   const Format format = format_of(*output);
   if (format == Format::unknown) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/cli/args.h"
+#include "app/cli/command_steps.h"
 #include "app/cli/csv.h"
 #include "app/cli/reporting.h"
 #include "core/analysis/posture_distance.h"
@@ -40,8 +41,7 @@ int distance_command(const Args& args) {
   if (!parsed) return 2;
   const auto output = parsed->get("-o");
   if (parsed->positional.size() != 2 || !output) {
-    std::fprintf(stderr, "kinesphere-cli distance: usage: distance A.bvh B.bvh -o OUT.csv\n");
-    return 2;
+    return report_failure(usage_line_failure("distance"));
   }
   CanonicalMotion a, b;
   if (!load_motion(parsed->positional[0], a) || !load_motion(parsed->positional[1], b)) return 1;

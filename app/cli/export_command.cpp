@@ -4,12 +4,14 @@
 // LIB.ksa when given, else the project's "analysis" path. The cache must be fresh and its clips
 // readable (the motion is read again from the BVH files).
 
+#include "app/cli/export_command.h"
+
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "app/cli/args.h"
-#include "app/cli/composition_output.h"
 #include "app/cli/graph_options.h"
 #include "core/io/project_file.h"
 
@@ -17,112 +19,123 @@ namespace ks::cli {
 
 namespace {
 
-constexpr const char* kUsage =
-    "kinesphere-cli export: usage: export PROJECT.json [--composition NAME] -o OUT.glb|OUT.bvh "
-    "[--library LIB.ksa] [--no-mesh] [--fps X] [--units-per-metre U]\n"
-    "  the analysis is --library, else the project's \"analysis\"; --composition may be left out "
-    "when the project has one\n";
+constexpr const char* kName = "export";
+
+// The output's format and the options only one format takes.
+Status read_format(const ParsedArgs& parsed, ExportOptions& o) {
+  const OutputFormat format = output_format(o.output);
+  if (format != OutputFormat::glb && format != OutputFormat::bvh) {
+    return Error{o.output + ": the output must end in .glb or .bvh"};
+  }
+  if (format == OutputFormat::bvh && parsed.has("--no-mesh")) {
+    return Error{"--no-mesh is for .glb"};
+  }
+  if (format == OutputFormat::glb && parsed.get("--units-per-metre")) {
+    return Error{"--units-per-metre is for .bvh"};
+  }
+  o.bake.mesh = !parsed.has("--no-mesh");
+  for (auto [option, value] :
+       {std::pair{"--fps", &o.bake.fps}, std::pair{"--units-per-metre", &o.bake.units_per_metre}}) {
+    auto text = parsed.get(option);
+    if (!text) continue;
+    Result<double> number = read_number(option, *text);
+    if (!number) return number.error();
+    if (!(*number > 0)) return Error{std::string(option) + " must be positive"};
+    *value = *number;
+  }
+  return Ok{};
+}
+
+// The composition asked for, or the only one; the failure lists the project's compositions.
+Outcome<const ProjectComposition*> find_composition(const ExportOptions& o,
+                                                    const Project& project) {
+  const ProjectComposition* entry = nullptr;
+  if (o.composition) {
+    entry = project.find(*o.composition);
+  } else if (project.compositions.size() == 1) {
+    entry = &project.compositions[0];
+  }
+  if (entry) return entry;
+  std::string names;
+  for (const ProjectComposition& c : project.compositions)
+    names += (names.empty() ? "" : ", ") + c.name;
+  const std::string why = o.composition ? "no composition named \"" + *o.composition + "\""
+                                        : std::string("give --composition NAME");
+  return file_failure(o.project + ": " + why +
+                      " (compositions: " + (names.empty() ? "none" : names) + ")");
+}
+
+// Warns when the analysis was made from other inputs than the project's library: a composition
+// indexes the clips of the analysis it was made with.
+void warn_on_other_inputs(const ExportOptions& o, const std::string& analysis,
+                          const Project& project, const AnalysedLibrary& library) {
+  if (project.library.empty()) return;
+  std::vector<std::string> inputs;
+  for (const std::string& i : library.analysis.recipe.inputs)
+    inputs.push_back(std::filesystem::absolute(i).lexically_normal().string());
+  if (inputs != project.library)
+    std::fprintf(stderr,
+                 "warning: %s was analysed from other inputs than %s's library; clip indices "
+                 "may not match\n",
+                 analysis.c_str(), o.project.c_str());
+}
 
 }  // namespace
 
-int export_command(const Args& args) {
-  auto parsed = parse_args("export", args, {"--no-mesh"},
-                           {"-o", "--composition", "--library", "--fps", "--units-per-metre"});
-  if (!parsed) return 2;
+Outcome<ExportOptions> parse_export_options(const Args& args) {
+  Result<ParsedArgs> parsed = read_args(
+      args, {"--no-mesh"}, {"-o", "--composition", "--library", "--fps", "--units-per-metre"});
+  if (!parsed) return usage_failure(kName, parsed.error().message);
   const auto output = parsed->get("-o");
-  if (parsed->positional.size() != 1 || !output) {
-    std::fputs(kUsage, stderr);
-    return 2;
-  }
-  const OutputFormat format = output_format(*output);
-  if (format != OutputFormat::glb && format != OutputFormat::bvh) {
-    std::fprintf(stderr, "kinesphere-cli export: %s: the output must end in .glb or .bvh\n",
-                 output->c_str());
-    return 2;
-  }
-  if (format == OutputFormat::bvh && parsed->has("--no-mesh")) {
-    std::fprintf(stderr, "kinesphere-cli export: --no-mesh is for .glb\n");
-    return 2;
-  }
-  if (format == OutputFormat::glb && parsed->get("--units-per-metre")) {
-    std::fprintf(stderr, "kinesphere-cli export: --units-per-metre is for .bvh\n");
-    return 2;
-  }
-  BakeOutputOptions options;
-  options.mesh = !parsed->has("--no-mesh");
-  auto positive = [&](const std::string& option, double& value) {
-    auto text = parsed->get(option);
-    if (!text) return true;
-    if (!parse_number("export", option, *text, value)) return false;
-    if (value > 0) return true;
-    std::fprintf(stderr, "kinesphere-cli export: %s must be positive\n", option.c_str());
-    return false;
-  };
-  if (!positive("--fps", options.fps) || !positive("--units-per-metre", options.units_per_metre))
-    return 2;
+  if (parsed->positional.size() != 1 || !output) return usage_line_failure(kName);
+  ExportOptions o;
+  o.project = parsed->positional[0];
+  o.output = *output;
+  o.composition = parsed->get("--composition");
+  o.library = parsed->get("--library");
+  if (Status s = read_format(*parsed, o); !s) return usage_failure(kName, s.error().message);
+  return o;
+}
 
-  const std::string& project_path = parsed->positional[0];
-  Result<Project> project = load_project(project_path);
-  if (!project) {
-    std::fprintf(stderr, "%s\n", project.error().message.c_str());
-    return 1;
-  }
-  const ProjectComposition* entry = nullptr;
-  if (auto name = parsed->get("--composition")) {
-    entry = project->find(*name);
-  } else if (project->compositions.size() == 1) {
-    entry = &project->compositions[0];
-  }
-  if (!entry) {
-    std::string names;
-    for (const ProjectComposition& c : project->compositions)
-      names += (names.empty() ? "" : ", ") + c.name;
-    std::fprintf(stderr, "%s: %s (compositions: %s)\n", project_path.c_str(),
-                 parsed->get("--composition")
-                     ? ("no composition named \"" + *parsed->get("--composition") + "\"").c_str()
-                     : "give --composition NAME",
-                 names.empty() ? "none" : names.c_str());
-    return 1;
-  }
-  std::string analysis = parsed->get("--library").value_or(project->analysis);
+Outcome<ExportReport> run_export(const ExportOptions& o) {
+  Result<Project> project = load_project(o.project);
+  if (!project) return file_failure(project.error().message);
+  Outcome<const ProjectComposition*> found = find_composition(o, *project);
+  if (const Failure* f = std::get_if<Failure>(&found)) return *f;
+  const ProjectComposition& entry = *std::get<const ProjectComposition*>(found);
+  const std::string analysis = o.library.value_or(project->analysis);
   if (analysis.empty()) {
-    std::fprintf(stderr,
-                 "%s: the project names no analysis: give --library LIB.ksa (kinesphere-cli "
-                 "analyze makes one)\n",
-                 project_path.c_str());
-    return 1;
+    return file_failure(o.project +
+                        ": the project names no analysis: give --library LIB.ksa (kinesphere-cli "
+                        "analyze makes one)");
   }
-  auto library = open_library_reporting(analysis);
-  if (!library) return 1;
-  // A composition indexes the clips of the analysis it was made with.
-  if (!project->library.empty()) {
-    std::vector<std::string> inputs;
-    for (const std::string& i : library->analysis.recipe.inputs)
-      inputs.push_back(std::filesystem::absolute(i).lexically_normal().string());
-    if (inputs != project->library)
-      std::fprintf(stderr,
-                   "warning: %s was analysed from other inputs than %s's library; clip indices "
-                   "may not match\n",
-                   analysis.c_str(), project_path.c_str());
+  Outcome<AnalysedLibrary> opened = open_library_step(analysis);
+  if (const Failure* f = std::get_if<Failure>(&opened)) return *f;
+  const AnalysedLibrary& library = std::get<AnalysedLibrary>(opened);
+  warn_on_other_inputs(o, analysis, *project, library);
+  const std::string quoted = "composition \"" + entry.name + "\"";
+  if (Status valid = validate_composition(entry.composition, library.frame_counts); !valid) {
+    return file_failure(o.project + ": " + quoted + " does not fit " + analysis + ": " +
+                        valid.error().message);
   }
-  if (Status valid = validate_composition(entry->composition, library->frame_counts); !valid) {
-    std::fprintf(stderr, "%s: composition \"%s\" does not fit %s: %s\n", project_path.c_str(),
-                 entry->name.c_str(), analysis.c_str(), valid.error().message.c_str());
-    return 1;
+  if (entry.composition.empty()) return file_failure(o.project + ": " + quoted + " is empty");
+  BakeOutputOptions bake = o.bake;
+  bake.blend = project->blend;
+  bake.name = entry.name;
+  if (Status s = bake_and_save(library, entry.composition, o.output, bake); !s) {
+    return file_failure(s.error().message);
   }
-  if (entry->composition.empty()) {
-    std::fprintf(stderr, "%s: composition \"%s\" is empty\n", project_path.c_str(),
-                 entry->name.c_str());
-    return 1;
-  }
-  options.blend = project->blend;
-  options.name = entry->name;
-  if (int code = bake_and_save(*library, entry->composition, *output, options); code != 0)
-    return code;
-  std::printf("%s: composition \"%s\", %zu segments, %lld frames at 30 fps\n", output->c_str(),
-              entry->name.c_str(), entry->composition.segments.size(),
-              static_cast<long long>(entry->composition.frame_count()));
-  return 0;
+  return ExportReport{entry.name, entry.composition.segments.size(),
+                      entry.composition.frame_count()};
+}
+
+void print_export(const ExportOptions& o, const ExportReport& r) {
+  std::printf("%s: composition \"%s\", %zu segments, %lld frames at 30 fps\n", o.output.c_str(),
+              r.name.c_str(), r.segments, static_cast<long long>(r.frames));
+}
+
+int export_command(const Args& args) {
+  return run_steps(args, parse_export_options, run_export, print_export);
 }
 
 }  // namespace ks::cli

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/cli/args.h"
+#include "app/cli/command_steps.h"
 #include "app/cli/csv.h"
 #include "app/cli/reporting.h"
 #include "core/analysis/lma_features.h"
@@ -18,8 +19,7 @@ int features_command(const Args& args) {
   if (!parsed) return 2;
   const auto output = parsed->get("-o");
   if (parsed->positional.size() != 1 || !output) {
-    std::fprintf(stderr, "kinesphere-cli features: usage: features FILE.bvh -o OUT.csv\n");
-    return 2;
+    return report_failure(usage_line_failure("features"));
   }
   const std::string& path = parsed->positional[0];
   std::optional<LoadedClip> loaded = load_clip_reporting(path);

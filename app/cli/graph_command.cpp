@@ -6,27 +6,21 @@
 // rebuild after a slider change takes (rebuild_ms: median of several, reusing one builder as
 // the desktop app does).
 
+#include "app/cli/graph_command.h"
+
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <nlohmann/json.hpp>
-#include <string>
 #include <vector>
 
 #include "app/cli/args.h"
 #include "app/cli/graph_options.h"
-#include "core/graph/motion_graph.h"
 #include "core/jobs/thread_pool.h"
 
 namespace ks::cli {
 
 namespace {
 
-constexpr const char* kUsage =
-    "kinesphere-cli graph: usage: graph LIB.ksa [--tmg X] [--tlma X] [--weights b,e,s,p] "
-    "[--json]\n"
-    "  edges are the transitions kept after pruning to the largest strongly connected "
-    "component\n";
+constexpr const char* kName = "graph";
 
 // Slider changes timed for rebuild_ms: each nudges one slider, then the next puts it back.
 constexpr int kRebuilds = 9;
@@ -35,19 +29,6 @@ using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-nlohmann::ordered_json stats_json(const GraphStats& s) {
-  return {{"passing", s.passing},
-          {"unplayable", s.unplayable},
-          {"edges", s.transitions_kept},
-          {"edges_removed", s.transitions_removed},
-          {"continuity_edges", s.continuity_kept},
-          {"scc_frames", s.frames_kept},
-          {"frames_removed", s.frames_removed},
-          {"segments", s.segments},
-          {"cyclic_components", s.cyclic_components},
-          {"coverage", s.coverage}};
 }
 
 // The parameters of the i-th timed rebuild: one slider moved by 0.01 (odd i) or back (even i),
@@ -71,136 +52,129 @@ GraphParams nudged(const GraphParams& base, int i) {
   return p;
 }
 
-}  // namespace
+// Builds the graph of `method` at the sliders; the failure is the command's.
+Outcome<GraphStats> build_stats(MotionGraphBuilder& builder, GraphParams params,
+                                GraphMethod method) {
+  params.method = method;
+  MotionGraph graph;
+  if (Status s = builder.build(params, graph); !s) return command_failure(kName, s.error().message);
+  return graph.stats;
+}
 
-int graph_command(const Args& args) {
-  const Clock::time_point start = Clock::now();
-  auto parsed = parse_args("graph", args, {"--json"}, graph_option_names(false));
-  if (!parsed) return 2;
-  if (parsed->positional.size() != 1) {
-    std::fputs(kUsage, stderr);
-    return 2;
-  }
-  GraphParams params;
-  params.method = GraphMethod::lmamg;
-  if (!read_graph_options("graph", *parsed, params)) return 2;
-
-  OpenLibraryOptions open;
-  open.load_motions = false;
-  Clock::time_point t0 = Clock::now();
-  auto library = open_library_reporting(parsed->positional[0], open);
-  if (!library) return 1;
-  const double cache_ms = ms_since(t0);  // read, checksum, decode, freshness (hash the inputs)
-
-  t0 = Clock::now();
-  MotionGraphBuilder builder(&shared_thread_pool());
-  if (Status s = builder.set_library(library->analysis.candidates, library->frame_counts); !s) {
-    std::fprintf(stderr, "%s: %s\n", library->path.c_str(), s.error().message.c_str());
-    return 1;
-  }
-  const double index_ms = ms_since(t0);
-  t0 = Clock::now();
-  MotionGraph lmamg, mg, lmamg27;
-  if (Status s = builder.build(params, lmamg); !s) {
-    std::fprintf(stderr, "kinesphere-cli graph: %s\n", s.error().message.c_str());
-    return 1;
-  }
-  const double first_build_ms = ms_since(t0);
-  const double open_ms = ms_since(start);
-
-  GraphParams p = params;
-  p.method = GraphMethod::mg;
-  if (Status s = builder.build(p, mg); !s) {
-    std::fprintf(stderr, "kinesphere-cli graph: %s\n", s.error().message.c_str());
-    return 1;
-  }
-  // The ablation drops SPACE; with only a SPACE weight it is undefined and reported as null.
-  p.method = GraphMethod::lmamg27;
-  const bool has27 = validate_graph_params(p).ok();
-  if (has27) {
-    if (Status s = builder.build(p, lmamg27); !s) {
-      std::fprintf(stderr, "kinesphere-cli graph: %s\n", s.error().message.c_str());
-      return 1;
-    }
-  }
-
+// Times kRebuilds slider changes on the builder; fills the median and the slowest.
+Outcome<GraphReport> time_rebuilds(MotionGraphBuilder& builder, const GraphParams& params,
+                                   GraphReport r) {
   std::vector<double> times;
   MotionGraph scratch;
   for (int i = 1; i <= kRebuilds; ++i) {
     const Clock::time_point t0 = Clock::now();
     if (Status s = builder.build(nudged(params, i), scratch); !s) {
-      std::fprintf(stderr, "kinesphere-cli graph: %s\n", s.error().message.c_str());
-      return 1;
+      return command_failure(kName, s.error().message);
     }
     times.push_back(ms_since(t0));
   }
   std::sort(times.begin(), times.end());
-  const double rebuild_ms = times[times.size() / 2];
+  r.rebuild_ms = times[times.size() / 2];
+  r.rebuild_ms_max = times.back();
+  r.rebuilds = kRebuilds;
+  return r;
+}
 
-  const GraphStats& a = mg.stats;
-  const GraphStats& b = lmamg.stats;
-  if (parsed->has("--json")) {
-    nlohmann::ordered_json j = {
-        {"candidates", a.candidates},
-        {"mg_edges", a.transitions_kept},
-        {"lmamg_edges", b.transitions_kept},
-        {"lmamg27_edges", nullptr},
-        {"mg_scc_frames", a.frames_kept},
-        {"lmamg_scc_frames", b.frames_kept},
-        {"lmamg27_scc_frames", nullptr},
-        {"total_frames", a.frames_total},
-        {"valid_frames", a.frames_valid},
-        {"mg_coverage", a.coverage},
-        {"lmamg_coverage", b.coverage},
-        {"rebuild_ms", rebuild_ms},
-        {"rebuild_ms_max", times.back()},
-        {"rebuilds", kRebuilds},
-        {"open_ms", open_ms},
-        {"open_breakdown_ms",
-         {{"cache", cache_ms}, {"index", index_ms}, {"first_graph", first_build_ms}}},
-        {"clips", library->frame_counts.size()},
-        {"mg", stats_json(a)},
-        {"lmamg", stats_json(b)},
-        {"lmamg27", nullptr}};
-    j["params"] = graph_params_json(params);
-    j["params"].erase("method");  // every method is built
-    if (has27) {
-      j["lmamg27_edges"] = lmamg27.stats.transitions_kept;
-      j["lmamg27_scc_frames"] = lmamg27.stats.frames_kept;
-      j["lmamg27"] = stats_json(lmamg27.stats);
-    }
-    std::printf("%s\n", j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
-    return 0;
+void print_stats_line(const char* name, const GraphStats& s) {
+  std::printf(
+      "  %-8s %9lld edges (%lld passing, %lld removed, %lld unplayable), %9lld frames kept "
+      "(%.1f %%), %lld removed\n",
+      name, static_cast<long long>(s.transitions_kept), static_cast<long long>(s.passing),
+      static_cast<long long>(s.transitions_removed), static_cast<long long>(s.unplayable),
+      static_cast<long long>(s.frames_kept), 100.0 * s.coverage,
+      static_cast<long long>(s.frames_removed));
+}
+
+}  // namespace
+
+Outcome<GraphOptions> parse_graph_options(const Args& args) {
+  GraphOptions o;
+  o.started = Clock::now();
+  Result<ParsedArgs> parsed = read_args(args, {"--json"}, graph_option_names(false));
+  if (!parsed) return usage_failure(kName, parsed.error().message);
+  if (parsed->positional.size() != 1) return usage_line_failure(kName);
+  o.library = parsed->positional[0];
+  o.json = parsed->has("--json");
+  o.params.method = GraphMethod::lmamg;
+  if (Status s = read_graph_options(*parsed, o.params); !s) {
+    return usage_failure(kName, s.error().message);
   }
+  return o;
+}
 
+Outcome<GraphReport> run_graph(const GraphOptions& o) {
+  GraphReport r;
+  OpenLibraryOptions open;
+  open.load_motions = false;
+  Clock::time_point t0 = Clock::now();
+  Outcome<AnalysedLibrary> opened = open_library_step(o.library, open);
+  if (const Failure* f = std::get_if<Failure>(&opened)) return *f;
+  const AnalysedLibrary& library = std::get<AnalysedLibrary>(opened);
+  r.cache_ms = ms_since(t0);  // read, checksum, decode, freshness (hash the inputs)
+  r.library = library.path;
+  r.clips = library.frame_counts.size();
+
+  t0 = Clock::now();
+  MotionGraphBuilder builder(&shared_thread_pool());
+  if (Status s = builder.set_library(library.analysis.candidates, library.frame_counts); !s) {
+    return file_failure(library.path + ": " + s.error().message);
+  }
+  r.index_ms = ms_since(t0);
+  t0 = Clock::now();
+  Outcome<GraphStats> lmamg = build_stats(builder, o.params, GraphMethod::lmamg);
+  if (const Failure* f = std::get_if<Failure>(&lmamg)) return *f;
+  r.lmamg = std::get<GraphStats>(lmamg);
+  r.first_build_ms = ms_since(t0);
+  r.open_ms = ms_since(o.started);
+
+  Outcome<GraphStats> mg = build_stats(builder, o.params, GraphMethod::mg);
+  if (const Failure* f = std::get_if<Failure>(&mg)) return *f;
+  r.mg = std::get<GraphStats>(mg);
+  // The ablation drops SPACE; with only a SPACE weight it is undefined and reported as null.
+  GraphParams p27 = o.params;
+  p27.method = GraphMethod::lmamg27;
+  if (validate_graph_params(p27).ok()) {
+    Outcome<GraphStats> lmamg27 = build_stats(builder, o.params, GraphMethod::lmamg27);
+    if (const Failure* f = std::get_if<Failure>(&lmamg27)) return *f;
+    r.lmamg27 = std::get<GraphStats>(lmamg27);
+  }
+  return time_rebuilds(builder, o.params, std::move(r));
+}
+
+void print_graph(const GraphOptions& o, const GraphReport& r) {
+  if (o.json) {
+    std::printf("%s\n", graph_json(o, r).c_str());
+    return;
+  }
+  const GraphStats& a = r.mg;
+  const GraphParams& p = o.params;
   std::printf("%s: %zu clips, %lld frames (%lld with a window), %lld candidates\n",
-              library->path.c_str(), library->frame_counts.size(),
-              static_cast<long long>(a.frames_total), static_cast<long long>(a.frames_valid),
-              static_cast<long long>(a.candidates));
-  std::printf("T_MG %.3g, T_LMA %.3g, weights %g,%g,%g,%g\n", params.t_mg, params.t_lma,
-              params.w_body, params.w_effort, params.w_shape, params.w_space);
+              r.library.c_str(), r.clips, static_cast<long long>(a.frames_total),
+              static_cast<long long>(a.frames_valid), static_cast<long long>(a.candidates));
+  std::printf("T_MG %.3g, T_LMA %.3g, weights %g,%g,%g,%g\n", p.t_mg, p.t_lma, p.w_body, p.w_effort,
+              p.w_shape, p.w_space);
   std::printf("edges are transitions kept in the largest strongly connected component\n");
-  auto line = [](const char* name, const GraphStats& s) {
-    std::printf(
-        "  %-8s %9lld edges (%lld passing, %lld removed, %lld unplayable), %9lld frames kept "
-        "(%.1f %%), %lld removed\n",
-        name, static_cast<long long>(s.transitions_kept), static_cast<long long>(s.passing),
-        static_cast<long long>(s.transitions_removed), static_cast<long long>(s.unplayable),
-        static_cast<long long>(s.frames_kept), 100.0 * s.coverage,
-        static_cast<long long>(s.frames_removed));
-  };
-  line("mg", a);
-  line("lmamg", b);
-  if (has27)
-    line("lmamg27", lmamg27.stats);
+  print_stats_line("mg", a);
+  print_stats_line("lmamg", r.lmamg);
+  if (r.lmamg27)
+    print_stats_line("lmamg27", *r.lmamg27);
   else
     std::printf("  lmamg27  undefined: the BODY, EFFORT and SHAPE weights are all zero\n");
   std::printf(
       "first graph %.1f ms after start (cache read and checked %.1f ms, candidates "
       "indexed %.1f ms, graph built %.1f ms); rebuild %.2f ms (median of %d slider "
       "changes, max %.2f ms)\n",
-      open_ms, cache_ms, index_ms, first_build_ms, rebuild_ms, kRebuilds, times.back());
-  return 0;
+      r.open_ms, r.cache_ms, r.index_ms, r.first_build_ms, r.rebuild_ms, r.rebuilds,
+      r.rebuild_ms_max);
+}
+
+int graph_command(const Args& args) {
+  return run_steps(args, parse_graph_options, run_graph, print_graph);
 }
 
 }  // namespace ks::cli

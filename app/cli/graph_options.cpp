@@ -1,7 +1,6 @@
 #include "app/cli/graph_options.h"
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 
 namespace ks::cli {
@@ -30,48 +29,30 @@ bool parse_weights(const std::string& text, GraphParams& params) {
   return true;
 }
 
-bool read_graph_options(const std::string& command, const ParsedArgs& parsed, GraphParams& params) {
-  if (auto t = parsed.get("--tmg"); t && !parse_number(command, "--tmg", *t, params.t_mg))
-    return false;
-  if (auto t = parsed.get("--tlma"); t && !parse_number(command, "--tlma", *t, params.t_lma))
-    return false;
+Status read_graph_options(const ParsedArgs& parsed, GraphParams& params) {
+  for (auto [option, value] :
+       {std::pair{"--tmg", &params.t_mg}, std::pair{"--tlma", &params.t_lma}}) {
+    if (auto t = parsed.get(option)) {
+      Result<double> number = read_number(option, *t);
+      if (!number) return number.error();
+      *value = *number;
+    }
+  }
   if (auto w = parsed.get("--weights"); w && !parse_weights(*w, params)) {
-    std::fprintf(stderr,
-                 "kinesphere-cli %s: --weights expects four non-negative numbers b,e,s,p, got "
-                 "'%s'\n",
-                 command.c_str(), w->c_str());
-    return false;
+    return Error{"--weights expects four non-negative numbers b,e,s,p, got '" + *w + "'"};
   }
   if (auto m = parsed.get("--method")) {
     Result<GraphMethod> method = parse_graph_method(*m);
-    if (!method) {
-      std::fprintf(stderr, "kinesphere-cli %s: --method: %s\n", command.c_str(),
-                   method.error().message.c_str());
-      return false;
-    }
+    if (!method) return Error{"--method: " + method.error().message};
     params.method = *method;
   }
-  if (Status valid = validate_graph_params(params); !valid) {
-    std::fprintf(stderr, "kinesphere-cli %s: %s\n", command.c_str(), valid.error().message.c_str());
-    return false;
-  }
-  return true;
+  return validate_graph_params(params);
 }
 
-nlohmann::ordered_json graph_params_json(const GraphParams& params) {
-  return {{"method", graph_method_name(params.method)},
-          {"tmg", params.t_mg},
-          {"tlma", params.t_lma},
-          {"weights", {params.w_body, params.w_effort, params.w_shape, params.w_space}}};
-}
-
-std::optional<AnalysedLibrary> open_library_reporting(const std::string& path,
-                                                      const OpenLibraryOptions& options) {
+Outcome<AnalysedLibrary> open_library_step(const std::string& path,
+                                           const OpenLibraryOptions& options) {
   Result<AnalysedLibrary> library = open_analysed_library(path, options);
-  if (!library) {
-    std::fprintf(stderr, "%s\n", library.error().message.c_str());
-    return std::nullopt;
-  }
+  if (!library) return file_failure(library.error().message);
   return std::move(*library);
 }
 

@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/args.h"
+#include "app/cli/command_steps.h"
+#include "app/cli/command_table.h"
 #include "core/motion/bvh.h"
 #include "core/motion/clip_loader.h"
 #include "core/motion/joint_map.h"
@@ -17,8 +19,8 @@ int info_command(const Args& args) {
   auto parsed = parse_args("info", args, {"--json"}, {"--scale", "--joint-map"});
   if (!parsed) return 2;
   if (parsed->positional.empty()) {
-    std::fprintf(stderr, "kinesphere-cli info: no input files (usage: info FILE... [--json])\n");
-    return 2;
+    return report_failure(usage_failure(
+        "info", std::string("no input files (usage: ") + command_usage("info") + ")"));
   }
   double scale_override = 0;
   if (auto s = parsed->get("--scale")) {

@@ -13,9 +13,6 @@ namespace ks::cli {
 /// The option names parse_load_options reads: --scale X, --up y|z, --joint-map MAP.json.
 const std::set<std::string>& load_option_names();
 
-/// Usage text of those options.
-inline constexpr const char* kLoadOptionsUsage = "[--scale X] [--up y|z] [--joint-map MAP.json]";
-
 /// Fills `out` from the parsed options. On error prints one line and returns the exit code (2
 /// for a malformed value, 1 for a joint map file that cannot be read); 0 on success.
 int parse_load_options(const std::string& command, const ParsedArgs& parsed, LoadOptions& out);

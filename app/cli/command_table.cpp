@@ -1,0 +1,68 @@
+#include "app/cli/command_table.h"
+
+namespace ks::cli {
+namespace {
+
+const Command kCommands[] = {
+    {"info", "info INPUT... [--json] [--scale X] [--joint-map MAP.json]",
+     "per file: joints, frames, fps, channels, metres per file unit, canonical joint map",
+     info_command},
+    {"analyze",
+     "analyze INPUT... -o LIB.ksa [--threads N] [--min-posture X] [--no-style] [--scale X] "
+     "[--up y|z] [--joint-map MAP.json] [--json]",
+     "the whole analysis (posture candidates and LMA style similarities) into a cache file, with "
+     "stage timings",
+     analyze_command},
+    {"candidates", "candidates LIB.ksa -o OUT.csv", "the candidate transition table",
+     candidates_command},
+    {"distance", "distance A.bvh B.bvh -o OUT.csv",
+     "Kovar window distance and alignment of every window pair of two clips", distance_command},
+    {"features", "features FILE.bvh -o OUT.csv",
+     "raw LMA measurements phi1..phi114 of every valid 35-frame window", features_command},
+    {"convert",
+     "convert IN.bvh -o OUT.glb|OUT.bvh [--no-mesh] [--frames FIRST:LAST] [--fps X] "
+     "[--units-per-metre U] [--scale X]",
+     "one clip as glTF 2.0 binary or BVH", convert_command},
+    {"eval",
+     "eval LIB.ksa --labels regex:PATTERN|LABELS.csv [--distances CSV] [--runs R] "
+     "[--transitions N] [--seed S] [--policy highest|random|global|example] [--tmg X] [--tlma X] "
+     "[--weights b,e,s,p] [--blend K] [--beam N] [--threads N] "
+     "[--example FILE.bvh [--example-labels SPEC|label@frame,...]] [--json]",
+     "the paper's evaluation, MG vs LMA MG vs LMA MG*", eval_command},
+    {"graph", "graph LIB.ksa [--tmg X] [--tlma X] [--weights b,e,s,p] [--json]",
+     "MG, LMA MG and LMA MG* edges (transitions kept after pruning to the largest strongly "
+     "connected component), SCC frames, open and rebuild times",
+     graph_command},
+    {"synth",
+     "synth LIB.ksa [--method mg|lmamg|lmamg27] [--policy highest|random|example|global] "
+     "[--example FILE.bvh] [--lookahead N] [--beam N] [--transitions N | --seconds S] [--seed S] "
+     "[--tmg X] [--tlma X] [--weights b,e,s,p] [--blend K] [-o OUT.json|OUT.bvh|OUT.glb] "
+     "[--no-mesh] [--units-per-metre U] [--project PROJECT.json] [--name NAME]",
+     "compose a dance (at least one of -o and --project)", synth_command},
+    {"export",
+     "export PROJECT.json [--composition NAME] -o OUT.glb|OUT.bvh [--library LIB.ksa] "
+     "[--no-mesh] [--fps X] [--units-per-metre U]",
+     "bake a project's composition (the analysis is --library, else the project's; --composition "
+     "may be left out when the project has one)",
+     export_command},
+};
+
+}  // namespace
+
+std::span<const Command> commands() {
+  return kCommands;
+}
+
+const char* command_usage(const std::string& name) {
+  for (const Command& c : kCommands) {
+    if (name == c.name) return c.usage;
+  }
+  return "";
+}
+
+void print_usage(std::FILE* out) {
+  std::fprintf(out, "usage: kinesphere-cli <command> [options]\n\ncommands:\n");
+  for (const Command& c : kCommands) std::fprintf(out, "  %s   %s\n", c.usage, c.summary);
+}
+
+}  // namespace ks::cli

@@ -1,0 +1,262 @@
+// The JSON printed by graph, eval and synth: every nlohmann/json use of the command line is
+// here, behind the plain report structs of the commands' headers.
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli/composition_output.h"
+#include "app/cli/eval_command.h"
+#include "app/cli/graph_command.h"
+#include "core/io/transition_json.h"
+
+namespace ks::cli {
+
+namespace {
+
+using ordered_json = nlohmann::ordered_json;
+
+// One line, with invalid UTF-8 in names replaced rather than failing.
+std::string one_line(const ordered_json& j) {
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+// The sliders: {"method", "tmg", "tlma", "weights": [b, e, s, p]}.
+ordered_json graph_params_json(const GraphParams& params) {
+  return {{"method", graph_method_name(params.method)},
+          {"tmg", params.t_mg},
+          {"tlma", params.t_lma},
+          {"weights", {params.w_body, params.w_effort, params.w_shape, params.w_space}}};
+}
+
+ordered_json stats_json(const GraphStats& s) {
+  return {{"passing", s.passing},
+          {"unplayable", s.unplayable},
+          {"edges", s.transitions_kept},
+          {"edges_removed", s.transitions_removed},
+          {"continuity_edges", s.continuity_kept},
+          {"scc_frames", s.frames_kept},
+          {"frames_removed", s.frames_removed},
+          {"segments", s.segments},
+          {"cyclic_components", s.cyclic_components},
+          {"coverage", s.coverage}};
+}
+
+// The policy counters summed over a method's runs.
+ordered_json policy_totals_json(const MethodEvaluation& m) {
+  PolicyStats total;
+  for (const PolicyStats& s : m.stats) {
+    total.recent_skips += s.recent_skips;
+    total.early_takes += s.early_takes;
+    total.recent_fallbacks += s.recent_fallbacks;
+    total.same_clip_fallbacks += s.same_clip_fallbacks;
+  }
+  return {{"recent_skips", total.recent_skips},
+          {"early_takes", total.early_takes},
+          {"recent_fallbacks", total.recent_fallbacks},
+          {"same_clip_fallbacks", total.same_clip_fallbacks}};
+}
+
+ordered_json smoothness_json(const SmoothnessScore& s) {
+  return {{"transitions", s.transitions},
+          {"median", s.median},
+          {"p95", s.p95},
+          {"max", s.max},
+          {"share_above_clip_p95", s.share_above_clip_p95},
+          {"share_above_clip_window_p95", s.share_above_clip_window_p95}};
+}
+
+ordered_json method_json(const MethodEvaluation& m, const ClipLabels& labels) {
+  ordered_json per_label = ordered_json::object();
+  for (size_t l = 0; l < labels.names.size(); ++l) {
+    const LabelEdgeShare& p = m.edges.per_label[l];
+    per_label[labels.names[l]] = {{"edges", p.edges},
+                                  {"same_label", p.same_label},
+                                  {"share", p.share()},
+                                  {"chance", p.chance}};
+  }
+  ordered_json run_costs = ordered_json::array();
+  for (const TransitionScore& s : m.scores) run_costs.push_back(s.cost());
+  const GraphStats& g = m.graph.stats;
+  const auto [drift, drift_sd] = mean_and_sd(m.drift);
+  return {
+      {"cost", m.summary.cost},
+      {"cost_sd", m.summary.cost_sd},
+      {"same_label_share", m.summary.same_label_share},
+      {"same_label_share_sd", m.summary.same_label_share_sd},
+      {"edge_same_label_share", m.edges.same_label_share()},
+      {"edges", g.transitions_kept},
+      {"edge_chance", m.edges.chance},
+      {"edge_cost", m.edges.cost()},
+      {"edges_cross_clip", m.edges.cross_clip_edges},
+      {"edges_passing", g.passing},
+      {"frames_kept", g.frames_kept},
+      {"coverage", g.coverage},
+      {"run_costs", run_costs},
+      {"drift", drift},
+      {"drift_sd", drift_sd},
+      {"run_drifts", m.drift},
+      {"transitions", m.summary.transitions},
+      {"distinct_transition_share", m.summary.distinct_transition_share},
+      {"distinct_clips", m.summary.distinct_clips},
+      {"policy", policy_totals_json(m)},
+      {"smoothness", smoothness_json(m.smoothness)},
+      {"per_label", per_label},
+  };
+}
+
+ordered_json labels_json(const EvalReport& r) {
+  ordered_json counts = ordered_json::object();
+  for (size_t l = 0; l < r.labels.names.size(); ++l) {
+    counts[r.labels.names[l]] = r.labels.label_clip_count[l];
+  }
+  return {{"count", r.labels.names.size()},
+          {"clips", counts},
+          {"unlabelled", r.labels.unlabelled},
+          {"unmatched_entries", r.labels.unmatched_entries},
+          {"unused_distance_labels", r.figures.unused_distance_labels},
+          {"distances", r.figures.distances}};
+}
+
+// The by-example divergence: the example, its schedule and each method's runs.
+ordered_json divergence_json(const EvalOptions& o, const EvalReport& r) {
+  ordered_json schedule = ordered_json::array();
+  for (size_t i = 0; i < r.schedule->label.size(); ++i) {
+    schedule.push_back({{"label", r.labels.names[r.schedule->label[i]]},
+                        {"from_frame", r.schedule->start_frame[i]}});
+  }
+  ordered_json d = {{"example", *o.example.example_path},
+                    {"frames", r.example_frames},
+                    {"transitions", r.evaluation.example_transitions},
+                    {"schedule", schedule}};
+  for (int m = 0; m < r.evaluation.method_count; ++m) {
+    const MethodEvaluation& e = r.evaluation.methods[m];
+    d[graph_method_name(kEvaluationMethods[m])] = {{"divergence", r.divergence[m].first},
+                                                   {"sd", r.divergence[m].second},
+                                                   {"runs", e.divergence},
+                                                   {"scored", e.divergence_scored}};
+  }
+  return d;
+}
+
+}  // namespace
+
+std::string eval_json(const EvalOptions& o, const EvalReport& r) {
+  const Evaluation& ev = r.evaluation;
+  const auto& m = ev.methods;
+  const bool has27 = ev.method_count > 2;
+  ordered_json j = {
+      {"library", r.library},
+      {"clips", r.clip_names.size()},
+      {"params", graph_params_json(o.params)},
+      {"policy", policy_name(o.policy.kind)},
+      {"runs", o.runs},
+      {"transitions", o.transitions},
+      {"seed", o.seed},
+      {"blend", o.blend},
+      {"labels", labels_json(r)},
+      {"chance_same_label_share", r.figures.chance},
+      {"mg", method_json(m[0], r.labels)},
+      {"lmamg", method_json(m[1], r.labels)},
+      {"lmamg27", has27 ? method_json(m[2], r.labels) : nullptr},
+      {"edge_reduction", r.figures.edge_reduction},
+      {"edge_reduction_kept", r.figures.edge_reduction_kept},
+      {"edge_reduction_lmamg27", r.figures.edge_reduction_lmamg27},
+      {"stretch",
+       {{"frames", kEvaluationStretchFrames},
+        {"mg", m[0].stretch_edges},
+        {"lmamg", m[1].stretch_edges},
+        {"lmamg27", has27 ? ordered_json(m[2].stretch_edges) : ordered_json(nullptr)},
+        {"reduction", r.stretch_reduction}}},
+      {"smoothness_clip_p95", r.clip_p95},
+      {"smoothness_clip_window_p95", r.clip_window_p95},
+      {"starts", ordered_json::array()},
+  };
+  for (const StartFrame& s : ev.starts) {
+    j["starts"].push_back({{"clip", r.clip_names[s.clip]}, {"frame", s.frame}});
+  }
+  if (r.schedule) j["divergence"] = divergence_json(o, r);
+  return one_line(j);
+}
+
+std::string graph_json(const GraphOptions& o, const GraphReport& r) {
+  const GraphStats& a = r.mg;
+  const GraphStats& b = r.lmamg;
+  ordered_json j = {
+      {"candidates", a.candidates},
+      {"mg_edges", a.transitions_kept},
+      {"lmamg_edges", b.transitions_kept},
+      {"lmamg27_edges", nullptr},
+      {"mg_scc_frames", a.frames_kept},
+      {"lmamg_scc_frames", b.frames_kept},
+      {"lmamg27_scc_frames", nullptr},
+      {"total_frames", a.frames_total},
+      {"valid_frames", a.frames_valid},
+      {"mg_coverage", a.coverage},
+      {"lmamg_coverage", b.coverage},
+      {"rebuild_ms", r.rebuild_ms},
+      {"rebuild_ms_max", r.rebuild_ms_max},
+      {"rebuilds", r.rebuilds},
+      {"open_ms", r.open_ms},
+      {"open_breakdown_ms",
+       {{"cache", r.cache_ms}, {"index", r.index_ms}, {"first_graph", r.first_build_ms}}},
+      {"clips", r.clips},
+      {"mg", stats_json(a)},
+      {"lmamg", stats_json(b)},
+      {"lmamg27", nullptr}};
+  j["params"] = graph_params_json(o.params);
+  j["params"].erase("method");  // every method is built
+  if (r.lmamg27) {
+    j["lmamg27_edges"] = r.lmamg27->transitions_kept;
+    j["lmamg27_scc_frames"] = r.lmamg27->frames_kept;
+    j["lmamg27"] = stats_json(*r.lmamg27);
+  }
+  return one_line(j);
+}
+
+std::string synth_json(const SynthDescription& d) {
+  const std::vector<LibraryClip>& clips = d.library.analysis.clips;
+  ordered_json segments = ordered_json::array();
+  for (const CompositionSegment& s : d.composition.segments)
+    segments.push_back({{"clip", s.clip},
+                        {"name", clips[s.clip].name},
+                        {"path", clips[s.clip].path},
+                        {"first", s.first},
+                        {"last", s.last}});
+  const GraphParams& p = d.params;
+  const PolicyOptions& o = d.policy;
+  const int64_t frames = d.composition.frame_count();
+  ordered_json out = {{"library", d.library.path},
+                      {"method", graph_method_name(p.method)},
+                      {"policy", policy_name(o.kind)},
+                      {"seed", o.seed},
+                      {"params",
+                       {{"tmg", p.t_mg},
+                        {"tlma", p.t_lma},
+                        {"weights", {p.w_body, p.w_effort, p.w_shape, p.w_space}},
+                        {"min_interval", o.min_interval},
+                        {"max_interval", o.max_interval},
+                        {"avoid_recent", o.avoid_recent},
+                        {"lookahead", o.lookahead},
+                        {"blend", d.blend.window},
+                        {"beam_width", o.beam_width}}},
+                      {"fps", 30},
+                      {"frames", frames},
+                      {"seconds", frames / 30.0},
+                      {"segments", std::move(segments)},
+                      {"transitions", transitions_json(d.composition)},
+                      {"stats",
+                       {{"transitions", d.composition.transitions.size()},
+                        {"recent_skips", d.stats.recent_skips},
+                        {"early_takes", d.stats.early_takes},
+                        {"recent_fallbacks", d.stats.recent_fallbacks},
+                        {"same_clip_fallbacks", d.stats.same_clip_fallbacks},
+                        {"graph_edges", d.graph.transitions_kept},
+                        {"graph_scc_frames", d.graph.frames_kept},
+                        {"graph_total_frames", d.graph.frames_total}}}};
+  if (!d.example.empty()) out["example"] = d.example;
+  if (!d.stats.example_frames.empty()) out["stats"]["example_frames"] = d.stats.example_frames;
+  if (!d.stats.guide_scores.empty()) out["stats"]["guide_scores"] = d.stats.guide_scores;
+  if (o.kind == PolicyKind::global) out["stats"]["total_drift"] = d.stats.total_drift;
+  return out.dump(2);
+}
+
+}  // namespace ks::cli

@@ -1,0 +1,63 @@
+#pragma once
+// kinesphere-cli synth, as its three steps: the options it reads, the report its run makes (a
+// dance composed on the graph of a .ksa and written as JSON, baked as .glb or .bvh, and/or stored
+// in a project) and the one-line summary it prints.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "app/cli/command_steps.h"
+#include "app/cli/composition_output.h"
+#include "core/graph/motion_graph.h"
+#include "core/synthesis/transition_blend.h"
+#include "core/workflow/dance_duration.h"
+
+namespace ks::cli {
+
+/// What `synth` was asked to do.
+struct SynthOptions {
+  /// Path of the analysed library (.ksa).
+  std::string library;
+  /// The sliders and the method of the graph walked.
+  GraphParams params;
+  /// The policy with its seed, and the dance's length.
+  DanceDurationOptions dance;
+  /// The example the guided policies follow, if any.
+  std::optional<std::string> example;
+  /// Blend window of the baked cuts (and stored in a project).
+  BlendOptions blend;
+  /// The output file (.json, .glb or .bvh), if any.
+  std::optional<std::string> output;
+  /// Its format (json when there is no output).
+  OutputFormat format = OutputFormat::json;
+  /// The project file the dance is stored in, if any.
+  std::optional<std::string> project;
+  /// The dance's name (the composition's in a project, the baked clip's).
+  std::string name = "dance";
+  /// For .glb: write the skinned bone mesh.
+  bool mesh = true;
+  /// For .bvh: file units per metre.
+  double units_per_metre = 1.0;
+};
+
+/// The dance that was written.
+struct SynthReport {
+  /// Segments of the dance.
+  size_t segments = 0;
+  /// Transitions of the dance.
+  size_t transitions = 0;
+  /// Frames of the dance at 30 fps.
+  int64_t frames = 0;
+};
+
+/// Reads the arguments of `synth`; a failure is a usage error (exit 2).
+Outcome<SynthOptions> parse_synth_options(const Args& args);
+
+/// Opens the library, builds the graph, composes the dance and writes it.
+Outcome<SynthReport> run_synth(const SynthOptions& options);
+
+/// Prints what was written: file, segments, transitions, frames, method, policy and seed.
+void print_synth(const SynthOptions& options, const SynthReport& report);
+
+}  // namespace ks::cli
