@@ -7,6 +7,7 @@
 
 #include "core/synthesis/skeleton_groups.h"
 #include "core/synthesis/transition_blend.h"
+#include "core/workflow/dance_duration.h"
 #include "ui/graph_panel.h"
 
 namespace ks::desktop {
@@ -103,9 +104,12 @@ const Composition& DanceComposer::composition() const {
 
 Status DanceComposer::generate(const PolicyOptions& options, int transitions) {
   if (!built_) return Error{"the graphs are not built"};
-  Result<Composition> dance = compose(walked(), *table_, options, transitions);
+  DanceDurationOptions duration;
+  duration.policy = options;
+  duration.transitions = transitions;
+  Result<ComposedDance> dance = compose_for_duration(walked(), *table_, duration);
   if (!dance) return dance.error();
-  if (Status s = editor_->set(std::move(dance).value()); !s) return s;
+  if (Status s = editor_->set(std::move(dance->composition)); !s) return s;
   dance_changed();
   return Ok{};
 }

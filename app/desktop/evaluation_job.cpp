@@ -4,10 +4,9 @@
 #include <optional>
 #include <utility>
 
-#include "core/eval/label_distance.h"
 #include "core/eval/style_labels.h"
 #include "core/motion/canonical_motion.h"
-#include "core/synthesis/style_guide.h"
+#include "core/workflow/evaluation_setup.h"
 
 namespace ks::desktop {
 namespace {
@@ -76,43 +75,18 @@ Result<EvaluationResult> evaluate(const EvaluationRequest& request, StageProgres
   if (request.label_rule.empty()) {
     return Error{"labels: give a rule (regex:PATTERN) or a file,label CSV"};
   }
-  Result<LabelRule> rule = parse_label_spec(request.label_rule);
-  if (!rule) return rule.error();
-  std::optional<LabelDistances> table;
-  if (!request.distances_path.empty()) {
-    Result<LabelDistances> t = read_label_distances(request.distances_path);
-    if (!t) return t.error();
-    table = std::move(*t);
-  }
-  std::vector<std::string> paths;
-  std::vector<int32_t> frame_counts;
-  for (const LibraryClip& c : a.clips) {
-    paths.push_back(c.path);
-    frame_counts.push_back(c.frames);
-  }
-  Result<ClipLabels> labels = label_clips(*rule, paths);
-  if (!labels) return labels.error();
-  if (labels->names.empty()) {
-    return Error{"labels: '" + request.label_rule + "' gives no clip of the library a label"};
-  }
-  if (!table) table = unit_label_distances(labels->names);
-  Result<LabelCosts> costs = make_label_costs(*labels, *table, a.clips.size());
-  if (!costs) return costs.error();
+  Result<LabelSources> sources = read_label_sources({request.label_rule, request.distances_path});
+  if (!sources) return sources.error();
 
   std::vector<CanonicalMotion> canonical;
   canonical.reserve(request.clips.size());
   for (const LoadedClip& c : request.clips) canonical.push_back(canonical_motion(c.clip, c.map));
   if (cancel_requested(cancel)) return Error{"cancelled"};
-  Result<StyleGuide> guide =
-      make_style_guide(canonical, a.style_stats, a.distance_min, a.distance_max);
-  if (!guide) return guide.error();
+  const LibraryView library{"the library", &a, canonical};
+  Result<EvaluationSetup> setup = make_evaluation_setup(*sources, library, {});
+  if (!setup) return setup.error();
 
-  EvaluationInput in;
-  in.candidates = &a.candidates;
-  in.frame_counts = frame_counts;
-  in.canonical = canonical;
-  in.guide = &*guide;
-  in.costs = &*costs;
+  EvaluationInput in = setup->input(library);
   in.params = request.params;
   in.policy.kind = request.policy;
   in.runs = request.runs;
@@ -121,12 +95,12 @@ Result<EvaluationResult> evaluate(const EvaluationRequest& request, StageProgres
   in.pool = request.pool;
   in.progress = progress;
   in.cancel = cancel;
-  in.library_name = "library";
   Result<Evaluation> ev = run_evaluation(in);
   if (!ev) return ev.error();
   if (ev->cancelled) return Error{"cancelled"};
 
-  return evaluation_figures(*ev, *labels, *costs, *table, request.runs, request.transitions);
+  return evaluation_figures(*ev, setup->labels, setup->costs, setup->distances, request.runs,
+                            request.transitions);
 }
 
 EvaluationJob::EvaluationJob() = default;
