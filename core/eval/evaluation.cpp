@@ -110,24 +110,33 @@ Status build_graphs(const EvaluationInput& in, ThreadPool& pool, Evaluation& ev)
   return Ok{};
 }
 
-// The first failure of a parallel loop's items, named.
-Status first_failure(const std::vector<std::string>& failures, const std::string& name) {
+// Calls `run(m, r)` for every method m and run r, one pool item each writing its own slot;
+// `run` returns why it failed, or "". A cancel sets ev.cancelled; else the first failure is
+// returned, named.
+template <class Run>
+Status each_method_run(ThreadPool& pool, const EvaluationInput& in, StageProgress* progress,
+                       const std::string& name, Evaluation& ev, const Run& run) {
+  const int64_t runs = in.runs;
+  std::vector<std::string> failures(ev.method_count * runs);
+  const bool done = pool.parallel_for(
+      ev.method_count * runs,
+      [&](int64_t item, int) { failures[item] = run(static_cast<int>(item / runs), item % runs); },
+      in.cancel, progress);
+  if (!done) {
+    ev.cancelled = true;
+    return Ok{};
+  }
   for (const std::string& f : failures) {
     if (!f.empty()) return Error{named(name, f)};
   }
   return Ok{};
 }
 
-// The runs: one item per (method, run), each writing its own slot.
+// The runs, from the common starts.
 Status run_dances(const EvaluationInput& in, const PolicyOptions& policy, ThreadPool& pool,
                   Evaluation& ev) {
-  const int64_t runs = in.runs;
-  std::vector<std::string> failures(kMethodCount * runs);
-  const bool ran = pool.parallel_for(
-      ev.method_count * runs,
-      [&](int64_t item, int) {
-        const int m = static_cast<int>(item / runs);
-        const int64_t r = item % runs;
+  return each_method_run(
+      pool, in, in.progress, in.library_name, ev, [&](int m, int64_t r) -> std::string {
         PolicyOptions o = policy;
         o.seed = static_cast<uint64_t>(in.seed + r);
         if (o.kind != PolicyKind::example) {  // example starts where its first window fits
@@ -136,48 +145,33 @@ Status run_dances(const EvaluationInput& in, const PolicyOptions& policy, Thread
         }
         Result<Composition> c = compose(ev.methods[m].graph, *in.candidates, o,
                                         static_cast<int>(in.transitions), &ev.methods[m].stats[r]);
-        if (!c) {
-          failures[item] = c.error().message;
-          return;
-        }
+        if (!c) return c.error().message;
         ev.methods[m].runs[r] = std::move(*c);
-      },
-      in.cancel, in.progress);
-  if (!ran) ev.cancelled = true;
-  return ran ? first_failure(failures, in.library_name) : Status(Ok{});
+        return {};
+      });
 }
 
 // By-example divergence: the example policy, R runs per method, for the example's length.
 Status follow_example(const EvaluationInput& in, const PolicyOptions& policy, ThreadPool& pool,
                       Evaluation& ev) {
-  const int64_t runs = in.runs;
   for (int m = 0; m < ev.method_count; ++m) {
-    ev.methods[m].divergence.assign(runs, 0.0);
-    ev.methods[m].divergence_scored.assign(runs, 0);
+    ev.methods[m].divergence.assign(in.runs, 0.0);
+    ev.methods[m].divergence_scored.assign(in.runs, 0);
   }
   ev.example_transitions = std::max<int64_t>(1, in.example->frame_count / kMeanInterval);
-  std::vector<std::string> failures(kMethodCount * runs);
-  const bool followed = pool.parallel_for(
-      ev.method_count * runs,
-      [&](int64_t item, int) {
-        const int m = static_cast<int>(item / runs);
-        const int64_t r = item % runs;
+  return each_method_run(
+      pool, in, nullptr, in.example_name, ev, [&](int m, int64_t r) -> std::string {
         PolicyOptions o = policy;
         o.kind = PolicyKind::example;
         o.seed = static_cast<uint64_t>(in.seed + r);
         Result<Composition> c = compose(ev.methods[m].graph, *in.candidates, o,
                                         static_cast<int>(ev.example_transitions));
-        if (!c) {
-          failures[item] = c.error().message;
-          return;
-        }
+        if (!c) return c.error().message;
         MethodEvaluation& me = ev.methods[m];
         me.divergence[r] =
             example_divergence(*c, *in.costs, *in.schedule, &me.divergence_scored[r]);
-      },
-      in.cancel);
-  if (!followed) ev.cancelled = true;
-  return followed ? first_failure(failures, in.example_name) : Status(Ok{});
+        return {};
+      });
 }
 
 // Smoothness reference: per-frame velocity changes inside every library clip. A cut's figure is
