@@ -16,8 +16,10 @@ ks_core_module(analysis PUBLIC ks_motion ks_jobs)
 ks_core_module(graph PUBLIC ks_analysis)
 ks_core_module(synthesis PUBLIC ks_graph)
 ks_core_module(eval PUBLIC ks_synthesis)
-ks_core_module(io PUBLIC ks_synthesis PRIVATE nlohmann_json::nlohmann_json PkgConfig::TINYGLTF)
+# transition_json.h writes JSON values for the front ends: nlohmann is part of the interface.
+ks_core_module(io PUBLIC ks_synthesis nlohmann_json::nlohmann_json PRIVATE PkgConfig::TINYGLTF)
+ks_core_module(workflow PUBLIC ks_io ks_eval)
 
 # The whole core, for the programs and the end-to-end tests.
 add_library(kinesphere_core INTERFACE)
-target_link_libraries(kinesphere_core INTERFACE ks_io ks_eval)
+target_link_libraries(kinesphere_core INTERFACE ks_workflow)

@@ -32,6 +32,7 @@ ks_test_suite(graph core/graph ks_graph)
 ks_test_suite(synthesis core/synthesis ks_synthesis)
 ks_test_suite(eval core/eval ks_eval)
 ks_test_suite(io core/io ks_io)
+ks_test_suite(workflow core/workflow ks_workflow)
 # End to end through the real kinesphere-cli (some tests read its outputs back with the core).
 ks_test_suite(cli app/cli kinesphere_core)
 add_dependencies(cli_tests kinesphere-cli)
