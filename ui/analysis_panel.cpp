@@ -8,11 +8,11 @@
 #include <imgui.h>
 
 #include "ui/panel_placement.h"
+#include "ui/widgets.h"
 
 namespace ks::ui {
 namespace {
 
-const ImVec4 kErrorColour(1.0f, 0.45f, 0.40f, 1.0f);
 const ImVec4 kNoteColour(0.95f, 0.78f, 0.35f, 1.0f);
 constexpr double kFramesPerSecond = 30.0;  // every analysed clip plays at 30 fps
 
@@ -51,15 +51,6 @@ std::string duration_text(double seconds) {
     std::snprintf(text, sizeof text, "%d min %02d s", whole / 60, whole % 60);
   }
   return text;
-}
-
-void hover_tip(const char* text) {
-  if (!ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) return;
-  ImGui::BeginTooltip();
-  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 26.0f);
-  ImGui::TextUnformatted(text);
-  ImGui::PopTextWrapPos();
-  ImGui::EndTooltip();
 }
 
 const char* status_text(const AnalysisView& view) {

@@ -7,11 +7,11 @@
 #include <imgui_stdlib.h>
 
 #include "ui/panel_placement.h"
+#include "ui/widgets.h"
 
 namespace ks::ui {
 namespace {
 
-const ImVec4 kErrorColour(1.0f, 0.45f, 0.40f, 1.0f);
 const ImVec4 kPaperColour(0.65f, 0.65f, 0.70f, 1.0f);
 constexpr const char* kMethodNames[3] = {"MG", "LMA MG", "LMA MG*"};
 

@@ -4,12 +4,12 @@
 
 #include <algorithm>
 
+#include "ui/widgets.h"
+
 namespace ks::ui {
 namespace {
 
 constexpr const char* kTitle = "Export dance";
-const ImVec4 kErrorColour(1.0f, 0.45f, 0.4f, 1.0f);
-
 }  // namespace
 
 void ExportDialog::open(const std::string& path, bool gltf, int frame_count, int fps) {

@@ -6,14 +6,14 @@
 #include <cstdio>
 #include <cstring>
 
+#include "ui/widgets.h"
+
 namespace ks::ui {
 namespace {
 
 void copy_name(char (&buffer)[1024], const std::string& text) {
   std::snprintf(buffer, sizeof buffer, "%s", text.c_str());
 }
-
-const ImVec4 kErrorColour(1.0f, 0.45f, 0.4f, 1.0f);
 
 }  // namespace
 

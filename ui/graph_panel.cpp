@@ -10,20 +10,10 @@
 #include <imgui.h>
 
 #include "ui/panel_placement.h"
+#include "ui/widgets.h"
 
 namespace ks::ui {
 namespace {
-
-const ImVec4 kErrorColour(1.0f, 0.45f, 0.40f, 1.0f);
-
-void hover_tip(const char* text) {
-  if (!ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) return;
-  ImGui::BeginTooltip();
-  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 26.0f);
-  ImGui::TextUnformatted(text);
-  ImGui::PopTextWrapPos();
-  ImGui::EndTooltip();
-}
 
 // A slider over a double; returns true when it moved.
 bool slider(const char* label, double& value, double lo, double hi, const char* tip) {

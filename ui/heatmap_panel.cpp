@@ -9,11 +9,11 @@
 
 #include "ui/heatmap_geometry.h"
 #include "ui/panel_placement.h"
+#include "ui/widgets.h"
 
 namespace ks::ui {
 namespace {
 
-const ImVec4 kErrorColour(1.0f, 0.45f, 0.40f, 1.0f);
 const ImU32 kKeptFill = IM_COL32(255, 255, 255, 255);
 const ImU32 kKeptOutline = IM_COL32(20, 20, 20, 255);
 const ImU32 kFilteredRing = IM_COL32(255, 110, 70, 255);

@@ -1,4 +1,5 @@
 #include "ui/joint_map_editor.h"
+#include "ui/widgets.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -9,7 +10,6 @@
 namespace ks::ui {
 namespace {
 
-const ImVec4 kErrorColour(1.0f, 0.45f, 0.40f, 1.0f);
 const ImVec4 kChangedColour(0.55f, 0.85f, 1.0f, 1.0f);
 
 // Plain words for each role, for the tooltip.

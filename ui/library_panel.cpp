@@ -5,11 +5,10 @@
 #include <imgui.h>
 
 #include "ui/panel_placement.h"
+#include "ui/widgets.h"
 
 namespace ks::ui {
 namespace {
-
-const ImVec4 kErrorColour(1.0f, 0.45f, 0.40f, 1.0f);
 
 void clip_tooltip(const LoadedClip& loaded) {
   const Clip& clip = loaded.clip;
@@ -136,10 +135,6 @@ LibraryAction draw_library_panel_actions(const LibraryListing& listing, const Re
   }
   ImGui::End();
   return action;
-}
-
-int draw_library_panel(const LibraryListing& listing, const Rect& rect, bool relayout) {
-  return draw_library_panel_actions(listing, rect, relayout).picked;
 }
 
 }  // namespace ks::ui

@@ -47,8 +47,4 @@ struct LibraryAction {
 LibraryAction draw_library_panel_actions(const LibraryListing& listing, const Rect& rect,
                                          bool relayout);
 
-/// Draws the library panel at `rect` (see place_next_panel). Returns the index of the clip the
-/// user picked to play, or -1 when nothing was picked this frame.
-int draw_library_panel(const LibraryListing& listing, const Rect& rect, bool relayout);
-
 }  // namespace ks::ui

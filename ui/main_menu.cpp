@@ -7,10 +7,10 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include "ui/widgets.h"
+
 namespace ks::ui {
 namespace {
-
-const ImVec4 kErrorColour(1.0f, 0.45f, 0.4f, 1.0f);
 
 // The GLFW backend of ImGui 1.86 files keys under their GLFW codes.
 bool pressed(int glfw_key) {

@@ -11,11 +11,11 @@
 #include "ui/panel_placement.h"
 #include "ui/timeline_keys.h"
 #include "ui/transport_controls.h"
+#include "ui/widgets.h"
 
 namespace ks::ui {
 namespace {
 
-const ImVec4 kErrorColour(1.0f, 0.45f, 0.40f, 1.0f);
 const ImU32 kStripBackground = IM_COL32(34, 36, 42, 255);
 const ImU32 kMarkerColour = IM_COL32(235, 235, 240, 255);
 const ImU32 kSelectedMarkerColour = IM_COL32(255, 236, 120, 255);
@@ -24,15 +24,6 @@ const ImU32 kPlayheadOutline = IM_COL32(0, 0, 0, 255);
 const ImU32 kLabelColour = IM_COL32(16, 16, 20, 255);
 // A click this close to a cut marker (pixels) lands exactly on the cut.
 constexpr float kMarkerSnap = 4.0f;
-
-void hover_tip(const char* text) {
-  if (!ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) return;
-  ImGui::BeginTooltip();
-  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 26.0f);
-  ImGui::TextUnformatted(text);
-  ImGui::PopTextWrapPos();
-  ImGui::EndTooltip();
-}
 
 ImU32 to_imgui(const SegmentColour& c) {
   return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f));
