@@ -2,12 +2,8 @@
 
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <exception>
 #include <filesystem>
-#include <mutex>
-#include <optional>
-#include <thread>
 #include <utility>
 
 #include "app/desktop/analysis_cache_location.h"
@@ -40,173 +36,149 @@ CachedAnalysis keep(LibraryAnalysis&& analysis, AnalysisRecipe recipe, uint64_t 
 
 }  // namespace
 
-// One run: its request, the counters the UI reads, and what the worker hands back. The worker
-// writes `outcome` fields and then sets `ended`; the UI thread reads them only after that.
-struct AnalysisJob::Run {
-  AnalysisRequest request;
+struct AnalysisJob::Notes {
   AnalysisProgress progress;
-  CancelFlag cancel;
   std::atomic<AnalysisStep> step{AnalysisStep::checking_cache};
   Clock::time_point started = Clock::now();
-
-  std::unique_ptr<CachedAnalysis> analysis;
-  std::optional<AnalysisTimings> timings;
-  bool from_cache = false;
-  bool cancelled = false;
   std::string cache_file;
-  std::string error;
   std::string cache_note;
   double seconds = 0.0;
-
-  std::mutex mutex;
-  std::condition_variable ended_signal;
-  std::atomic<bool> ended{false};
-  std::thread thread;
 };
+
+namespace {
+
+// Loads the saved analysis `file` when it is of `key`; otherwise says in `note` why not.
+std::unique_ptr<CachedAnalysis> load_saved(const std::string& file, uint64_t key,
+                                           std::string& note) {
+  Result<CachedAnalysis> cached = load_analysis(file);
+  if (cached && cached->key == key)
+    return std::make_unique<CachedAnalysis>(std::move(cached).value());
+  const std::string why =
+      cached ? file + ": made from other files or settings" : cached.error().message;
+  note = "The saved analysis could not be used (" + why + "); it was made again.";
+  return nullptr;
+}
+
+}  // namespace
 
 AnalysisJob::AnalysisJob() = default;
 
-AnalysisJob::~AnalysisJob() {
-  cancel();
-  for (auto& run : retired_) run->thread.join();
-  if (current_) current_->thread.join();
-}
+AnalysisJob::~AnalysisJob() = default;
 
 void AnalysisJob::start(AnalysisRequest request) {
-  if (current_) {
-    current_->cancel.request();
-    retired_.push_back(std::move(current_));
-  }
   if (request.inputs != result_inputs_) {
     result_.reset();  // it describes another library
     timings_.reset();
     from_cache_ = false;
   }
-  current_ = std::make_unique<Run>();
-  current_->request = std::move(request);
-  state_ = AnalysisState::running;
   ++run_number_;
-  Run* run = current_.get();
-  current_->thread = std::thread([run] { work(*run); });
+  notes_ = std::make_shared<Notes>();
+  taken_over_ = false;
+  runs_.start(
+      [request = std::move(request), notes = notes_](StageProgress&, const CancelFlag& cancel) {
+        return work(request, *notes, cancel);
+      });
 }
 
-void AnalysisJob::cancel() {
-  if (current_) current_->cancel.request();
-}
-
-bool AnalysisJob::poll() {
-  for (size_t i = 0; i < retired_.size();) {
-    if (retired_[i]->ended.load(std::memory_order_acquire)) {
-      retired_[i]->thread.join();
-      retired_.erase(retired_.begin() + static_cast<std::ptrdiff_t>(i));
-    } else {
-      ++i;
-    }
-  }
-  if (!current_ || !current_->ended.load(std::memory_order_acquire)) return false;
-  Run& run = *current_;
-  run.thread.join();
-  last_seconds_ = run.seconds;
-  cache_file_ = std::move(run.cache_file);
-  cache_note_ = std::move(run.cache_note);
-  message_.clear();
-  if (run.analysis) {
-    result_ = std::shared_ptr<const CachedAnalysis>(std::move(run.analysis));
-    result_inputs_ = run.request.inputs;
-    from_cache_ = run.from_cache;
-    timings_ = run.timings;
-    state_ = AnalysisState::finished;
-  } else if (run.cancelled) {
-    state_ = AnalysisState::cancelled;
-  } else {
-    message_ = std::move(run.error);
-    state_ = AnalysisState::failed;
-  }
-  current_.reset();
-  return true;
-}
-
-bool AnalysisJob::wait(double seconds) {
-  if (current_) {
-    std::unique_lock lock(current_->mutex);
-    current_->ended_signal.wait_for(lock, std::chrono::duration<double>(seconds), [this] {
-      return current_->ended.load(std::memory_order_acquire);
-    });
-  }
-  poll();
-  return state_ != AnalysisState::running;
-}
-
-AnalysisStep AnalysisJob::step() const {
-  return current_ ? current_->step.load(std::memory_order_relaxed) : AnalysisStep::analysing;
-}
-
-const AnalysisProgress& AnalysisJob::progress() const {
-  static const AnalysisProgress nothing_yet;
-  return current_ ? current_->progress : nothing_yet;
-}
-
-double AnalysisJob::elapsed_seconds() const {
-  return current_ ? seconds_since(current_->started) : last_seconds_;
-}
-
-void AnalysisJob::work(Run& run) {
-  const AnalysisRequest& request = run.request;
+RunOutcome<AnalysisJob::Found> AnalysisJob::work(const AnalysisRequest& request, Notes& notes,
+                                                 const CancelFlag& cancel) {
+  Found found;
+  found.inputs = request.inputs;
+  std::unique_ptr<CachedAnalysis> analysis;
+  std::string error;
   try {
     // The key (of the files' contents and the parameters) names the saved file.
     LibraryAnalysisOptions options = request.options;
     AnalysisRecipe recipe = make_recipe(request.inputs, options);
     const bool saving = !request.cache_folder.empty();
     const uint64_t key = saving ? analysis_key(recipe) : 0;
-    if (saving) run.cache_file = analysis_cache_file(request.cache_folder, key);
+    if (saving) notes.cache_file = analysis_cache_file(request.cache_folder, key);
     std::error_code ec;
-    if (saving && request.use_cache && std::filesystem::exists(run.cache_file, ec)) {
-      Result<CachedAnalysis> cached = load_analysis(run.cache_file);
-      if (cached && cached->key == key) {
-        run.analysis = std::make_unique<CachedAnalysis>(std::move(cached).value());
-        run.from_cache = true;
-      } else {
-        const std::string why = cached ? run.cache_file + ": made from other files or settings"
-                                       : cached.error().message;
-        run.cache_note = "The saved analysis could not be used (" + why + "); it was made again.";
-      }
+    if (saving && request.use_cache && std::filesystem::exists(notes.cache_file, ec)) {
+      analysis = load_saved(notes.cache_file, key, notes.cache_note);
+      found.from_cache = analysis != nullptr;
     }
-    if (!run.analysis && !run.cancel.requested()) {
-      run.step.store(AnalysisStep::analysing, std::memory_order_relaxed);
-      options.progress = &run.progress;
-      options.cancel = &run.cancel;
+    if (!analysis && !cancel.requested()) {
+      notes.step.store(AnalysisStep::analysing, std::memory_order_relaxed);
+      options.progress = &notes.progress;
+      options.cancel = &cancel;
       Result<LibraryAnalysis> analysed = analyze_library(request.inputs, options);
       if (analysed) {
-        run.timings = analysed->seconds;
+        found.timings = analysed->seconds;
         if (saving) {
-          run.step.store(AnalysisStep::saving, std::memory_order_relaxed);
+          notes.step.store(AnalysisStep::saving, std::memory_order_relaxed);
           std::filesystem::create_directories(request.cache_folder, ec);
-          const Status saved = save_analysis(run.cache_file, *analysed, recipe, key);
+          const Status saved = save_analysis(notes.cache_file, *analysed, recipe, key);
           if (!saved) {
-            run.cache_file.clear();
-            run.cache_note =
+            notes.cache_file.clear();
+            notes.cache_note =
                 "The analysis could not be saved for next time: " + saved.error().message;
           }
         }
-        run.analysis = std::make_unique<CachedAnalysis>(
+        analysis = std::make_unique<CachedAnalysis>(
             keep(std::move(analysed).value(), std::move(recipe), key));
       } else {
-        run.error = analysed.error().message;
+        error = analysed.error().message;
       }
     }
   } catch (const std::exception& e) {
     // The analysis reports bad input as values; this is for running out of memory.
-    run.analysis.reset();
-    run.error = std::string("the analysis stopped: ") + e.what();
+    analysis.reset();
+    error = std::string("the analysis stopped: ") + e.what();
   }
-  run.cancelled = !run.analysis && run.cancel.requested();
-  if (!run.analysis) run.cache_file.clear();  // nothing was loaded or written
-  run.seconds = seconds_since(run.started);
-  {
-    std::lock_guard lock(run.mutex);
-    run.ended.store(true, std::memory_order_release);
+  if (!analysis) notes.cache_file.clear();  // nothing was loaded or written
+  notes.seconds = seconds_since(notes.started);
+  if (analysis) {
+    found.analysis = std::move(analysis);
+    return Result<Found>(std::move(found));
   }
-  run.ended_signal.notify_all();
+  if (cancel.requested()) return std::nullopt;
+  return Result<Found>(Error{error});
+}
+
+void AnalysisJob::cancel() {
+  runs_.cancel();
+}
+
+bool AnalysisJob::take_over() {
+  if (taken_over_ || runs_.state() == AnalysisState::running) return false;
+  taken_over_ = true;
+  last_seconds_ = notes_->seconds;
+  cache_file_ = std::move(notes_->cache_file);
+  cache_note_ = std::move(notes_->cache_note);
+  if (runs_.state() == AnalysisState::finished) {
+    Found& found = *runs_.result();
+    result_ = std::move(found.analysis);  // the job alone decides when it is let go
+    result_inputs_ = std::move(found.inputs);
+    from_cache_ = found.from_cache;
+    timings_ = found.timings;
+  }
+  return true;
+}
+
+bool AnalysisJob::poll() {
+  runs_.poll();
+  return take_over();
+}
+
+bool AnalysisJob::wait(double seconds) {
+  const bool ended = runs_.wait(seconds);
+  take_over();
+  return ended;
+}
+
+AnalysisStep AnalysisJob::step() const {
+  return runs_.state() == AnalysisState::running ? notes_->step.load(std::memory_order_relaxed)
+                                                 : AnalysisStep::analysing;
+}
+
+const AnalysisProgress& AnalysisJob::progress() const {
+  static const AnalysisProgress nothing_yet;
+  return runs_.state() == AnalysisState::running ? notes_->progress : nothing_yet;
+}
+
+double AnalysisJob::elapsed_seconds() const {
+  return runs_.state() == AnalysisState::running ? seconds_since(notes_->started) : last_seconds_;
 }
 
 }  // namespace ks::desktop

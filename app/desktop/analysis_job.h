@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/desktop/background_run.h"
 #include "core/analysis/library_analysis.h"
 #include "core/io/analysis_cache.h"
 
@@ -76,7 +77,7 @@ class AnalysisJob {
   bool wait(double seconds);
 
   /// Where the job is.
-  AnalysisState state() const { return state_; }
+  AnalysisState state() const { return runs_.state(); }
   /// What the running run is doing (meaningful while state() is running).
   AnalysisStep step() const;
   /// Progress counters of the current (or last) run; all zero before the first run.
@@ -97,18 +98,30 @@ class AnalysisJob {
   /// The saved-analysis file the last run loaded or wrote (empty when it did neither).
   const std::string& cache_file() const { return cache_file_; }
   /// Why the last run failed (empty otherwise).
-  const std::string& message() const { return message_; }
+  const std::string& message() const { return runs_.message(); }
   /// A problem with the saved analysis in the last run, in one line: a corrupt or out-of-date
   /// file that was rebuilt, or a file that could not be written (empty when all went well).
   const std::string& cache_note() const { return cache_note_; }
 
  private:
-  struct Run;
-  static void work(Run& run);
+  // What a run hands back besides its outcome: written by its worker, read by the UI thread
+  // (the step and the counters while it works, the rest once it ended).
+  struct Notes;
+  // What a finished run found.
+  struct Found {
+    std::shared_ptr<const CachedAnalysis> analysis;
+    std::vector<std::string> inputs;
+    bool from_cache = false;
+    std::optional<AnalysisTimings> timings;
+  };
 
-  std::unique_ptr<Run> current_;
-  std::vector<std::unique_ptr<Run>> retired_;  // cancelled, their threads not yet joined
-  AnalysisState state_ = AnalysisState::idle;
+  // One run, on its own thread.
+  static RunOutcome<Found> work(const AnalysisRequest& request, Notes& notes,
+                                const CancelFlag& cancel);
+  bool take_over();  // the outcome of a run that ended and was not taken over yet
+
+  BackgroundRun<Found, AnalysisState> runs_;
+  std::shared_ptr<Notes> notes_;  // of the current (or last) run
   int run_number_ = 0;
   double last_seconds_ = 0.0;
   std::shared_ptr<const CachedAnalysis> result_;
@@ -116,8 +129,8 @@ class AnalysisJob {
   bool from_cache_ = false;
   std::optional<AnalysisTimings> timings_;
   std::string cache_file_;
-  std::string message_;
   std::string cache_note_;
+  bool taken_over_ = true;
 };
 
 }  // namespace ks::desktop
