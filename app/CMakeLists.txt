@@ -4,7 +4,24 @@ add_executable(kinesphere-cli ${KS_CLI_SOURCES})
 target_link_libraries(kinesphere-cli PRIVATE kinesphere_core)
 
 if(KS_BUILD_APP)
+  # The desktop program's logic that needs no window: the command line, the background jobs,
+  # one controller per concern (library and analysis, dance and timeline, similarity map,
+  # evaluation, joint fixing, project and files, telemetry). tests/app tests it; the program
+  # links it.
+  set(KS_DESKTOP_LOGIC_SOURCES
+      analysis_cache_location.cpp analysis_job.cpp analysis_view.cpp clip_library.cpp
+      dance_composer.cpp dance_controller.cpp desktop_options.cpp evaluation_controller.cpp
+      evaluation_job.cpp heatmap_controller.cpp heatmap_job.cpp joint_fix_controller.cpp
+      library_controller.cpp project_controller.cpp project_menu.cpp project_session.cpp
+      recent_projects.cpp telemetry.cpp)
+  list(TRANSFORM KS_DESKTOP_LOGIC_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/desktop/)
+  add_library(ks_desktop_logic STATIC ${KS_DESKTOP_LOGIC_SOURCES})
+  target_link_libraries(ks_desktop_logic PUBLIC kinesphere_ui kinesphere_core PRIVATE ks_flags)
+
+  # The window, the viewport and the wiring of the controllers to the panels.
   file(GLOB KS_DESKTOP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/desktop/*.cpp)
+  list(REMOVE_ITEM KS_DESKTOP_SOURCES ${KS_DESKTOP_LOGIC_SOURCES})
   add_executable(kinesphere ${KS_DESKTOP_SOURCES})
-  target_link_libraries(kinesphere PRIVATE kinesphere_ui kinesphere_render kinesphere_core)
+  target_link_libraries(kinesphere PRIVATE ks_desktop_logic kinesphere_ui kinesphere_render
+                                           kinesphere_core ks_flags)
 endif()

@@ -12,25 +12,9 @@
 
 #include "core/eval/evaluation.h"
 #include "ui/panel_layout.h"
+#include "ui/panel_settings.h"
 
 namespace ks::ui {
-
-/// The label rule for Bandai-Namco dataset-1 file names (dataset-1_<action>_<style>_<take>).
-inline constexpr const char* kDatasetOneLabelRule = "regex:dataset-1_[^_]+_([^_]+)_";
-
-/// The user's choices in the panel; kept by the program between frames and edited by the panel.
-struct EvaluationSettings {
-  /// The label rule: `regex:PATTERN` or the path of a `file,label` CSV (empty: none yet).
-  std::string label_rule;
-  /// Path of a label distance CSV matrix; empty for 0 (same label) / 1 (different).
-  std::string distances_path;
-  /// Runs per method (R), 1 … 1000.
-  int runs = 3;
-  /// Transitions per run (N), 1 … 1e6.
-  int transitions = 1000;
-  /// Whether the window starts folded to its title bar (it covers part of the stage).
-  bool folded_at_start = true;
-};
 
 /// Where the evaluation is.
 enum class EvaluationStatus {

@@ -6,23 +6,9 @@
 #include <optional>
 #include <string>
 
-namespace ks::ui {
+#include "ui/panel_settings.h"
 
-/// What the user asked to export.
-struct ExportSettings {
-  /// The file to write (.glb or .bvh).
-  std::string path;
-  /// True for glTF (.glb), false for BVH.
-  bool gltf = true;
-  /// glTF only: write the skinned bone mesh.
-  bool mesh = true;
-  /// First frame of the dance to write.
-  int first = 0;
-  /// Last frame of the dance to write (inclusive).
-  int last = 0;
-  /// Output frame rate (the dance plays at 30).
-  int fps = 30;
-};
+namespace ks::ui {
 
 /// One modal export dialog; open() it, draw() it every frame, finish() each export it asked for.
 class ExportDialog {

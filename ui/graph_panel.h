@@ -11,20 +11,9 @@
 #include "core/graph/motion_graph.h"
 #include "core/synthesis/policy.h"
 #include "ui/panel_layout.h"
+#include "ui/panel_settings.h"
 
 namespace ks::ui {
-
-/// What the user set in the panel.
-struct GraphSettings {
-  /// Thresholds and weights; `method` is the graph a generated dance walks.
-  GraphParams params;
-  /// The transition selection rule.
-  PolicyKind policy = PolicyKind::highest;
-  /// Transitions in a generated dance (1 to 200).
-  int transitions = 12;
-  /// Seed of the generated dance.
-  uint64_t seed = 1;
-};
 
 /// The method the LMA column compares against the Motion Graph: the walked method when it is an
 /// LMA one, else the full LMA Motion Graph.

@@ -14,30 +14,9 @@
 
 #include "core/analysis/pair_heatmap.h"
 #include "ui/panel_layout.h"
+#include "ui/panel_settings.h"
 
 namespace ks::ui {
-
-/// Which similarity the map shows.
-enum class HeatmapMode {
-  /// Posture correlation P.
-  posture,
-  /// Style similarity S with the current weights.
-  style,
-  /// P and S side by side.
-  both,
-};
-
-/// The user's choices in the panel; kept by the program between frames and edited by the panel.
-struct HeatmapSettings {
-  /// Library index of the clip the transitions leave (rows).
-  int clip_a = 0;
-  /// Library index of the clip the transitions go to (columns).
-  int clip_b = 0;
-  /// What the map shows.
-  HeatmapMode mode = HeatmapMode::both;
-  /// Whether the window starts folded to its title bar (it covers part of the stage).
-  bool folded_at_start = true;
-};
 
 /// Where the heatmap of the chosen clips is.
 enum class HeatmapStatus {

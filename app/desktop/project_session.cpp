@@ -32,14 +32,11 @@ Project project_from_session(const SessionState& state, const Project& base) {
   p.policy.guide = nullptr;  // a project keeps options, never the guide
   p.blend = state.blend;
   if (state.dance) {
-    ProjectComposition* entry = p.find(state.dance->name);
-    if (entry == nullptr) {
-      p.compositions.push_back({state.dance->name, {}, {}, {}});
-      entry = &p.compositions.back();
+    if (ProjectComposition* entry = p.find(state.dance->name)) {
+      *entry = *state.dance;
+    } else {
+      p.compositions.push_back(*state.dance);
     }
-    entry->composition = state.dance->current;
-    entry->history = state.dance->undo;
-    entry->redo = state.dance->redo;
   }
   return p;
 }
@@ -55,7 +52,7 @@ SessionState session_from_project(const Project& project, const std::string& dan
   const ProjectComposition* entry = project.find(dance_name);
   if (entry == nullptr && !project.compositions.empty()) entry = &project.compositions.front();
   if (entry != nullptr) {
-    s.dance = SessionDance{entry->name, entry->composition, entry->history, entry->redo};
+    s.dance = *entry;
     if (!entry->composition.transitions.empty()) {
       s.graph.transitions =
           std::clamp(static_cast<int>(entry->composition.transitions.size()), 1, 200);
@@ -91,18 +88,10 @@ bool autosave_is_newer(const std::string& project_path) {
   return ec || autosaved > saved;
 }
 
-bool same_settings(const ui::GraphSettings& a, const ui::GraphSettings& b) {
-  const GraphParams &p = a.params, &q = b.params;
-  return p.t_mg == q.t_mg && p.t_lma == q.t_lma && p.w_body == q.w_body &&
-         p.w_effort == q.w_effort && p.w_shape == q.w_shape && p.w_space == q.w_space &&
-         p.method == q.method && a.policy == b.policy && a.transitions == b.transitions &&
-         a.seed == b.seed;
-}
-
 void ChangeTracker::observe(const void* composer, int dance_version,
                             const ui::GraphSettings& graph) {
   const bool changed = seen_ && (composer != composer_ || dance_version != dance_version_ ||
-                                 !same_settings(graph, graph_));
+                                 !ui::same_settings(graph, graph_));
   composer_ = composer;
   dance_version_ = dance_version;
   graph_ = graph;

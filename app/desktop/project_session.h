@@ -13,7 +13,7 @@
 #include "core/base/result.h"
 #include "core/io/project_file.h"
 #include "core/synthesis/composition.h"
-#include "ui/graph_panel.h"
+#include "ui/panel_settings.h"
 
 namespace ks::desktop {
 
@@ -21,18 +21,6 @@ namespace ks::desktop {
 
 /// Name of the composition the desktop program edits when a project has none of its own.
 inline constexpr const char* kDefaultDanceName = "dance";
-
-/// The dance being edited, with its history (see CompositionEditor).
-struct SessionDance {
-  /// Name of its entry in the project.
-  std::string name = kDefaultDanceName;
-  /// The dance as it is now.
-  Composition current;
-  /// Undo snapshots, oldest first.
-  std::vector<Composition> undo;
-  /// Redo snapshots, the next one to restore last.
-  std::vector<Composition> redo;
-};
 
 /// What of the running program a project file holds.
 struct SessionState {
@@ -44,8 +32,8 @@ struct SessionState {
   ui::GraphSettings graph;
   /// Blend window of baked dances.
   BlendOptions blend;
-  /// The dance, when there is one.
-  std::optional<SessionDance> dance;
+  /// The dance being edited, with its history (see CompositionEditor), when there is one.
+  std::optional<ProjectComposition> dance;
 };
 
 /// The project of `state`. Fields the program does not edit (joint map, label rule, example,
@@ -103,9 +91,6 @@ class ChangeTracker {
   bool autosave_pending_ = false;
   double last_autosave_ = 0.0;
 };
-
-/// True when the two settings would build the same graphs and dances.
-bool same_settings(const ui::GraphSettings& a, const ui::GraphSettings& b);
 
 // --- title ------------------------------------------------------------------------------------
 

@@ -1,9 +1,12 @@
 #include "app/desktop/screenshot.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <vector>
 
 #include <glad/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
 #include <stb/stb_image_write.h>
 
 namespace ks::desktop {
@@ -25,6 +28,22 @@ Status save_screenshot(const std::string& path, int width, int height) {
     return Error{path + ": cannot write the PNG file"};
   }
   return Ok{};
+}
+
+int save_window_screenshot(GLFWwindow* window, const std::string& path) {
+  bool gl_failed = false;
+  for (GLenum error = glGetError(); error != GL_NO_ERROR; error = glGetError()) {
+    std::fprintf(stderr, "kinesphere: OpenGL error 0x%04x while drawing\n", error);
+    gl_failed = true;
+  }
+  if (gl_failed) return 1;
+  int width = 0, height = 0;
+  glfwGetFramebufferSize(window, &width, &height);
+  if (const Status saved = save_screenshot(path, width, height); !saved) {
+    std::fprintf(stderr, "kinesphere: %s\n", saved.error().message.c_str());
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace ks::desktop

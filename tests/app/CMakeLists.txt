@@ -8,22 +8,13 @@ foreach(test_name transport_test panel_layout_test orbit_camera_test stage_timer
   doctest_discover_tests(${test_name} TEST_PREFIX "${test_name}: ")
 endforeach()
 
-# ...and of the program's own logic that needs no window (the command line, the background
-# analysis, where it is saved and how it is shown), built from the program's sources.
-add_library(ks_desktop_logic STATIC
-  ${PROJECT_SOURCE_DIR}/app/desktop/analysis_cache_location.cpp
-  ${PROJECT_SOURCE_DIR}/app/desktop/analysis_job.cpp
-  ${PROJECT_SOURCE_DIR}/app/desktop/analysis_view.cpp
-  ${PROJECT_SOURCE_DIR}/app/desktop/clip_library.cpp
-  ${PROJECT_SOURCE_DIR}/app/desktop/dance_composer.cpp
-  ${PROJECT_SOURCE_DIR}/app/desktop/desktop_options.cpp
-  ${PROJECT_SOURCE_DIR}/app/desktop/evaluation_job.cpp
-  ${PROJECT_SOURCE_DIR}/app/desktop/project_session.cpp
-  ${PROJECT_SOURCE_DIR}/app/desktop/recent_projects.cpp)
-target_link_libraries(ks_desktop_logic PUBLIC kinesphere_ui kinesphere_core PRIVATE ks_flags)
+# ...and of the program's own logic that needs no window (ks_desktop_logic, app/CMakeLists.txt:
+# the command line, the background jobs and the controllers).
 foreach(test_name desktop_options_test analysis_cache_location_test analysis_job_test
                   dance_composer_test project_session_test evaluation_job_test
-                  background_run_test)
+                  background_run_test telemetry_test library_controller_test
+                  dance_controller_test heatmap_controller_test evaluation_controller_test
+                  joint_fix_controller_test project_controller_test)
   add_executable(${test_name} ${test_name}.cpp)
   target_link_libraries(${test_name} PRIVATE ks_test_main ks_desktop_logic)
   doctest_discover_tests(${test_name} TEST_PREFIX "${test_name}: ")

@@ -125,8 +125,8 @@ TEST_CASE("a CMU dance with its undo and redo history survives state -> project 
   state.graph.policy = ks::PolicyKind::random;
   state.graph.seed = 9;
   state.blend.window = 12;
-  state.dance =
-      SessionDance{"duet", editor->composition(), editor->undo_history(), editor->redo_history()};
+  state.dance = ks::ProjectComposition{"duet", editor->composition(), editor->undo_history(),
+                                       editor->redo_history()};
 
   // Fields the program does not edit are kept from the project it was opened from.
   ks::Project base;
@@ -157,13 +157,13 @@ TEST_CASE("a CMU dance with its undo and redo history survives state -> project 
   CHECK(back.blend.window == 12);
   REQUIRE(back.dance.has_value());
   CHECK(back.dance->name == "duet");
-  CHECK(same(back.dance->current, editor->composition()));
-  CHECK(same(back.dance->undo, editor->undo_history()));
+  CHECK(same(back.dance->composition, editor->composition()));
+  CHECK(same(back.dance->history, editor->undo_history()));
   CHECK(same(back.dance->redo, editor->redo_history()));
 
   // ...and into a new composer of the same library, where undo and redo carry on.
   const std::unique_ptr<DanceComposer> reopened = cmu_composer(files);
-  REQUIRE(reopened->restore(back.dance->current, back.dance->undo, back.dance->redo).ok());
+  REQUIRE(reopened->restore(back.dance->composition, back.dance->history, back.dance->redo).ok());
   CHECK(same(reopened->composition(), composer->composition()));
   REQUIRE(reopened->dance() != nullptr);
   CHECK(reopened->dance()->frame_count == composer->composition().frame_count());

@@ -1,0 +1,316 @@
+#include "app/desktop/dance_controller.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cinttypes>
+#include <cstdio>
+
+#include "app/desktop/library_controller.h"
+#include "core/synthesis/transition_blend.h"
+#include "ui/timeline_geometry.h"
+
+namespace ks::desktop {
+
+DanceController::DanceController(LibraryController& library, ClipViewport& viewport)
+    : library_(library), viewport_(viewport) {}
+
+DanceController::~DanceController() {
+  finish_preparing();
+}
+
+void DanceController::add_clips(const std::vector<std::string>& inputs) {
+  // New clips are shown at once, so the user sees what was just added.
+  if (const int first = library_.add(inputs); first >= 0) select(first);
+}
+
+void DanceController::select(int index) {
+  current_ = index;
+  preview_clip_.reset();
+  showing_dance_ = false;
+  const Clip& clip = library_.library().clips()[static_cast<size_t>(index)].clip;
+  show_single({clip.name}, {{0, 0, std::max(clip.frame_count - 1, 0)}}, {0, clip.frame_count},
+              clip);
+}
+
+void DanceController::show_single(std::vector<std::string> names,
+                                  std::vector<ui::TimelineSegment> segments,
+                                  std::vector<int64_t> starts, const Clip& clip) {
+  single_name_ = std::move(names);
+  single_segment_ = std::move(segments);
+  single_starts_ = std::move(starts);
+  viewport_.show(clip, true);
+}
+
+Status DanceController::preview_transition(const ui::HeatmapAction& a) {
+  const std::span<const Clip> clips = composer_->clips();
+  const int32_t i = a.candidate.frame_a, j = a.candidate.frame_b;
+  const int32_t last_b = clips[static_cast<size_t>(a.clip_b)].frame_count - 1;
+  Composition preview;
+  preview.segments = {{a.clip_a, std::max(0, i - 60), i},
+                      {a.clip_b, j + 1, std::min(last_b, j + 60)}};
+  preview.transitions = {
+      transition_from_candidate(composer_->table(), a.candidate.row, a.candidate.posture)};
+  Result<Clip> baked = bake_composition(preview, clips, {}, "transition preview");
+  if (!baked) return Error{"Cannot preview this transition: " + baked.error().message};
+  preview_clip_ = std::move(baked).value();
+  showing_dance_ = false;
+  const int32_t cut = i - preview.segments[0].first + 1;
+  current_ = -1;  // shown_clip() is the preview now
+  show_single(
+      {clip_names_[static_cast<size_t>(a.clip_a)], clip_names_[static_cast<size_t>(a.clip_b)]},
+      {{0, preview.segments[0].first, i}, {1, j + 1, preview.segments[1].last}},
+      {0, cut, preview_clip_->frame_count}, *preview_clip_);
+  return Ok{};
+}
+
+const Clip* DanceController::shown_clip() const {
+  if (showing_dance_) return composer_->dance();
+  if (current_ < 0) return preview_clip_ ? &*preview_clip_ : nullptr;
+  return &library_.library().clips()[static_cast<size_t>(current_)].clip;
+}
+
+PolicyOptions DanceController::policy_options() const {
+  PolicyOptions options;
+  options.kind = settings_.policy;
+  options.seed = settings_.seed;
+  return options;
+}
+
+bool DanceController::adopt_analysis() {
+  const std::shared_ptr<const CachedAnalysis>& result = library_.job().result();
+  if (result && result.get() != adopted_ && !preparing_.valid()) {
+    adopted_ = result.get();
+    const GraphParams params = settings_.params;
+    const PolicyOptions policy = policy_options();
+    const int transitions = settings_.transitions;
+    // The library is not changed while this runs (dropped files wait, see preparing()).
+    preparing_ = std::async(std::launch::async, [this, result, params, policy, transitions] {
+      const ClipLibrary& clips = library_.library();
+      return prepare_composer(result, clips.clips(), clips.paths(), params, policy, transitions);
+    });
+  }
+  if (!preparing_.valid() ||
+      preparing_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+    return false;
+  }
+  take_over(preparing_.get());
+  return composer_->has_library();
+}
+
+void DanceController::take_over(PreparedComposer ready) {
+  composer_ = std::move(ready.composer);
+  alternatives_cut_ = -2;
+  graph_message_.clear();
+  dance_message_.clear();
+  if (!composer_->has_library()) {
+    graph_message_ = ready.error;
+    std::fprintf(stderr, "kinesphere: %s\n", graph_message_.c_str());
+    return;
+  }
+  restore_pending_dance();  // an opened project's dance, with its history
+  clip_names_.clear();
+  for (const LibraryClip& clip : composer_->analysis()->clips) clip_names_.push_back(clip.name);
+  colours_ = ui::clip_colours(clip_names_);
+  if (!composer_->has_graphs()) {
+    graph_message_ = ready.error;
+    return;
+  }
+  std::fprintf(stderr,
+               "kinesphere: graphs rebuilt in %.2f ms: MG %" PRId64
+               " transitions (%.1f %% of "
+               "frames), %s %" PRId64 " transitions (%.1f %%)\n",
+               composer_->rebuild_ms(), composer_->mg().stats.transitions_kept,
+               100.0 * composer_->mg().stats.coverage,
+               graph_method_name(composer_->lma().params.method),
+               composer_->lma().stats.transitions_kept, 100.0 * composer_->lma().stats.coverage);
+  // Sliders moved while the worker ran: the graphs follow them now (milliseconds).
+  if (!ui::same_graph_params(settings_.params, ready.built_with)) rebuild_graphs();
+  if (composer_->composition().empty()) {
+    dance_message_ = ready.error + " (try lower Posture or Style thresholds in the Graph panel)";
+    std::fprintf(stderr, "kinesphere: %s\n", ready.error.c_str());
+    return;
+  }
+  showing_dance_ = true;
+  shown_dance_version_ = -1;
+  std::fprintf(
+      stderr, "kinesphere: composed a dance of %zu transitions, %.1f s%s%s\n",
+      composer_->composition().transitions.size(),
+      static_cast<double>(composer_->composition().frame_count()) / 30.0,
+      composer_->dance() ? "" : "; it cannot be played: ", composer_->bake_error().c_str());
+}
+
+void DanceController::restore_pending_dance() {
+  if (!pending_) return;
+  ProjectComposition d = std::move(*pending_);
+  pending_.reset();
+  if (d.composition.empty()) return;
+  const size_t undo = d.history.size(), redo = d.redo.size();
+  if (Status s =
+          composer_->restore(std::move(d.composition), std::move(d.history), std::move(d.redo));
+      !s) {
+    dance_message_ = "The project's dance does not fit its library: " + s.error().message;
+    std::fprintf(stderr, "kinesphere: %s\n", dance_message_.c_str());
+    return;
+  }
+  std::fprintf(stderr,
+               "kinesphere: restored dance \"%s\" of the project: %zu transitions, %" PRId64
+               " frames, %zu undo and %zu redo steps\n",
+               d.name.c_str(), composer_->composition().transitions.size(),
+               composer_->composition().frame_count(), undo, redo);
+}
+
+void DanceController::finish_preparing() {
+  if (preparing_.valid()) preparing_.get();
+}
+
+void DanceController::reset() {
+  finish_preparing();
+  composer_ = std::make_unique<DanceComposer>();
+  adopted_ = nullptr;
+  showing_dance_ = false;
+  shown_dance_version_ = -1;
+  current_ = -1;
+  preview_clip_.reset();
+  clip_names_.clear();
+  dance_segments_.clear();
+  cut_scores_.clear();
+  alternatives_.clear();
+  alternatives_cut_ = -2;
+  graph_message_.clear();
+  dance_message_.clear();
+  pending_.reset();
+}
+
+void DanceController::rebuild_graphs() {
+  const Status built = composer_->rebuild(settings_.params);
+  graph_message_ = built ? "" : built.error().message;
+}
+
+void DanceController::generate_dance() {
+  const Status made = composer_->generate(policy_options(), settings_.transitions);
+  dance_message_ = made ? ""
+                        : "Could not compose a dance: " + made.error().message +
+                              " (try lower Posture or Style thresholds in the Graph panel)";
+  if (made) showing_dance_ = true;
+  shown_dance_version_ = -1;  // a new dance starts from its beginning, framed anew
+}
+
+void DanceController::sync_dance() {
+  if (!showing_dance_ || composer_->dance_version() == shown_dance_version_) return;
+  const bool from_start = shown_dance_version_ < 0;
+  shown_dance_version_ = composer_->dance_version();
+  const Composition& dance = composer_->composition();
+  dance_segments_.clear();
+  cut_scores_.clear();
+  for (const CompositionSegment& s : dance.segments) {
+    dance_segments_.push_back({s.clip, s.first, s.last});
+  }
+  for (const CompositionTransition& t : dance.transitions) cut_scores_.push_back(t.score);
+  if (const Clip* baked = composer_->dance()) {
+    viewport_.show(*baked, from_start);
+  } else if (!composer_->bake_error().empty()) {
+    dance_message_ = "The dance cannot be played: " + composer_->bake_error();
+  }
+}
+
+// Ranked again only when the cut, the dance or the graphs changed.
+const std::vector<ui::TransitionAlternative>& DanceController::alternatives(int cut) {
+  if (cut != alternatives_cut_ || composer_->dance_version() != alternatives_dance_ ||
+      composer_->graph_version() != alternatives_graph_) {
+    alternatives_cut_ = cut;
+    alternatives_dance_ = composer_->dance_version();
+    alternatives_graph_ = composer_->graph_version();
+    alternatives_ = composer_->alternatives(cut);
+  }
+  return alternatives_;
+}
+
+void DanceController::apply(const ui::TimelineRequest& request, int cut) {
+  Status done = Ok{};
+  if (request.undo) composer_->undo();
+  if (request.redo) composer_->redo();
+  if (request.regenerate) {
+    done = composer_->regenerate_from(viewport_.frame(), policy_options(), settings_.transitions);
+  }
+  if (request.pick >= 0 && static_cast<size_t>(request.pick) < alternatives_.size()) {
+    done = composer_->take_alternative(cut, alternatives_[static_cast<size_t>(request.pick)],
+                                       policy_options());
+  }
+  if (!done) dance_message_ = done.error().message;
+  if (done && (request.regenerate || request.pick >= 0)) dance_message_.clear();
+}
+
+ui::GraphView DanceController::graph_view() {
+  ui::GraphView graph;
+  graph.ready = composer_->has_graphs();
+  if (composer_->has_graphs()) {
+    graph.mg = &composer_->mg().stats;
+    graph.lma = &composer_->lma().stats;
+    graph.rebuild_ms = &composer_->rebuild_ms();
+    graph.mixed_skeleton_cuts = composer_->mixed_skeleton_rows();
+  }
+  if (composer_->analysis() != nullptr) {
+    graph.posture_floor = composer_->analysis()->recipe.min_posture;
+  }
+  graph.message = &graph_message_;
+  if (composer_->has_library()) graph.rebuild = [this] { rebuild_graphs(); };
+  return graph;
+}
+
+void DanceController::after_graph_panel(const ui::GraphRequest& asked) {
+  if (asked.generate && composer_->has_graphs()) generate_dance();
+  sync_dance();
+}
+
+TimelineFrame DanceController::timeline() {
+  TimelineFrame shown;
+  ui::TimelineView& view = shown.view;
+  shown.dance = showing_dance_ && composer_->dance() != nullptr;
+  if (shown.dance) {
+    view.segment_starts = composer_->segment_starts();
+    view.segments = dance_segments_;
+    view.clip_names = clip_names_;
+    view.colours = &colours_;
+    shown.cut = ui::nearest_cut(view.segment_starts, viewport_.frame());
+    view.selected_cut = shown.cut;
+    view.cut_scores = cut_scores_;
+    view.alternatives = alternatives(shown.cut);
+    view.title = "Dance";
+    view.is_dance = true;
+    view.can_undo = composer_->can_undo();
+    view.can_redo = composer_->can_redo();
+    view.can_regenerate = composer_->has_graphs();
+    view.ghost = &show_ghost_;
+  } else if (current_ >= 0 || preview_clip_) {
+    view.segment_starts = single_starts_;
+    view.segments = single_segment_;
+    view.clip_names = single_name_;
+    view.title = single_name_.front();
+    view.dance_available = composer_->dance() != nullptr;
+  }
+  view.message = dance_message_;
+  return shown;
+}
+
+void DanceController::after_timeline(const ui::TimelineRequest& asked, const TimelineFrame& shown) {
+  if (shown.dance) apply(asked, shown.cut);
+  if (!shown.dance && asked.show_dance && composer_->dance() != nullptr) {
+    showing_dance_ = true;
+    shown_dance_version_ = -1;
+  }
+  sync_dance();
+}
+
+int DanceController::ghost_frame(int* cut_frame) const {
+  if (!show_ghost_ || !showing_dance_ || composer_->dance() == nullptr) return -1;
+  const std::vector<int64_t>& starts = composer_->segment_starts();
+  if (starts.size() < 3) return -1;
+  const int64_t now = viewport_.frame();
+  const auto next = std::upper_bound(starts.begin() + 1, starts.end() - 1, now);
+  if (next == starts.end() - 1 || *next - now > kGhostLead) return -1;
+  if (cut_frame != nullptr) *cut_frame = static_cast<int>(*next);
+  return static_cast<int>(
+      std::min<int64_t>(*next + BlendOptions{}.window, composer_->dance()->frame_count - 1));
+}
+
+}  // namespace ks::desktop

@@ -1,0 +1,169 @@
+#pragma once
+// The dance and the timeline in the desktop program, without any drawing: what the viewport
+// plays (a library clip, a transition preview or the composed dance), the composer made ready
+// from each new analysis off the UI thread, the graph panel's settings and the rebuilds they
+// ask for, the timeline's segments, cuts and alternatives, and the edits the timeline asks for.
+// The viewport itself (stage, transport, camera) is the program's: it is reached through
+// ClipViewport.
+
+#include <cstdint>
+#include <future>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "app/desktop/dance_composer.h"
+#include "core/base/result.h"
+#include "core/io/project_file.h"
+#include "ui/graph_panel.h"
+#include "ui/heatmap_panel.h"
+#include "ui/panel_settings.h"
+#include "ui/segment_colours.h"
+#include "ui/timeline_panel.h"
+
+namespace ks::desktop {
+
+class LibraryController;
+
+/// Frames before a cut from which its ghost shows.
+inline constexpr int64_t kGhostLead = 30;
+
+/// Where the program shows a clip: the 3D stage with its transport and camera.
+class ClipViewport {
+ public:
+  virtual ~ClipViewport() = default;
+  /// Shows `clip`: from its first frame with the camera framing it, or, for an edited dance,
+  /// keeping the playhead and the camera.
+  virtual void show(const Clip& clip, bool from_start) = 0;
+  /// The frame the playhead is on.
+  virtual int64_t frame() const = 0;
+};
+
+/// What the timeline shows this frame, with the cut its edits apply to.
+struct TimelineFrame {
+  /// The panel's view (spans into the controller).
+  ui::TimelineView view;
+  /// The cut nearest the playhead while the dance plays, else -1.
+  int cut = -1;
+  /// True when the strip shows the composed dance.
+  bool dance = false;
+};
+
+/// The dance, what plays in the viewport and what the graph and timeline panels show of it.
+class DanceController {
+ public:
+  /// Clips come from `library`; what plays is shown in `viewport`. Both outlive the controller.
+  DanceController(LibraryController& library, ClipViewport& viewport);
+  /// Waits for a composer being made ready (it reads the library).
+  ~DanceController();
+  DanceController(const DanceController&) = delete;
+  DanceController& operator=(const DanceController&) = delete;
+
+  /// Loads `inputs` into the library (LibraryController::add) and shows the first new clip.
+  void add_clips(const std::vector<std::string>& inputs);
+  /// Shows library clip `index` (the timeline shows it as a single segment).
+  void select(int index);
+  /// Shows a transition of the similarity map: two seconds of clip A up to its frame, blended
+  /// into two seconds of clip B after its frame, with the candidate's alignment.
+  Status preview_transition(const ui::HeatmapAction& action);
+  /// The clip the viewport plays: the baked dance, a preview or the library clip picked last.
+  const Clip* shown_clip() const;
+
+  /// Once an analysis is ready, a worker thread matches the clips, builds the graphs from the
+  /// sliders and composes a first dance; when it is done the composer is taken over (the
+  /// pending dance of an opened project restored) and the graphs follow sliders moved
+  /// meanwhile. Call it every frame. True in the frame a composer with a library is taken over.
+  bool adopt_analysis();
+  /// True while a composer is being made ready (the library must not change).
+  bool preparing() const { return preparing_.valid(); }
+  /// Waits for a composer being made ready and drops it.
+  void finish_preparing();
+  /// Waits until a composer being made ready is done (the next adopt_analysis takes it over).
+  void wait_for_preparation() const {
+    if (preparing_.valid()) preparing_.wait();
+  }
+  /// Forgets the composer, the dance and what plays (the library is being replaced).
+  void reset();
+  /// The dance of an opened project, restored with its history once its analysis is ready.
+  void set_pending(std::optional<ProjectComposition> dance) { pending_ = std::move(dance); }
+  /// See set_pending; empty once restored.
+  const std::optional<ProjectComposition>& pending() const { return pending_; }
+
+  /// Rebuilds the graphs from the settings; a failure is shown in the graph panel.
+  void rebuild_graphs();
+  /// Composes a new dance with the settings and plays it from its start.
+  void generate_dance();
+  /// After an edit (or undo, redo), shows the new dance in the viewport and the timeline.
+  void sync_dance();
+  /// Applies the undo, redo, regenerate and pick asked for at `cut` while the dance plays.
+  void apply(const ui::TimelineRequest& request, int cut);
+
+  /// What the graph panel shows this frame.
+  ui::GraphView graph_view();
+  /// Does what the graph panel asked (a new dance) and shows the result.
+  void after_graph_panel(const ui::GraphRequest& asked);
+  /// What the timeline shows this frame.
+  TimelineFrame timeline();
+  /// Does what the timeline asked of what `shown` showed.
+  void after_timeline(const ui::TimelineRequest& asked, const TimelineFrame& shown);
+  /// While the playhead is within kGhostLead frames before a cut and the ghost is on: the
+  /// dance frame just after the cut's blend, whose pose the ghost shows (and the cut's frame
+  /// in `cut_frame`); -1 for no ghost.
+  int ghost_frame(int* cut_frame = nullptr) const;
+
+  /// The graph panel's settings.
+  ui::GraphSettings& settings() { return settings_; }
+  /// The composer (never null; without a library before the first analysis).
+  const DanceComposer& composer() const { return *composer_; }
+  /// The graph panel's settings.
+  const ui::GraphSettings& settings() const { return settings_; }
+  /// Library index of the clip the viewport plays, or -1 (a dance or a preview plays).
+  int current() const { return current_; }
+  /// True while the viewport plays the composed dance.
+  bool showing_dance() const { return showing_dance_; }
+  /// Names of the analysed clips, in analysis order.
+  std::span<const std::string> clip_names() const { return clip_names_; }
+  /// Why the dance could not be made or played, or empty.
+  const std::string& dance_message() const { return dance_message_; }
+  /// Why the graphs could not be built, or empty.
+  const std::string& graph_message() const { return graph_message_; }
+
+ private:
+  PolicyOptions policy_options() const;
+  void take_over(PreparedComposer ready);
+  void restore_pending_dance();
+  const std::vector<ui::TransitionAlternative>& alternatives(int cut);
+  void show_single(std::vector<std::string> names, std::vector<ui::TimelineSegment> segments,
+                   std::vector<int64_t> starts, const Clip& clip);
+
+  LibraryController& library_;
+  ClipViewport& viewport_;
+  std::unique_ptr<DanceComposer> composer_ = std::make_unique<DanceComposer>();
+  const CachedAnalysis* adopted_ = nullptr;  // the analysis the composer was given
+  ui::GraphSettings settings_;
+  std::optional<ProjectComposition> pending_;
+  std::string graph_message_;
+  std::string dance_message_;
+  int current_ = -1;                  // library clip shown, or -1
+  std::optional<Clip> preview_clip_;  // the transition preview shown in the viewport
+  bool showing_dance_ = false;
+  int shown_dance_version_ = -1;         // -1: the next dance shown starts from its beginning
+  std::vector<std::string> clip_names_;  // analysis order
+  ui::ClipColours colours_;
+  std::vector<ui::TimelineSegment> dance_segments_;
+  std::vector<double> cut_scores_;
+  std::vector<ui::TransitionAlternative> alternatives_;
+  int alternatives_cut_ = -2, alternatives_dance_ = -1, alternatives_graph_ = -1;
+  bool show_ghost_ = true;
+  // The single clip (or preview) the timeline shows while no dance plays.
+  std::vector<std::string> single_name_;
+  std::vector<ui::TimelineSegment> single_segment_;
+  std::vector<int64_t> single_starts_;
+  // The background preparation of a new analysis; declared last, so that it is waited for
+  // before anything it reads goes away.
+  std::future<PreparedComposer> preparing_;
+};
+
+}  // namespace ks::desktop

@@ -1,0 +1,101 @@
+#pragma once
+// The program once its window and GL context exist: the frame loop, the 3D viewport and the
+// wiring of the controllers (which hold the state and make the decisions) to the panels. The
+// loop and the viewport are in app.cpp, the panels' wiring in app_panels.cpp.
+
+#include <string>
+
+#include <imgui.h>
+
+#include "app/desktop/analysis_cache_location.h"
+#include "app/desktop/dance_controller.h"
+#include "app/desktop/desktop_options.h"
+#include "app/desktop/evaluation_controller.h"
+#include "app/desktop/heatmap_controller.h"
+#include "app/desktop/joint_fix_controller.h"
+#include "app/desktop/library_controller.h"
+#include "app/desktop/project_controller.h"
+#include "app/desktop/recent_projects.h"
+#include "app/desktop/stage.h"
+#include "app/desktop/telemetry.h"
+#include "render/camera.h"
+#include "render/rgba_texture.h"
+#include "ui/analysis_panel.h"
+#include "ui/export_dialog.h"
+#include "ui/file_dialog.h"
+#include "ui/panel_layout.h"
+#include "ui/transport.h"
+#include "ui/viewport_input.h"
+
+struct GLFWwindow;
+
+namespace ks::desktop {
+
+/// The desktop program's window and everything it shows; the viewport the dance controller
+/// plays clips in.
+class DesktopApp final : public ClipViewport {
+ public:
+  /// Wires the controllers; `options` must outlive the program.
+  DesktopApp(GLFWwindow* window, Stage stage, const DesktopOptions& options);
+  /// Shuts ImGui down.
+  ~DesktopApp() override;
+  DesktopApp(const DesktopApp&) = delete;
+  DesktopApp& operator=(const DesktopApp&) = delete;
+
+  /// Sets up ImGui and the window callbacks and loads the first library or project; the object
+  /// must not move afterwards.
+  void start();
+  /// Runs the frame loop until the window closes (or the screenshot is saved); returns the exit
+  /// code.
+  int run();
+
+  /// Puts `clip` in the viewport: from its first frame with the camera framing it, or keeping
+  /// the playhead and the camera.
+  void show(const Clip& clip, bool from_start) override;
+  /// The frame the playhead is on.
+  int64_t frame() const override { return transport_.frame(); }
+
+ private:
+  // app.cpp: the frame and the viewport.
+  void draw_frame(double seconds);
+  void follow_dancer();
+  void draw_viewport(float scale_x, float scale_y, int framebuffer_width, int framebuffer_height);
+  // app_panels.cpp: each panel with the controller it shows.
+  void adopt_analysis();
+  void start_heatmap();
+  void draw_panels();
+  void draw_library();
+  void draw_heatmap();
+  void draw_evaluation();
+  void draw_joint_fix();
+  void draw_project_menu();
+
+  GLFWwindow* window_;
+  Stage stage_;
+  const DesktopOptions& options_;
+  std::string ini_file_;
+  float ui_scale_ = 1.0f;
+  ui::Transport transport_;
+  render::OrbitCamera camera_;
+  ui::ViewportInput viewport_input_;
+  ui::PanelLayout layout_;
+  bool relayout_ = false;  // the window was resized this frame: panels go to their places
+  ImVec2 display_size_{0.0f, 0.0f};
+  glm::vec3 followed_root_{0.0f};
+  ui::AnalysisPanel analysis_panel_;
+  ui::FileDialog file_dialog_;
+  ui::ExportDialog export_dialog_;
+  render::RgbaTexture heatmap_pose_, heatmap_style_;  // the similarity maps as pictures
+  Telemetry telemetry_;
+  // The controllers, in the order they depend on each other (the dance waits for its worker,
+  // which reads the library, before the library goes).
+  JointFixController joints_;
+  LibraryController library_{joints_, analysis_cache_folder()};
+  DanceController dance_{library_, *this};
+  HeatmapController heatmap_;
+  EvaluationController evaluation_;
+  ProjectController project_{library_, dance_, heatmap_, recent_projects_file(),
+                             options_.screenshot.has_value()};
+};
+
+}  // namespace ks::desktop

@@ -1,0 +1,125 @@
+#pragma once
+// Projects and files in the desktop program, without any drawing: the File menu's requests
+// (new, open, save, save as, recent, add clips, export), what the file dialog is opened for and
+// what its choice does, the project last opened or saved, the dance restored from it, unsaved
+// changes and the window title, the autosave every 30 seconds (and the offer to restore a newer
+// one), the recent list, and the message shown in the menu bar. What a project holds of the
+// session is in project_session.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/desktop/project_session.h"
+#include "core/base/result.h"
+#include "core/io/project_file.h"
+#include "ui/file_dialog.h"
+#include "ui/main_menu.h"
+#include "ui/panel_settings.h"
+
+namespace ks::desktop {
+
+class DanceController;
+class HeatmapController;
+class LibraryController;
+
+/// What the file dialog is opened for.
+enum class FilePurpose { open_project, save_project, add_clips, export_gltf, export_bvh };
+
+/// What a file picked in the dialog asks of the program beyond what the controller does.
+struct FileChoice {
+  /// True when the file is where the dance goes: the export dialog opens for it.
+  bool export_dance = false;
+  /// With export_dance: glTF (else BVH).
+  bool gltf = false;
+};
+
+/// The project of the session and the File menu.
+class ProjectController {
+ public:
+  /// Opens and saves the session of `library` and `dance` (and stops `heatmap` when the
+  /// library is replaced). The recent list is kept in `recent_file` (empty: not saved). With
+  /// `leave_user_files` (the screenshot mode) nothing is autosaved, no autosave is offered and
+  /// the recent list is not written.
+  ProjectController(LibraryController& library, DanceController& dance, HeatmapController& heatmap,
+                    std::string recent_file, bool leave_user_files);
+
+  /// Reads the recent list.
+  void load_recent();
+  /// Starts a new, unsaved project of the default library.
+  void new_project();
+  /// Opens a project; when its autosave is newer (and `offer_autosave`), the user is asked
+  /// first which one to open (see autosave_offer).
+  void open_project(const std::string& path, bool offer_autosave = true);
+  /// Saves the session as the project at `path` and makes it the project's file.
+  void write_project(const std::string& path);
+  /// Writes the autosave when one is due at time `now` (seconds; infinity: whenever the session
+  /// changed since the last autosave or save).
+  void autosave(double now);
+
+  /// The project whose newer autosave the user is asked about, or empty.
+  const std::string& autosave_offer() const { return autosave_offer_; }
+  /// The user's answer to the offer: restore the autosave (it counts as unsaved) or open the
+  /// saved project.
+  void answer_autosave_offer(bool restore);
+
+  /// What the menu bar shows; `can_export` when there is a dance to export.
+  ui::MainMenuView menu_view(bool can_export) const;
+  /// Does what the menu asked that needs no file (new, recent, save to the known file, add
+  /// clips waits for the dialog) and returns what the file dialog must be opened for, if any.
+  std::optional<FilePurpose> handle_menu(const ui::MainMenuRequest& asked, bool can_export);
+  /// The file dialog for `purpose`, which is remembered for chose_file.
+  ui::FileDialogConfig ask_for_file(FilePurpose purpose);
+  /// Does what the file picked in the dialog is for: open, save, or join the library; says when
+  /// the export dialog must open.
+  FileChoice chose_file(const std::string& path);
+  /// Writes the dance through the same core functions as kinesphere-cli (atomic) and shows how
+  /// it went; fails when there is no dance.
+  Status export_dance(const ui::ExportSettings& settings);
+
+  /// Once per frame, after the panels: notes what changed, settles an opened session once it
+  /// is ready, autosaves when due at time `now`, and returns the window title when it changed.
+  std::optional<std::string> end_frame(double now);
+
+  /// Shows `message` in the menu bar and prints it on stderr.
+  void set_status(const std::string& message, bool failed);
+  /// Shows `message` in the menu bar only.
+  void show_status(const std::string& message, bool failed);
+
+  /// The project's file (absolute), or empty while unsaved.
+  const std::string& path() const { return path_; }
+  /// True when the session changed since it was saved or opened.
+  bool dirty() const { return tracker_.dirty(); }
+  /// Recent projects, newest first.
+  const std::vector<std::string>& recent() const { return recent_; }
+  /// What a project of the session holds now.
+  SessionState session_state() const;
+
+ private:
+  enum class Settle { none, saved, changed };  // how an opened session counts once it is ready
+
+  void reset_session();
+  void apply_project(const Project& project, const std::string& path, bool from_autosave);
+  void remember_recent(const std::string& path);
+  std::string folder() const;
+  std::string stem() const;
+
+  LibraryController& library_;
+  DanceController& dance_;
+  HeatmapController& heatmap_;
+  std::string recent_file_;
+  bool leave_user_files_;
+  Project project_;   // as last opened or saved (kept fields: joint map, labels, ...)
+  std::string path_;  // absolute; empty while unsaved
+  std::string dance_name_ = kDefaultDanceName;
+  Settle settle_ = Settle::none;
+  ChangeTracker tracker_;
+  std::vector<std::string> recent_;
+  FilePurpose purpose_ = FilePurpose::open_project;
+  std::string autosave_offer_;
+  std::string status_;  // the last save or export message, in the menu bar
+  bool status_failed_ = false;
+  std::string title_;
+};
+
+}  // namespace ks::desktop
