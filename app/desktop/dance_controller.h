@@ -127,8 +127,6 @@ class DanceController {
   std::span<const std::string> clip_names() const { return clip_names_; }
   /// Why the dance could not be made or played, or empty.
   const std::string& dance_message() const { return dance_message_; }
-  /// Why the graphs could not be built, or empty.
-  const std::string& graph_message() const { return graph_message_; }
 
  private:
   PolicyOptions policy_options() const;
