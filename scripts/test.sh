@@ -29,11 +29,12 @@ run_suite() {  # build dir, extra CMake arguments...
 echo "== Release build and tests"
 run_suite build/release -DCMAKE_BUILD_TYPE=Release -DKS_BUILD_BENCHMARKS=ON
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
-# Optimised and without debug information, so that both builds fit CI on two cores; reports
+# At -O1 (which compiles in half the time of -O3 under the sanitizers) and without debug
+# information, so that both builds fit CI on two cores; reports
 # still name the functions (frame pointers are kept). The GL end-to-end test is Release-only
 # (see tests/app/CMakeLists.txt).
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  run_suite build/asan -DCMAKE_BUILD_TYPE=Release -DKS_SANITIZE=ON
+  run_suite build/asan -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" -DKS_SANITIZE=ON
 
 seconds="${KS_FUZZ_SECONDS:-60}"
 if [ "$seconds" -gt 0 ]; then
