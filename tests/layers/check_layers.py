@@ -10,6 +10,8 @@ import re
 import sys
 from pathlib import Path
 
+from source_tree import report, source_files
+
 LAYER_LINE = re.compile(r"^\s*(\d+)\.\s+([a-z_]+(?:\s*,\s*[a-z_]+)*)\s*$")
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 TOP_LEVEL = ("render", "ui", "app")
@@ -44,53 +46,43 @@ def module_of(rel):
 def check(root):
     layers = read_layers(root / "core" / "LAYERS.md")
     problems = []
-    for folder in ("core",) + TOP_LEVEL:
-        for path in sorted((root / folder).rglob("*")):
-            if path.suffix not in (".h", ".cpp") or not path.is_file():
+    for rel, text in source_files(root, ("core",) + TOP_LEVEL):
+        own = module_of(rel)
+        if own is None:
+            continue
+        if own not in layers:
+            problems.append(f"{rel}: module '{own}' is not in core/LAYERS.md")
+            continue
+        for number, line in enumerate(text.splitlines(), 1):
+            m = INCLUDE.match(line)
+            if not m:
                 continue
-            rel = path.relative_to(root).as_posix()
-            own = module_of(rel)
-            if own is None:
+            where = f"{rel}:{number}"
+            header = m.group(2)
+            if m.group(1) == "<":
+                for prefix, system, what in FORBIDDEN:
+                    if rel.startswith(prefix + "/") and header.startswith(system):
+                        problems.append(f"{where}: {prefix}/ includes {what} (<{header}>)")
                 continue
-            if own not in layers:
-                problems.append(f"{rel}: module '{own}' is not in core/LAYERS.md")
+            target = module_of(header)
+            if target is None or target == own:
                 continue
-            for number, line in enumerate(path.read_text(errors="replace").splitlines(), 1):
-                m = INCLUDE.match(line)
-                if not m:
-                    continue
-                where = f"{rel}:{number}"
-                header = m.group(2)
-                if m.group(1) == "<":
-                    for prefix, system, what in FORBIDDEN:
-                        if rel.startswith(prefix + "/") and header.startswith(system):
-                            problems.append(f"{where}: {prefix}/ includes {what} (<{header}>)")
-                    continue
-                target = module_of(header)
-                if target is None or target == own:
-                    continue
-                if target not in layers:
-                    problems.append(f"{where}: includes {header} of unknown module '{target}'")
-                elif layers[target] > layers[own]:
-                    problems.append(f"{where}: upward include: {own} (layer {layers[own]}) "
-                                    f"includes {header} ({target}, layer {layers[target]})")
-                elif layers[target] == layers[own]:
-                    problems.append(f"{where}: sideways include: {own} includes {header} "
-                                    f"({target}, the same layer {layers[own]})")
+            if target not in layers:
+                problems.append(f"{where}: includes {header} of unknown module '{target}'")
+            elif layers[target] > layers[own]:
+                problems.append(f"{where}: upward include: {own} (layer {layers[own]}) "
+                                f"includes {header} ({target}, layer {layers[target]})")
+            elif layers[target] == layers[own]:
+                problems.append(f"{where}: sideways include: {own} includes {header} "
+                                f"({target}, the same layer {layers[own]})")
     return problems
 
 
 def main():
     if len(sys.argv) != 2:
         raise SystemExit(__doc__)
-    problems = check(Path(sys.argv[1]))
-    for p in problems:
-        print(p)
-    if problems:
-        print(f"{len(problems)} include(s) break the order of core/LAYERS.md")
-        return 1
-    print("every include follows core/LAYERS.md")
-    return 0
+    return report(check(Path(sys.argv[1])), "include(s) break the order of core/LAYERS.md",
+                  "every include follows core/LAYERS.md")
 
 
 if __name__ == "__main__":

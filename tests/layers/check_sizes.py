@@ -12,12 +12,15 @@ import re
 import sys
 from pathlib import Path
 
+from source_tree import report, source_files
+
 FOLDERS = ("core", "render", "ui", "app", "tests", "benchmarks")
 MAX_FILE_LINES = 600
 MAX_FUNCTION_LINES = 80
 NOT_FUNCTION = re.compile(r"^\s*(template\s*<.*>\s*)?(namespace|class|struct|union|enum)\b|=\s*$")
 STRING = re.compile(r'R"(?P<d>[^(]*)\((?:.|\n)*?\)(?P=d)"|"(?:\\.|[^"\\\n])*"|\'(?:\\.|[^\'\\\n])*\'')
 COMMENT = re.compile(r"//[^\n]*|/\*(?:.|\n)*?\*/")
+ACCESS = re.compile(r"\b(?:public|private|protected)\s*:(?!:)")
 
 
 def blank(match):
@@ -46,6 +49,10 @@ def long_functions(text):
         if ch == "{":
             if function_depth is None:
                 header = code[header_start:i]
+                access = list(ACCESS.finditer(header))
+                if access:  # "public:" before a method belongs to the class, not the method
+                    header_start += access[-1].end()
+                    header = code[header_start:i]
                 if "(" in header and ")" in header and not NOT_FUNCTION.search(header):
                     function_depth = depth
                     first = header_start + len(header) - len(header.lstrip())
@@ -67,32 +74,21 @@ def long_functions(text):
 
 def check(root):
     problems = []
-    for folder in FOLDERS:
-        for path in sorted((root / folder).rglob("*")):
-            if path.suffix not in (".h", ".cpp") or not path.is_file():
-                continue
-            rel = path.relative_to(root).as_posix()
-            text = path.read_text(errors="replace")
-            lines = text.count("\n")
-            if lines > MAX_FILE_LINES:
-                problems.append(f"{rel}: {lines} lines (at most {MAX_FILE_LINES})")
-            for line, count, name in long_functions(text):
-                problems.append(f"{rel}:{line}: {name} is {count} lines (at most "
-                                f"{MAX_FUNCTION_LINES})")
+    for rel, text in source_files(root, FOLDERS):
+        lines = text.count("\n")
+        if lines > MAX_FILE_LINES:
+            problems.append(f"{rel}: {lines} lines (at most {MAX_FILE_LINES})")
+        for line, count, name in long_functions(text):
+            problems.append(f"{rel}:{line}: {name} is {count} lines (at most "
+                            f"{MAX_FUNCTION_LINES})")
     return problems
 
 
 def main():
     if len(sys.argv) != 2:
         raise SystemExit(__doc__)
-    problems = check(Path(sys.argv[1]))
-    for p in problems:
-        print(p)
-    if problems:
-        print(f"{len(problems)} file(s) or function(s) over the limits")
-        return 1
-    print("every file and function is within the limits")
-    return 0
+    return report(check(Path(sys.argv[1])), "file(s) or function(s) over the limits",
+                  "every file and function is within the limits")
 
 
 if __name__ == "__main__":
