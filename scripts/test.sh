@@ -1,6 +1,6 @@
 #!/bin/sh
-# Installs what is missing, builds and runs the whole test suite in Release, runs the core, ui
-# and desktop-logic tests again under AddressSanitizer + UndefinedBehaviorSanitizer, then fuzzes
+# Installs what is missing, builds and runs the whole test suite in Release, runs every test but
+# the GL end-to-end one again under AddressSanitizer + UndefinedBehaviorSanitizer, then fuzzes
 # the BVH parser for a bounded time. Warnings are errors in every build here.
 #   KS_FUZZ_SECONDS  fuzzing time (default 60; 0 skips)
 #   KS_JOBS          build and test parallelism (default: number of cores)
@@ -29,10 +29,9 @@ run_suite() {  # build dir, extra CMake arguments...
 echo "== Release build and tests"
 run_suite build/release -DCMAKE_BUILD_TYPE=Release -DKS_BUILD_BENCHMARKS=ON
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
-# At -O1 (which compiles in half the time of -O3 under the sanitizers) and without debug
-# information, so that both builds fit CI on two cores; reports
-# still name the functions (frame pointers are kept). The GL end-to-end test is Release-only
-# (see tests/app/CMakeLists.txt).
+# At -O1, which compiles in half the time of -O3 under the sanitizers, and without debug
+# information, so that both builds fit CI on two cores; reports still name the functions (frame
+# pointers are kept). The GL end-to-end test is Release-only (see tests/app/CMakeLists.txt).
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   run_suite build/asan -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" -DKS_SANITIZE=ON
 
