@@ -103,34 +103,14 @@ Result<EvaluationResult> evaluate(const EvaluationRequest& request, StageProgres
                             request.transitions);
 }
 
-EvaluationJob::EvaluationJob() = default;
-
-EvaluationJob::~EvaluationJob() = default;
-
 void EvaluationJob::start(EvaluationRequest request) {
-  runs_.start(
+  BackgroundRun::start(
       [request = std::move(request)](StageProgress& progress,
                                      const CancelFlag& cancel) -> RunOutcome<EvaluationResult> {
         Result<EvaluationResult> r = evaluate(request, &progress, &cancel);
         if (cancel.requested()) return std::nullopt;  // whatever it returned, it was stopped
         return r;
       });
-}
-
-void EvaluationJob::cancel() {
-  runs_.cancel();
-}
-
-bool EvaluationJob::poll() {
-  return runs_.poll();
-}
-
-bool EvaluationJob::wait(double seconds) {
-  return runs_.wait(seconds);
-}
-
-double EvaluationJob::progress() const {
-  return runs_.progress();
 }
 
 }  // namespace ks::desktop

@@ -112,34 +112,15 @@ RunOutcome<PairHeatmap> compute(const HeatmapRequest& r, StageProgress& progress
 
 }  // namespace
 
-HeatmapJob::HeatmapJob() = default;
-
-HeatmapJob::~HeatmapJob() = default;
-
 void HeatmapJob::start(HeatmapRequest request) {
-  runs_.start([request = std::move(request)](StageProgress& progress, const CancelFlag& cancel) {
-    return compute(request, progress, cancel);
-  });
-}
-
-void HeatmapJob::cancel() {
-  runs_.cancel();
-}
-
-bool HeatmapJob::poll() {
-  return runs_.poll();
-}
-
-bool HeatmapJob::wait(double seconds) {
-  return runs_.wait(seconds);
-}
-
-double HeatmapJob::progress() const {
-  return runs_.progress();
+  BackgroundRun::start(
+      [request = std::move(request)](StageProgress& progress, const CancelFlag& cancel) {
+        return compute(request, progress, cancel);
+      });
 }
 
 void HeatmapJob::reweight(const StyleWeights& weights) {
-  if (PairHeatmap* map = runs_.result()) reweight_pair_heatmap(*map, weights);
+  if (PairHeatmap* map = result()) reweight_pair_heatmap(*map, weights);
 }
 
 }  // namespace ks::desktop

@@ -78,42 +78,29 @@ enum class HeatmapJobState {
 };
 
 /// The background computation of similarity maps. Every member is called from the UI thread.
-class HeatmapJob {
+class HeatmapJob : private BackgroundRun<PairHeatmap, HeatmapJobState> {
  public:
-  /// A job with no run and no map.
-  HeatmapJob();
-  /// Cancels every run and waits for its thread.
-  ~HeatmapJob();
-  HeatmapJob(const HeatmapJob&) = delete;
-  HeatmapJob& operator=(const HeatmapJob&) = delete;
-
   /// Starts a run of `request`; a run still going is cancelled and left to end on its own
   /// (poll() joins it), so this never waits. The last finished map stays until the new one is
   /// ready.
   void start(HeatmapRequest request);
-  /// Asks the running run, if any, to stop. Never waits.
-  void cancel();
-  /// Joins runs that have ended and takes over the outcome of the current one. Call it every
-  /// frame. Returns true when the state changed because a run ended.
-  bool poll();
-  /// Waits up to `seconds` for the current run to end, then polls. Returns true when no run is
-  /// going any more. For tests and the screenshot mode.
-  bool wait(double seconds);
 
-  /// Where the job is.
-  HeatmapJobState state() const { return runs_.state(); }
-  /// Fraction of the running run done, in [0, 1] (0 when none runs).
-  double progress() const;
   /// The last finished map, or nullptr. Its clip_a / clip_b say which pair it shows.
-  const PairHeatmap* heatmap() const { return runs_.result(); }
+  const PairHeatmap* heatmap() const { return result(); }
   /// Recomputes S of the map in hand for new weights (a slider moved); later runs should be
   /// started with the same weights.
   void reweight(const StyleWeights& weights);
-  /// Why the last run failed (empty otherwise).
-  const std::string& message() const { return runs_.message(); }
 
- private:
-  BackgroundRun<PairHeatmap, HeatmapJobState> runs_;
+  /// Cancels (never waits), joins ended runs every frame (poll, true when a run ended), waits
+  /// up to some seconds for the current run (tests, screenshots), and says where the job is, how
+  /// far the running run is (0 to 1) and why the last run failed; see BackgroundRun. Destroying
+  /// the job cancels every run and waits for its thread.
+  using BackgroundRun::cancel;
+  using BackgroundRun::message;
+  using BackgroundRun::poll;
+  using BackgroundRun::progress;
+  using BackgroundRun::state;
+  using BackgroundRun::wait;
 };
 
 }  // namespace ks::desktop
