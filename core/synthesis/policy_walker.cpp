@@ -1,0 +1,171 @@
+#include "core/synthesis/policy_walker.h"
+
+#include <limits>
+#include <string>
+
+#include "core/synthesis/style_guide.h"
+
+namespace ks::policy_detail {
+
+namespace {
+
+// Mixes the seed with the number of segments so that each extension point has its own stream.
+uint64_t stream_seed(uint64_t seed, size_t segments) {
+  uint64_t z = seed + 0x9E3779B97F4A7C15ull * (static_cast<uint64_t>(segments) + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
+void count_source(Source source, PolicyStats& stats) {
+  if (source == Source::early) ++stats.early_takes;
+  if (source == Source::recent_fallback) ++stats.recent_fallbacks;
+  if (source == Source::same_clip_fallback) ++stats.same_clip_fallbacks;
+}
+
+Walker::Walker(const MotionGraph& graph, const CandidateTable& table, const PolicyOptions& options,
+               Composition& dance)
+    : graph_(graph),
+      table_(table),
+      options_(options),
+      dance_(dance),
+      random_(stream_seed(options.seed, dance.segments.size())) {
+  for (const CompositionTransition& tr : dance.transitions) ++visits_[tr.candidate_row];
+  for (size_t k = 0; k + 1 < dance.segments.size(); ++k) {
+    dance_start_ += dance.segments[k].length();
+  }
+}
+
+Result<int32_t> Walker::start_clip() {
+  int32_t clip = options_.start_clip;
+  if (clip < 0) {
+    std::vector<int32_t> clips;
+    for (int32_t a = 0; a < graph_.clip_count(); ++a) {
+      if (first_kept(a) >= 0) clips.push_back(a);
+    }
+    if (clips.empty()) return Error{"policy: the graph has no kept frame"};
+    return clips[random_.below(clips.size())];
+  }
+  if (clip >= graph_.clip_count() || first_kept(clip) < 0) {
+    return Error{"policy: start clip " + std::to_string(clip) + " has no kept frame"};
+  }
+  return clip;
+}
+
+// The kept frame most like the example's first window (within the start clip if given).
+Status Walker::start_like_example(int32_t& clip, int32_t& frame) {
+  const int ex = options_.guide->example_frame(0);
+  double best = -std::numeric_limits<double>::infinity();
+  const int32_t c0 = options_.start_clip < 0 ? 0 : options_.start_clip;
+  const int32_t c1 = options_.start_clip < 0 ? graph_.clip_count() : options_.start_clip + 1;
+  const GraphLibrary& lib = *graph_.library;
+  for (int32_t v = lib.clip_node_begin[c0]; v < lib.clip_node_begin[c1]; ++v) {
+    if (!graph_.node_kept[v]) continue;
+    Result<double> s = example_similarity(*options_.guide, graph_.params, ex, graph_.node_clip(v),
+                                          graph_.node_frame(v));
+    if (!s) return s.error();
+    if (*s > best) {
+      best = *s;
+      clip = graph_.node_clip(v);
+      frame = graph_.node_frame(v);
+    }
+  }
+  return Ok{};
+}
+
+Status Walker::start() {
+  Result<int32_t> chosen = start_clip();
+  if (!chosen) return chosen.error();
+  int32_t clip = *chosen;
+  int32_t frame = options_.start_frame;
+  const bool follow = options_.kind == PolicyKind::example ||
+                      (options_.kind == PolicyKind::global && options_.guide->has_example());
+  if (frame < 0 && follow) {
+    if (Status s = start_like_example(clip, frame); !s) return s;
+  }
+  if (frame < 0) {
+    std::vector<int32_t> frames;
+    const GraphLibrary& lib = *graph_.library;
+    for (int32_t v = lib.clip_node_begin[clip]; v < lib.clip_node_begin[clip + 1]; ++v) {
+      if (graph_.node_kept[v]) frames.push_back(graph_.node_frame(v));
+    }
+    frame = frames[random_.below(frames.size())];
+  } else if (!graph_.kept(clip, frame)) {
+    return Error{"policy: start frame " + std::to_string(frame) + " of clip " +
+                 std::to_string(clip) + " is not in the graph"};
+  }
+  dance_.segments.push_back({clip, frame, frame});
+  dance_start_ = 0;
+  return Ok{};
+}
+
+int Walker::draw_interval() {
+  return static_cast<int>(random_.between(options_.min_interval, options_.max_interval));
+}
+
+StepFrames Walker::begin_step() {
+  const CompositionSegment& seg = dance_.segments.back();
+  StepFrames f;
+  f.clip = seg.clip;
+  f.first = graph_.node(seg.clip, seg.first);
+  f.run_end = run_end(f.first);
+  f.forced = f.first + draw_interval() - 1;
+  return f;
+}
+
+void Walker::commit_choice(const Choice& choice) {
+  CompositionSegment& seg = dance_.segments.back();
+  const int32_t row = graph_.library->row[choice.entry];
+  CompositionTransition tr = transition_from_candidate(table_, row, graph_.score(choice.entry));
+  seg.last = graph_.node_frame(choice.node);
+  dance_start_ += seg.length();
+  dance_.transitions.push_back(tr);
+  dance_.segments.push_back({tr.dst_clip, tr.dst_frame + 1, tr.dst_frame + 1});
+  ++visits_[row];
+  ++stats.transitions;
+}
+
+Error Walker::dead_end(int32_t clip, int32_t run_end) const {
+  return Error{"policy: dead end at clip " + std::to_string(clip) + " frame " +
+               std::to_string(graph_.node_frame(run_end)) + " (the graph is not pruned?)"};
+}
+
+void Walker::finish() {
+  CompositionSegment& seg = dance_.segments.back();
+  const int32_t v0 = graph_.node(seg.clip, seg.first);
+  const int32_t e = run_end(v0);
+  const int32_t length = draw_interval();
+  seg.last = graph_.node_frame(std::min(e, v0 + length - 1));
+}
+
+int32_t Walker::first_kept(int32_t clip) const {
+  const GraphLibrary& lib = *graph_.library;
+  for (int32_t v = lib.clip_node_begin[clip]; v < lib.clip_node_begin[clip + 1]; ++v) {
+    if (graph_.node_kept[v]) return v;
+  }
+  return -1;
+}
+
+int32_t Walker::run_end(int32_t v) const {
+  const int32_t end = graph_.library->clip_node_begin[graph_.node_clip(v) + 1];
+  while (v + 1 < end && graph_.node_kept[v + 1]) ++v;
+  return v;
+}
+
+bool Walker::recent(int32_t clip) const {
+  const size_t n = dance_.segments.size();
+  const size_t k = std::min<size_t>(n, static_cast<size_t>(options_.avoid_recent));
+  for (size_t i = n - k; i < n; ++i) {
+    if (dance_.segments[i].clip == clip) return true;
+  }
+  return false;
+}
+
+int Walker::visits(int64_t row) const {
+  const auto it = visits_.find(row);
+  return it == visits_.end() ? 0 : it->second;
+}
+
+}  // namespace ks::policy_detail
