@@ -15,9 +15,10 @@ namespace ks {
 /// 4 MiB are left alone).
 void advise_huge_pages(void* data, size_t bytes);
 
-/// Resizes `v` to `n` elements, advising its storage first when it has to grow.
+/// Resizes `v` to `n` elements (added ones are copies of `value`), advising its storage first
+/// when it has to grow.
 template <class T>
-void resize_on_huge_pages(std::vector<T>& v, size_t n) {
+void resize_on_huge_pages(std::vector<T>& v, size_t n, const T& value = T()) {
   if (n > v.capacity()) {
     std::vector<T> grown;
     grown.reserve(n);
@@ -25,7 +26,7 @@ void resize_on_huge_pages(std::vector<T>& v, size_t n) {
     grown.assign(v.begin(), v.end());
     v.swap(grown);
   }
-  v.resize(n);
+  v.resize(n, value);
 }
 
 /// The same for a byte string.
