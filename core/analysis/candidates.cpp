@@ -35,15 +35,6 @@ Candidate CandidateTable::row(size_t k) const {
                    s_effort[k], s_shape[k],   s_space[k]};
 }
 
-void clear_style_columns(CandidateTable& table) {
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  const size_t n = table.size();
-  table.s_body.assign(n, nan);
-  table.s_effort.assign(n, nan);
-  table.s_shape.assign(n, nan);
-  table.s_space.assign(n, nan);
-}
-
 Status validate_candidate_table(const CandidateTable& table) {
   const size_t n = table.size();
   bool same = true;

@@ -106,9 +106,6 @@ void for_each_column(Table& t, F&& f) {
   f(t.s_space);
 }
 
-/// Sets every style column to NaN (the state before the style analysis).
-void clear_style_columns(CandidateTable& table);
-
 /// Checks that every column has the same length.
 Status validate_candidate_table(const CandidateTable& table);
 
