@@ -255,7 +255,7 @@ int measure(const Options& o, const ks::CandidateTable& table,
     p.t_lma = 0.70 + 0.02 * k;
     t_lma.steps.push_back(p);
     p = {};
-    p.w_body = 0.05 + 0.04 * k;
+    p.weights[ks::StyleComponent::body] = 0.05 + 0.04 * k;
     weights.steps.push_back(p);
     p = {};
     p.method = static_cast<ks::GraphMethod>(k % 3);

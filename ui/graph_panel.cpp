@@ -144,16 +144,16 @@ GraphRequest draw_graph_panel(GraphSettings& s, const GraphView& view, const Rec
                             "T_LMA: how alike the character of the two movements must be (the LMA "
                             "graphs only). Higher keeps the dance in one mood and quality.");
   ImGui::TextDisabled("What counts in the style?");
-  request.rebuild |= slider("Body", p.w_body, 0.0, 1.0,
+  request.rebuild |= slider("Body", p.weights[StyleComponent::body], 0.0, 1.0,
                             "How much the use of the body counts: which parts move, how far the "
                             "limbs are from each other and from the centre.");
-  request.rebuild |= slider("Effort", p.w_effort, 0.0, 1.0,
+  request.rebuild |= slider("Effort", p.weights[StyleComponent::effort], 0.0, 1.0,
                             "How much the dynamics count: speed, acceleration and sharpness of the "
                             "movement (Laban's Effort: weight, time, flow).");
-  request.rebuild |= slider("Shape", p.w_shape, 0.0, 1.0,
+  request.rebuild |= slider("Shape", p.weights[StyleComponent::shape], 0.0, 1.0,
                             "How much the body's form counts: growing and shrinking, rising and "
                             "sinking, opening and closing.");
-  request.rebuild |= slider("Space", p.w_space, 0.0, 1.0,
+  request.rebuild |= slider("Space", p.weights[StyleComponent::space], 0.0, 1.0,
                             "How much the path through the room counts: how far and how directly "
                             "the dancer travels.");
 

@@ -55,7 +55,7 @@ nlohmann::ordered_json synth_json(const SynthDescription& d) {
                       {"params",
                        {{"tmg", p.t_mg},
                         {"tlma", p.t_lma},
-                        {"weights", {p.w_body, p.w_effort, p.w_shape, p.w_space}},
+                        {"weights", p.weights.w},
                         {"min_interval", o.min_interval},
                         {"max_interval", o.max_interval},
                         {"avoid_recent", o.avoid_recent},

@@ -346,9 +346,9 @@ int eval_command(const Args& args) {
   std::printf(
       "T_MG %.3g, T_LMA %.3g, weights %.3g,%.3g,%.3g,%.3g; policy %s, %lld runs x %lld "
       "transitions, seed %lld\n\n",
-      params.t_mg, params.t_lma, params.w_body, params.w_effort, params.w_shape, params.w_space,
-      policy_name(policy.kind), static_cast<long long>(runs), static_cast<long long>(transitions),
-      static_cast<long long>(seed));
+      params.t_mg, params.t_lma, params.weights.w[0], params.weights.w[1], params.weights.w[2],
+      params.weights.w[3], policy_name(policy.kind), static_cast<long long>(runs),
+      static_cast<long long>(transitions), static_cast<long long>(seed));
   std::printf("%-8s %8s %8s %8s %8s %10s %10s %8s %8s %8s\n", "method", "cost", "cost_sd", "same",
               "edge_same", "edges", "cross", "jump_p50", "jump_p95", "drift");
   for (int m = 0; m < method_count; ++m) {

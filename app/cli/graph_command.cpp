@@ -64,7 +64,7 @@ GraphParams nudged(const GraphParams& base, int i) {
         p.t_lma = p.t_lma + d <= 1.0 ? p.t_lma + d : p.t_lma - d;
         break;
       default:
-        p.w_body += d;
+        p.weights[StyleComponent::body] += d;
         break;
     }
   }
@@ -178,7 +178,7 @@ int graph_command(const Args& args) {
               static_cast<long long>(a.frames_total), static_cast<long long>(a.frames_valid),
               static_cast<long long>(a.candidates));
   std::printf("T_MG %.3g, T_LMA %.3g, weights %g,%g,%g,%g\n", params.t_mg, params.t_lma,
-              params.w_body, params.w_effort, params.w_shape, params.w_space);
+              params.weights.w[0], params.weights.w[1], params.weights.w[2], params.weights.w[3]);
   std::printf("edges are transitions kept in the largest strongly connected component\n");
   auto line = [](const char* name, const GraphStats& s) {
     std::printf(

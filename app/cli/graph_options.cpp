@@ -23,10 +23,7 @@ bool parse_weights(const std::string& text, GraphParams& params) {
     if (i == 3 && *end != '\0') return false;
     s = end + 1;
   }
-  params.w_body = w[0];
-  params.w_effort = w[1];
-  params.w_shape = w[2];
-  params.w_space = w[3];
+  for (int i = 0; i < 4; ++i) params.weights.w[i] = w[i];
   return true;
 }
 
@@ -62,7 +59,7 @@ nlohmann::ordered_json graph_params_json(const GraphParams& params) {
   return {{"method", graph_method_name(params.method)},
           {"tmg", params.t_mg},
           {"tlma", params.t_lma},
-          {"weights", {params.w_body, params.w_effort, params.w_shape, params.w_space}}};
+          {"weights", params.weights.w}};
 }
 
 std::optional<AnalysedLibrary> open_library_reporting(const std::string& path,

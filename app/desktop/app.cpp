@@ -347,9 +347,7 @@ class DesktopApp {
     // Sliders moved while the worker ran: the graphs follow them now (milliseconds).
     const GraphParams& now = graph_settings_.params;
     const GraphParams& then = ready.built_with;
-    if (now.t_mg != then.t_mg || now.t_lma != then.t_lma || now.w_body != then.w_body ||
-        now.w_effort != then.w_effort || now.w_shape != then.w_shape ||
-        now.w_space != then.w_space || now.method != then.method) {
+    if (now != then) {
       rebuild_graphs();
     }
     if (composer_->composition().empty()) {
@@ -383,8 +381,7 @@ class DesktopApp {
 
   // Redraws the map's textures when the map or its weights changed since the last upload.
   void upload_heatmap(const PairHeatmap& h) {
-    if (&h == heatmap_uploaded_ && h.weights.w == heatmap_uploaded_weights_.w &&
-        h.weights.ablation_27 == heatmap_uploaded_weights_.ablation_27) {
+    if (&h == heatmap_uploaded_ && h.weights == heatmap_uploaded_weights_) {
       return;
     }
     heatmap_pose_.upload(h.cols(), h.rows(), ui::heatmap_pixels(h.posture));
@@ -401,7 +398,7 @@ class DesktopApp {
       const PairHeatmap* h = heatmap_job_.heatmap();
       // Weight sliders: S follows at once, without a new run.
       const StyleWeights w = guide_weights(graph_settings_.params);
-      if (h != nullptr && (h->weights.w != w.w || h->weights.ablation_27 != w.ablation_27)) {
+      if (h != nullptr && h->weights != w) {
         heatmap_job_.reweight(w);
       }
       if (!heatmap_message_.empty() || heatmap_job_.state() == HeatmapJobState::failed) {

@@ -92,10 +92,7 @@ bool autosave_is_newer(const std::string& project_path) {
 }
 
 bool same_settings(const ui::GraphSettings& a, const ui::GraphSettings& b) {
-  const GraphParams &p = a.params, &q = b.params;
-  return p.t_mg == q.t_mg && p.t_lma == q.t_lma && p.w_body == q.w_body &&
-         p.w_effort == q.w_effort && p.w_shape == q.w_shape && p.w_space == q.w_space &&
-         p.method == q.method && a.policy == b.policy && a.transitions == b.transitions &&
+  return a.params == b.params && a.policy == b.policy && a.transitions == b.transitions &&
          a.seed == b.seed;
 }
 

@@ -250,7 +250,7 @@ double combined_similarity(const std::array<double, kStyleComponentCount>& s,
                            const StyleWeights& weights) {
   double sum = 0.0, total = 0.0;
   for (int c = 0; c < kC; ++c) {
-    if (weights.ablation_27 && c == static_cast<int>(StyleComponent::space)) continue;
+    if (weights.w[c] == 0.0) continue;
     sum += weights.w[c] * s[c];
     total += weights.w[c];
   }

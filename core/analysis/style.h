@@ -176,17 +176,23 @@ std::vector<double> gaussian_taps(double sigma);
 /// renormalised over (and stay NaN themselves).
 StyleMatrix smooth_similarity(const StyleMatrix& s, StyleSmoothing axis, double sigma);
 
-/// User weights of the four components (default equal).
+/// User weights of the four components (default equal): the one model of the style weights,
+/// held by the graph's parameters, the heatmap and the metrics alike.
 struct StyleWeights {
-  /// Weight of BODY, EFFORT, SHAPE, SPACE.
+  /// Weight of BODY, EFFORT, SHAPE, SPACE (indexed by StyleComponent), each ≥ 0. The 27-feature
+  /// ablation "LMA MG*" (C-35) drops SPACE by giving it weight 0 (see used_style_weights).
   std::array<double, kStyleComponentCount> w = {0.25, 0.25, 0.25, 0.25};
-  /// The paper's 27-feature ablation "LMA MG*" (C-35): f28 and f29 are dropped, which leaves
-  /// SPACE with two entries whose Pearson r is always +-1, so SPACE is dropped entirely and the
-  /// other weights renormalised.
-  bool ablation_27 = false;
+
+  /// The weight of one component.
+  double& operator[](StyleComponent c) { return w[static_cast<int>(c)]; }
+  /// The weight of one component.
+  double operator[](StyleComponent c) const { return w[static_cast<int>(c)]; }
+  /// Whether both hold the same four weights.
+  bool operator==(const StyleWeights&) const = default;
 };
 
-/// S = sum_c w_c s_c / sum_c w_c (0 when every used weight is 0).
+/// S = Σ_c w_c s_c / Σ_c w_c over the components with a non-zero weight (so a NaN s_c of an
+/// unused component does not make S NaN); 0 when every weight is 0.
 double combined_similarity(const std::array<double, kStyleComponentCount>& s,
                            const StyleWeights& weights);
 

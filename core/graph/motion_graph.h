@@ -25,6 +25,7 @@
 
 #include "core/analysis/candidates.h"
 #include "core/analysis/posture_distance.h"
+#include "core/analysis/style.h"
 #include "core/base/result.h"
 #include "core/graph/strongly_connected.h"
 #include "core/jobs/thread_pool.h"
@@ -53,17 +54,18 @@ struct GraphParams {
   double t_mg = 0.9;
   /// Style threshold T_LMA in [0, 1]: LMA methods also need S ≥ T_LMA.
   double t_lma = 0.8;
-  /// Weight of the BODY similarity in S (≥ 0).
-  double w_body = 0.25;
-  /// Weight of the EFFORT similarity in S (≥ 0).
-  double w_effort = 0.25;
-  /// Weight of the SHAPE similarity in S (≥ 0).
-  double w_shape = 0.25;
-  /// Weight of the SPACE similarity in S (≥ 0; ignored by lmamg27).
-  double w_space = 0.25;
+  /// Weights of BODY, EFFORT, SHAPE and SPACE in S (each ≥ 0; SPACE ignored by lmamg27).
+  StyleWeights weights;
   /// Which graph to build.
   GraphMethod method = GraphMethod::lmamg;
+
+  /// Whether both build the same graph from the same library (every field equal).
+  bool operator==(const GraphParams&) const = default;
 };
+
+/// The weights `params.method` uses: the user's, with SPACE set to 0 for lmamg27 (the
+/// 27-feature ablation drops it and renormalises the rest).
+StyleWeights used_style_weights(const GraphParams& params);
 
 /// Checks the parameters: thresholds finite and in [0, 1], weights finite and non-negative,
 /// and for the LMA methods a positive sum of the weights the method uses.
@@ -222,7 +224,7 @@ class MotionGraphBuilder {
   Status build(const GraphParams& params, MotionGraph& out);
 
  private:
-  // What one chunk of clips found in step 2 of build().
+  // What one chunk of clips found in steps 1 and 2 of build().
   struct Chunk {
     std::vector<int32_t> earliest;
     std::vector<int32_t> passing;
@@ -241,15 +243,43 @@ class MotionGraphBuilder {
     std::vector<float> posture;
     std::vector<float> dominator;
   };
+  // What every chunk of one rebuild reads; the loops copy it into locals, because the byte
+  // stores into `pass` may alias anything and values reached through memory would be reloaded
+  // after every store.
+  struct RebuildPass {
+    uint8_t* pass = nullptr;                        // the output's entry_pass
+    float key[5] = {0.0f, 0.0f, 0.0f, 0.0f, 1.0f};  // normalised weights of S (see style_key_)
+    float t_mg = 0.0f;
+    float t_lma = 0.0f;
+    bool lma = false;
+    bool restyle = false;  // S must be recomputed for new weights
+  };
 
+  // set_library's stages (graph_library.cpp).
+  Status index_rows(const CandidateTable& table, std::span<const int32_t> frame_counts,
+                    std::span<const int32_t> clip_group, GraphLibrary& lib);
+  void copy_entries(const CandidateTable& table, std::span<const int32_t> clip_group,
+                    GraphLibrary& lib);
+  void index_arrivals(GraphLibrary& lib);
+  void plan_chunks(const GraphLibrary& lib);
+  // Step 1 (graph_thresholds.cpp): S for new weights and the threshold filter of one chunk.
+  RebuildPass prepare_pass(const GraphParams& params, uint8_t* pass) const;
+  void threshold_chunk(int64_t item, const RebuildPass& rebuild);
+  // Step 2 (graph_reduction.cpp): the reductions, and what the MG one can ever keep.
   void find_mg_reducible();
+  void reduce_mg_chunk(int64_t item, float t_mg);
+  void reduce_lma_chunk(int64_t item, const uint8_t* pass);
+  // Steps 3 and 4 (graph_components.cpp): segments, and the largest cyclic component.
+  void build_segments();
+  int32_t largest_component(int64_t& cyclic);
+  // Step 5 (graph_statistics.cpp): kept nodes and statistics.
+  void write_graph(const GraphParams& params, const uint8_t* pass, int32_t best, int64_t cyclic,
+                   MotionGraph& out) const;
 
   ThreadPool* pool_ = nullptr;
   std::shared_ptr<GraphLibrary> library_;
   std::vector<int32_t> chunk_clip_begin_;
   std::vector<Chunk> chunks_;
-  // Source node of each entry.
-  std::vector<int32_t> entry_node_;
   MgReducible mg_;
   std::vector<int32_t> mg_chunk_begin_;
   // 1 for entries with a node to continue at, 0 for unplayable ones.
@@ -257,6 +287,10 @@ class MotionGraphBuilder {
   // S of every entry for the weights in style_key_ (recomputed only when the weights change).
   std::vector<float> style_;
   float style_key_[5] = {-1.0f, -1.0f, -1.0f, -1.0f, -1.0f};
+  // Totals of the last rebuild's chunks.
+  int64_t playable_total_ = 0;
+  int64_t unplayable_total_ = 0;
+  size_t reduced_total_ = 0;
   // Scratch of build().
   std::vector<uint8_t> starts_;
   std::vector<int32_t> seg_of_node_;

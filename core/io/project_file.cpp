@@ -209,10 +209,14 @@ GraphParams read_graph(const json& j, const std::string& ptr) {
     const json& w = j["weights"];
     require_object(w, wp, {"body", "effort", "shape", "space"});
     constexpr double kMax = std::numeric_limits<double>::max();
-    if (w.contains("body")) g.w_body = read_number(w["body"], child(wp, "body"), 0, kMax);
-    if (w.contains("effort")) g.w_effort = read_number(w["effort"], child(wp, "effort"), 0, kMax);
-    if (w.contains("shape")) g.w_shape = read_number(w["shape"], child(wp, "shape"), 0, kMax);
-    if (w.contains("space")) g.w_space = read_number(w["space"], child(wp, "space"), 0, kMax);
+    if (w.contains("body"))
+      g.weights[StyleComponent::body] = read_number(w["body"], child(wp, "body"), 0, kMax);
+    if (w.contains("effort"))
+      g.weights[StyleComponent::effort] = read_number(w["effort"], child(wp, "effort"), 0, kMax);
+    if (w.contains("shape"))
+      g.weights[StyleComponent::shape] = read_number(w["shape"], child(wp, "shape"), 0, kMax);
+    if (w.contains("space"))
+      g.weights[StyleComponent::space] = read_number(w["space"], child(wp, "space"), 0, kMax);
   }
   if (Status s = validate_graph_params(g); !s) throw FieldError{ptr, s.error().message};
   return g;
@@ -406,10 +410,10 @@ ordered_json project_json(const Project& p, const fs::path& folder) {
             {"t_mg", p.graph.t_mg},
             {"t_lma", p.graph.t_lma},
             {"weights",
-             {{"body", p.graph.w_body},
-              {"effort", p.graph.w_effort},
-              {"shape", p.graph.w_shape},
-              {"space", p.graph.w_space}}}}},
+             {{"body", p.graph.weights[StyleComponent::body]},
+              {"effort", p.graph.weights[StyleComponent::effort]},
+              {"shape", p.graph.weights[StyleComponent::shape]},
+              {"space", p.graph.weights[StyleComponent::space]}}}}},
           {"policy",
            {{"kind", policy_name(o.kind)},
             {"seed", o.seed},

@@ -85,12 +85,12 @@ Result<StyleGuide> make_style_guide(std::span<const CanonicalMotion> clips,
 }
 
 StyleWeights guide_weights(const GraphParams& p) {
-  StyleWeights w;
-  w.w = {p.w_body, p.w_effort, p.w_shape, p.w_space};
-  w.ablation_27 = p.method == GraphMethod::lmamg27;
-  const double sum = w.w[0] + w.w[1] + w.w[2] + (w.ablation_27 ? 0.0 : w.w[3]);
-  if (!(sum > 0.0)) w.w = {0.25, 0.25, 0.25, 0.25};
-  return w;
+  const StyleWeights used = used_style_weights(p);
+  const double sum = used.w[0] + used.w[1] + used.w[2] + used.w[3];
+  if (sum > 0.0) return used;
+  GraphParams equal = p;
+  equal.weights = StyleWeights{};
+  return used_style_weights(equal);
 }
 
 Result<double> guide_style_similarity(const StyleGuide& guide, const StyleWeights& weights,

@@ -65,8 +65,8 @@ Result<StyleGuide> make_style_guide(std::span<const CanonicalMotion> clips,
                                     double distance_max, const CanonicalMotion* example = nullptr,
                                     const StyleLibraryOptions& options = {});
 
-/// The style weights a graph ranks by (its w_* and the lmamg27 ablation); equal weights when all
-/// of them are 0 (an mg graph may carry zero weights), so S is always defined.
+/// The style weights a graph ranks by (used_style_weights: SPACE dropped for lmamg27); equal when
+/// all of them are 0 (an mg graph may carry zero weights), so S is always defined.
 StyleWeights guide_weights(const GraphParams& params);
 
 /// S (LMA_SPEC §8, weighted with `weights`) between window `frame_a` of `a` and window `frame_b`

@@ -101,7 +101,7 @@ TEST_CASE("a rebuild builds the Motion Graph and the LMA graph and times it") {
   REQUIRE(c.rebuild(p).ok());
   CHECK(&c.walked() == &c.mg());
   CHECK(c.lma().params.method == ks::GraphMethod::lmamg);
-  p.w_body = p.w_effort = p.w_shape = p.w_space = 0.0;  // the LMA graph needs some weight
+  p.weights.w = {0.0, 0.0, 0.0, 0.0};  // the LMA graph needs some weight
   CHECK_FALSE(c.rebuild(p).ok());
   CHECK_FALSE(c.has_graphs());
 }

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "core/base/atomic_file.h"
 #include "core/graph/motion_graph.h"
 #include "core/io/analysis_cache.h"
-#include "core/base/atomic_file.h"
 #include "tests/cli/synth_fixtures.h"
 #include "tests/test_support.h"
 
@@ -78,7 +78,7 @@ void check_against_core(const std::string& ksa, const std::vector<std::string>& 
   CHECK(j["mg_coverage"].get<double>() == doctest::Approx(mg.coverage));
   CHECK(j["params"]["tmg"].get<double>() == params.t_mg);
   CHECK(j["params"]["tlma"].get<double>() == params.t_lma);
-  CHECK(j["params"]["weights"][3].get<double>() == params.w_space);
+  CHECK(j["params"]["weights"][3].get<double>() == params.weights[StyleComponent::space]);
   MESSAGE(ksa << ": mg " << mg.transitions_kept << " edges / " << mg.frames_kept
               << " frames, lmamg " << lma.transitions_kept << " / " << lma.frames_kept
               << ", rebuild " << j["rebuild_ms"] << " ms, open " << j["open_ms"] << " ms");
@@ -145,10 +145,7 @@ TEST_CASE("graph --json: keys, invariants, and core's counts on the same cache")
   GraphParams p;
   p.t_mg = 0.8;
   p.t_lma = 0.5;
-  p.w_body = 1;
-  p.w_effort = 2;
-  p.w_shape = 0;
-  p.w_space = 1;
+  p.weights.w = {1, 2, 0, 1};
   check_against_core(ksa, {"--tmg", "0.8", "--tlma", "0.5", "--weights", "1,2,0,1"}, p);
   // Raising a threshold never adds edges (P = 1 only at the smallest distance, so a few
   // transitions may survive T_MG = 1).

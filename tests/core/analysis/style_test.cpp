@@ -190,8 +190,11 @@ TEST_CASE("weights and the 27-feature ablation (C-35)") {
   const std::array<double, kStyleComponentCount> s = {1.0, 0.5, 0.0, 0.2};
   CHECK(combined_similarity(s, StyleWeights{}) == doctest::Approx(1.7 / 4));
   StyleWeights w;
-  w.ablation_27 = true;
+  w[StyleComponent::space] = 0.0;  // the ablation's weights (used_style_weights)
   CHECK(combined_similarity(s, w) == doctest::Approx(0.5));
+  // An unused component does not count even when it is undefined: (1 + 0.5 + 0) / 3.
+  const std::array<double, kStyleComponentCount> no_space = {1.0, 0.5, 0.0, std::nan("")};
+  CHECK(combined_similarity(no_space, w) == doctest::Approx(0.5));
   w = {};
   w.w = {2.0, 0.0, 0.0, 2.0};
   CHECK(combined_similarity(s, w) == doctest::Approx(0.6));

@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -31,6 +32,27 @@ ks::GraphParams params(ks::GraphMethod m, double t_mg, double t_lma) {
 
 }  // namespace
 
+TEST_CASE("the weights a method uses, and parameters compared as a whole") {
+  using ks::GraphMethod;
+  ks::GraphParams p;
+  p.weights.w = {1.0, 2.0, 3.0, 4.0};
+  CHECK(ks::used_style_weights(p).w == std::array<double, 4>{1.0, 2.0, 3.0, 4.0});
+  p.method = GraphMethod::mg;
+  CHECK(ks::used_style_weights(p).w == std::array<double, 4>{1.0, 2.0, 3.0, 4.0});
+  p.method = GraphMethod::lmamg27;  // the ablation drops SPACE
+  CHECK(ks::used_style_weights(p).w == std::array<double, 4>{1.0, 2.0, 3.0, 0.0});
+  ks::GraphParams q = p;
+  CHECK(q == p);
+  q.weights[ks::StyleComponent::shape] = 3.5;
+  CHECK(q != p);
+  q = p;
+  q.method = GraphMethod::lmamg;
+  CHECK(q != p);
+  q = p;
+  q.t_lma = 0.5;
+  CHECK(q != p);
+}
+
 TEST_CASE("invalid parameters and libraries are rejected with an error") {
   using ks::GraphMethod;
   CHECK(ks::validate_graph_params({}).ok());
@@ -47,21 +69,22 @@ TEST_CASE("invalid parameters and libraries are rejected with an error") {
   p.t_lma = -0.1;
   CHECK_FALSE(ks::validate_graph_params(p).ok());
   p = {};
-  p.w_shape = -1.0;
+  p.weights[ks::StyleComponent::shape] = -1.0;
   CHECK_FALSE(ks::validate_graph_params(p).ok());
   p = {};
-  p.w_body = std::nan("");
+  p.weights[ks::StyleComponent::body] = std::nan("");
   CHECK_FALSE(ks::validate_graph_params(p).ok());
   p = {};
-  p.w_body = p.w_effort = p.w_shape = p.w_space = 0.0;
+  p.weights.w = {0.0, 0.0, 0.0, 0.0};
   CHECK_FALSE(ks::validate_graph_params(p).ok());
   p.method = GraphMethod::mg;  // MG does not use the weights
   CHECK(ks::validate_graph_params(p).ok());
   p.method = GraphMethod::lmamg27;
-  p.w_space = 1.0;  // the only positive weight is the one the ablation drops
+  p.weights[ks::StyleComponent::space] =
+      1.0;  // the only positive weight is the one the ablation drops
   CHECK_FALSE(ks::validate_graph_params(p).ok());
   p.method = static_cast<GraphMethod>(7);
-  p.w_body = 1.0;
+  p.weights[ks::StyleComponent::body] = 1.0;
   CHECK_FALSE(ks::validate_graph_params(p).ok());
 
   CHECK(ks::parse_graph_method("lmamg27").ok());
@@ -141,19 +164,19 @@ TEST_CASE("thresholds keep P >= T_MG and, for LMA MG, S >= T_LMA") {
 
   // Weights: BODY alone makes row 70's S = 0.6, EFFORT alone 1.0.
   ks::GraphParams body = params(GraphMethod::lmamg, 0.9, 0.95);
-  body.w_effort = body.w_shape = body.w_space = 0.0;
+  body.weights.w = {1.0, 0.0, 0.0, 0.0};
   CHECK(passing(body) == 0);
   ks::GraphParams effort = body;
-  effort.w_body = 0.0;
-  effort.w_effort = 2.0;
+  effort.weights[ks::StyleComponent::body] = 0.0;
+  effort.weights[ks::StyleComponent::effort] = 2.0;
   CHECK(passing(effort) == 1);
   // Weights 1:1:2:0 on row 70: (0.6 + 1.0 + 1.6) / 4 = 0.8; on row 75 (NaN SPACE, weight 0):
   // 0.9; rows 20 and 30 have S = 0.85 and 0.8.
   ks::GraphParams uneven = params(GraphMethod::lmamg, 0.9, 0.8);
-  uneven.w_body = 1.0;
-  uneven.w_effort = 1.0;
-  uneven.w_shape = 2.0;
-  uneven.w_space = 0.0;
+  uneven.weights[ks::StyleComponent::body] = 1.0;
+  uneven.weights[ks::StyleComponent::effort] = 1.0;
+  uneven.weights[ks::StyleComponent::shape] = 2.0;
+  uneven.weights[ks::StyleComponent::space] = 0.0;
   CHECK(passing(uneven) == 4);
 }
 
@@ -263,8 +286,8 @@ BruteForce brute_force(const ks::CandidateTable& t, const std::vector<int32_t>& 
   for (size_t r = 0; r < t.size(); ++r) {
     bool ok = t.posture[r] >= static_cast<float>(p.t_mg);
     if (p.method != ks::GraphMethod::mg) {
-      const double w[4] = {p.w_body, p.w_effort, p.w_shape,
-                           p.method == ks::GraphMethod::lmamg27 ? 0.0 : p.w_space};
+      const double w[4] = {p.weights.w[0], p.weights.w[1], p.weights.w[2],
+                           p.method == ks::GraphMethod::lmamg27 ? 0.0 : p.weights.w[3]};
       const double sum = w[0] + w[1] + w[2] + w[3];
       const double s =
           (w[0] * t.s_body[r] + w[1] * t.s_effort[r] + w[2] * t.s_shape[r] + w[3] * t.s_space[r]) /

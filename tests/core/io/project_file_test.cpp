@@ -66,10 +66,7 @@ Project sample_project(const fs::path& dir) {
   p.label_rule = "regex:^(?:.*_)?([a-z]+)_\\d+$";
   p.graph.t_mg = 0.85;
   p.graph.t_lma = 0.7;
-  p.graph.w_body = 0.1;
-  p.graph.w_effort = 0.2;
-  p.graph.w_shape = 0.3;
-  p.graph.w_space = 0.4;
+  p.graph.weights.w = {0.1, 0.2, 0.3, 0.4};
   p.graph.method = GraphMethod::lmamg27;
   p.policy.kind = PolicyKind::random;
   p.policy.seed = 18446744073709551557ull;  // needs all 64 bits
@@ -143,10 +140,7 @@ TEST_CASE("every field of a project survives a save and a load") {
   CHECK(q.label_rule == p.label_rule);
   CHECK(q.graph.t_mg == p.graph.t_mg);
   CHECK(q.graph.t_lma == p.graph.t_lma);
-  CHECK(q.graph.w_body == p.graph.w_body);
-  CHECK(q.graph.w_effort == p.graph.w_effort);
-  CHECK(q.graph.w_shape == p.graph.w_shape);
-  CHECK(q.graph.w_space == p.graph.w_space);
+  CHECK(q.graph.weights.w == std::array<double, 4>{0.1, 0.2, 0.3, 0.4});
   CHECK(q.graph.method == p.graph.method);
   CHECK(q.policy.kind == p.policy.kind);
   CHECK(q.policy.seed == p.policy.seed);
