@@ -1,6 +1,5 @@
 #include "core/analysis/candidates.h"
 
-#include <limits>
 #include <string>
 
 namespace ks {

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "core/analysis/posture_distance.h"
+#include "core/analysis/style.h"
 
 namespace ks {
 namespace {

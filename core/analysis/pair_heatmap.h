@@ -22,13 +22,15 @@
 #include <vector>
 
 #include "core/analysis/candidates.h"
-#include "core/analysis/style.h"
+#include "core/analysis/style_options.h"
 #include "core/base/result.h"
 #include "core/jobs/progress.h"
 #include "core/jobs/thread_pool.h"
-#include "core/motion/canonical_motion.h"
 
 namespace ks {
+
+struct CanonicalMotion;
+struct StyleVectors;
 
 /// Default largest number of cells along each side of a heatmap.
 inline constexpr int kHeatmapDefaultCells = 256;

@@ -1,5 +1,6 @@
 #include "core/analysis/posture_blocks.h"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -54,6 +55,95 @@ bool anchor_is_valid(const PostureLibrary& lib, int64_t g) {
   return local >= kWindowHalfWidth && local < n - kWindowHalfWidth;
 }
 
+// Per-frame sums over the 16 joints, and their 35-frame window sums at the valid anchors.
+struct FrameSums {
+  std::vector<double> x, z;                // Σ_joints x and z of each frame
+  std::vector<double> window_x, window_z;  // window sums of x and z (0 at invalid anchors)
+};
+
+// The frame and window sums, and the library's per-anchor spread.
+FrameSums sum_frames(const CentredFrames& cf, PostureLibrary& lib) {
+  const int64_t frames = lib.frame_count;
+  FrameSums sums;
+  sums.x.assign(frames, 0.0);
+  sums.z.assign(frames, 0.0);
+  std::vector<double> squares(frames, 0.0);
+  for (int64_t g = 0; g < frames; ++g) {
+    for (int r = 0; r < kRoleCount; ++r) {
+      const size_t k = static_cast<size_t>(g) * kRoleCount + r;
+      sums.x[g] += cf.x[k];
+      sums.z[g] += cf.z[k];
+      squares[g] += cf.x[k] * cf.x[k] + cf.y[k] * cf.y[k] + cf.z[k] * cf.z[k];
+    }
+  }
+  sums.window_x.assign(frames, 0.0);
+  sums.window_z.assign(frames, 0.0);
+  lib.spread.assign(frames, std::numeric_limits<double>::infinity());
+  for (int64_t g = 0; g < frames; ++g) {
+    if (!anchor_is_valid(lib, g)) continue;
+    double sx = 0.0, sz = 0.0, sq = 0.0;
+    for (int64_t f = g - kWindowHalfWidth; f <= g + kWindowHalfWidth; ++f) {
+      sx += sums.x[f];
+      sz += sums.z[f];
+      sq += squares[f];
+    }
+    sums.window_x[g] = sx;
+    sums.window_z[g] = sz;
+    lib.spread[g] = sq - (sx * sx + sz * sz) / kWindowPoints;
+  }
+  return sums;
+}
+
+// Packs the frames of one block, with one origin per clip segment inside the block: the
+// segment's mean horizontal position.
+void pack_block(const PostureLibrary& lib, const CentredFrames& cf, const FrameSums& sums,
+                PostureBlock& blk) {
+  const int64_t nf = blk.frame_end - blk.frame_begin;
+  blk.coords.resize(static_cast<size_t>(nf) * 3 * kRoleCount);
+  blk.partners.resize(static_cast<size_t>(2 * nf) * 2 * kRoleCount);
+  Eigen::Map<Eigen::MatrixXf> coords(blk.coords.data(), nf, 3 * kRoleCount);
+  Eigen::Map<Eigen::MatrixXf> partners(blk.partners.data(), 2 * nf, 2 * kRoleCount);
+  blk.sum_x.assign(nf, 0.0);
+  blk.sum_z.assign(nf, 0.0);
+  blk.origin_x.assign(nf, 0.0);
+  blk.origin_z.assign(nf, 0.0);
+  int64_t seg = blk.frame_begin;
+  while (seg < blk.frame_end) {
+    const int32_t clip = lib.clip_of_frame[seg];
+    const int64_t seg_end = std::min(blk.frame_end, lib.clip_begin[clip + 1]);
+    double ox = 0.0, oz = 0.0;
+    for (int64_t g = seg; g < seg_end; ++g) {
+      ox += sums.x[g];
+      oz += sums.z[g];
+    }
+    const double count = static_cast<double>(seg_end - seg) * kRoleCount;
+    ox /= count;
+    oz /= count;
+    for (int64_t g = seg; g < seg_end; ++g) {
+      const int64_t row = g - blk.frame_begin;
+      for (int r = 0; r < kRoleCount; ++r) {
+        const size_t k = static_cast<size_t>(g) * kRoleCount + r;
+        const float x = static_cast<float>(cf.x[k] - ox);
+        const float z = static_cast<float>(cf.z[k] - oz);
+        coords(row, r) = x;
+        coords(row, kRoleCount + r) = z;
+        coords(row, 2 * kRoleCount + r) = static_cast<float>(cf.y[k]);
+        partners(row, r) = x;
+        partners(row, kRoleCount + r) = z;
+        partners(nf + row, r) = z;
+        partners(nf + row, kRoleCount + r) = -x;
+      }
+      if (std::isfinite(lib.spread[g])) {
+        blk.sum_x[row] = sums.window_x[g] - kWindowPoints * ox;
+        blk.sum_z[row] = sums.window_z[g] - kWindowPoints * oz;
+      }
+      blk.origin_x[row] = cf.clip_mean_x[clip] + ox;
+      blk.origin_z[row] = cf.clip_mean_z[clip] + oz;
+    }
+    seg = seg_end;
+  }
+}
+
 }  // namespace
 
 PostureLibrary prepare_posture_library(std::span<const CanonicalMotion> clips, int block_anchors) {
@@ -65,87 +155,21 @@ PostureLibrary prepare_posture_library(std::span<const CanonicalMotion> clips, i
                              static_cast<int32_t>(c));
     lib.clip_begin.push_back(lib.clip_begin.back() + clips[c].frame_count);
   }
-  const int64_t F = lib.clip_begin.back();
-  lib.frame_count = F;
-  const CentredFrames cf = centre_frames(clips, F);
+  const int64_t frames = lib.clip_begin.back();
+  lib.frame_count = frames;
+  const CentredFrames cf = centre_frames(clips, frames);
+  const FrameSums sums = sum_frames(cf, lib);
 
-  // Per-frame sums over the 16 joints, then 35-frame window sums per valid anchor.
-  std::vector<double> fx(F, 0.0), fz(F, 0.0), fq(F, 0.0);
-  for (int64_t g = 0; g < F; ++g) {
-    for (int r = 0; r < kRoleCount; ++r) {
-      const size_t k = static_cast<size_t>(g) * kRoleCount + r;
-      fx[g] += cf.x[k];
-      fz[g] += cf.z[k];
-      fq[g] += cf.x[k] * cf.x[k] + cf.y[k] * cf.y[k] + cf.z[k] * cf.z[k];
-    }
-  }
-  std::vector<double> wx(F, 0.0), wz(F, 0.0);
-  lib.spread.assign(F, std::numeric_limits<double>::infinity());
-  for (int64_t g = 0; g < F; ++g) {
-    if (!anchor_is_valid(lib, g)) continue;
-    double sx = 0.0, sz = 0.0, sq = 0.0;
-    for (int64_t f = g - kWindowHalfWidth; f <= g + kWindowHalfWidth; ++f) {
-      sx += fx[f];
-      sz += fz[f];
-      sq += fq[f];
-    }
-    wx[g] = sx;
-    wz[g] = sz;
-    lib.spread[g] = sq - (sx * sx + sz * sz) / kWindowPoints;
-  }
-
-  const int64_t block_count = (F + block_anchors - 1) / block_anchors;
+  const int64_t block_count = (frames + block_anchors - 1) / block_anchors;
   lib.blocks.resize(static_cast<size_t>(block_count));
   const int64_t reach = kWindowHalfWidth + 1;  // window half width plus the one-anchor halo
   for (int64_t b = 0; b < block_count; ++b) {
     PostureBlock& blk = lib.blocks[b];
     blk.anchor_begin = b * block_anchors;
-    blk.anchor_end = std::min(F, blk.anchor_begin + block_anchors);
+    blk.anchor_end = std::min(frames, blk.anchor_begin + block_anchors);
     blk.frame_begin = std::max<int64_t>(0, blk.anchor_begin - reach);
-    blk.frame_end = std::min(F, blk.anchor_end + reach);
-    const int64_t nf = blk.frame_end - blk.frame_begin;
-    blk.coords.resize(nf, 3 * kRoleCount);
-    blk.partners.resize(2 * nf, 2 * kRoleCount);
-    blk.sum_x.assign(nf, 0.0);
-    blk.sum_z.assign(nf, 0.0);
-    blk.origin_x.assign(nf, 0.0);
-    blk.origin_z.assign(nf, 0.0);
-    // One origin per clip segment inside the block: the segment's mean horizontal position.
-    int64_t seg = blk.frame_begin;
-    while (seg < blk.frame_end) {
-      const int32_t clip = lib.clip_of_frame[seg];
-      const int64_t seg_end = std::min(blk.frame_end, lib.clip_begin[clip + 1]);
-      double ox = 0.0, oz = 0.0;
-      for (int64_t g = seg; g < seg_end; ++g) {
-        ox += fx[g];
-        oz += fz[g];
-      }
-      const double count = static_cast<double>(seg_end - seg) * kRoleCount;
-      ox /= count;
-      oz /= count;
-      for (int64_t g = seg; g < seg_end; ++g) {
-        const int64_t row = g - blk.frame_begin;
-        for (int r = 0; r < kRoleCount; ++r) {
-          const size_t k = static_cast<size_t>(g) * kRoleCount + r;
-          const float x = static_cast<float>(cf.x[k] - ox);
-          const float z = static_cast<float>(cf.z[k] - oz);
-          blk.coords(row, r) = x;
-          blk.coords(row, kRoleCount + r) = z;
-          blk.coords(row, 2 * kRoleCount + r) = static_cast<float>(cf.y[k]);
-          blk.partners(row, r) = x;
-          blk.partners(row, kRoleCount + r) = z;
-          blk.partners(nf + row, r) = z;
-          blk.partners(nf + row, kRoleCount + r) = -x;
-        }
-        if (std::isfinite(lib.spread[g])) {
-          blk.sum_x[row] = wx[g] - kWindowPoints * ox;
-          blk.sum_z[row] = wz[g] - kWindowPoints * oz;
-        }
-        blk.origin_x[row] = cf.clip_mean_x[clip] + ox;
-        blk.origin_z[row] = cf.clip_mean_z[clip] + oz;
-      }
-      seg = seg_end;
-    }
+    blk.frame_end = std::min(frames, blk.anchor_end + reach);
+    pack_block(lib, cf, sums, blk);
   }
   return lib;
 }

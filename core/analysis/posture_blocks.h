@@ -9,7 +9,6 @@
 // translation, so each block may use its own origin; the origin is added back into x0/z0).
 // Heights are centred by one library-wide constant (D is not invariant to vertical shifts).
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -32,11 +31,12 @@ struct PostureBlock {
   int64_t frame_begin = 0;
   /// One past the last packed frame.
   int64_t frame_end = 0;
-  /// Packed frames × 48 floats: x of the 16 joints, then z, then y, in block coordinates.
-  Eigen::MatrixXf coords;
-  /// 2·packed frames × 32 floats: rows [x z] of every frame, then rows [z −x], so one GEMM of
-  /// coords' first 32 columns with it gives Σ xx′+zz′ and Σ xz′−zx′ side by side.
-  Eigen::MatrixXf partners;
+  /// Packed frames × 48 floats, column-major (column c starts at c · packed frames): x of the
+  /// 16 joints, then z, then y, in block coordinates.
+  std::vector<float> coords;
+  /// 2·packed frames × 32 floats, column-major: rows [x z] of every frame, then rows [z −x], so
+  /// one GEMM of coords' first 32 columns with it gives Σ xx′+zz′ and Σ xz′−zx′ side by side.
+  std::vector<float> partners;
   /// Per packed frame as an anchor: window sum of x in block coordinates (0 if invalid).
   std::vector<double> sum_x;
   /// Per packed frame as an anchor: window sum of z in block coordinates (0 if invalid).

@@ -94,9 +94,14 @@ class TileKernel {
     ensure_size(scratch_.g3, static_cast<size_t>(row_frames_ * col_frames_));
     Eigen::Map<RowMatrixF> g12(scratch_.g12.data(), row_frames_, 2 * col_frames_);
     Eigen::Map<RowMatrixF> g3(scratch_.g3.data(), row_frames_, col_frames_);
-    g12.noalias() = rows_.coords.leftCols(2 * kRoleCount) * cols_.partners.transpose();
-    g3.noalias() =
-        rows_.coords.rightCols(kRoleCount) * cols_.coords.rightCols(kRoleCount).transpose();
+    const Eigen::Map<const Eigen::MatrixXf> row_coords(rows_.coords.data(), row_frames_,
+                                                       3 * kRoleCount);
+    const Eigen::Map<const Eigen::MatrixXf> col_coords(cols_.coords.data(), col_frames_,
+                                                       3 * kRoleCount);
+    const Eigen::Map<const Eigen::MatrixXf> col_partners(cols_.partners.data(), 2 * col_frames_,
+                                                         2 * kRoleCount);
+    g12.noalias() = row_coords.leftCols(2 * kRoleCount) * col_partners.transpose();
+    g3.noalias() = row_coords.rightCols(kRoleCount) * col_coords.rightCols(kRoleCount).transpose();
     out_.gemm_seconds += seconds_since(t0);
   }
 

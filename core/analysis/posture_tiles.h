@@ -20,9 +20,10 @@
 #include "core/base/result.h"
 #include "core/jobs/progress.h"
 #include "core/jobs/thread_pool.h"
-#include "core/motion/canonical_motion.h"
 
 namespace ks {
+
+struct CanonicalMotion;
 
 /// What the library posture analysis does and where it reports.
 struct PostureOptions {

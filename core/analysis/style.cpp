@@ -53,28 +53,6 @@ Status check_pairs(const StyleVectors& a, const StyleVectors& b,
 
 }  // namespace
 
-Status validate_style_options(const StyleOptions& o) {
-  const auto& b = o.layout.begin;
-  if (b[0] != 0 || b[kC] != kLmaFeatureCount)
-    return Error{"component layout must start at phi1 and end at phi114"};
-  for (int c = 0; c < kC; ++c) {
-    if (b[c + 1] <= b[c]) return Error{"component layout boundaries must be strictly increasing"};
-  }
-  if (!(o.sigma > 0.0) || o.sigma > 100.0)
-    return Error{"style smoothing sigma must be in (0, 100] windows"};
-  if (o.mapping == SimilarityMapping::minmax) {
-    for (int c = 0; c < kC; ++c) {
-      if (!(o.range.max[c] > o.range.min[c]) || !std::isfinite(o.range.max[c]) ||
-          !std::isfinite(o.range.min[c])) {
-        return Error{
-            "minmax similarity needs a fitted correlation range with max > min for every "
-            "component"};
-      }
-    }
-  }
-  return Ok{};
-}
-
 Result<StyleVectors> style_vectors(const LmaFeatures& f, const ZScoreStats& stats,
                                    const StyleOptions& o) {
   if (Status s = validate_style_options(o); !s) return s.error();
@@ -244,17 +222,6 @@ Result<DenseStyleBlock> dense_similarity(const StyleVectors& a, const StyleVecto
                      .block(a0 - ea0, b0 - eb0, a1 - a0 + 1, b1 - b0 + 1);
   }
   return block;
-}
-
-double combined_similarity(const std::array<double, kStyleComponentCount>& s,
-                           const StyleWeights& weights) {
-  double sum = 0.0, total = 0.0;
-  for (int c = 0; c < kC; ++c) {
-    if (weights.w[c] == 0.0) continue;
-    sum += weights.w[c] * s[c];
-    total += weights.w[c];
-  }
-  return total > 0.0 ? sum / total : 0.0;
 }
 
 }  // namespace ks

@@ -39,53 +39,60 @@ void MotionGraphBuilder::find_mg_reducible() {
     for (int32_t p = next - base + 1; p > 0; p -= p & -p) m = std::max(m, tree[base + p - 1]);
     return m;
   };
-  mg_ = MgReducible{};
+  mg_reducible_ = MgReducible{};
   mg_chunk_begin_.assign(1, 0);
   size_t chunk = 0;
   for (int32_t c = 0; c < clips; ++c) {
     const int32_t first = lib.clip_node_begin[c], last = lib.clip_node_begin[c + 1];
-    const size_t clip_start = mg_.src.size();
+    const size_t clip_start = mg_reducible_.src.size();
     for (int32_t v = last - 1; v >= first; --v) {
       for (int32_t k = lib.row_begin[v]; k < lib.row_begin[v + 1]; ++k) {
         const int32_t next = lib.next_node[k];
         if (next < 0) continue;
         const float dominator = prefix_max(next);
         if (lib.posture[k] > dominator) {
-          mg_.src.push_back(v);
-          mg_.next.push_back(next);
-          mg_.posture.push_back(lib.posture[k]);
-          mg_.dominator.push_back(dominator);
+          mg_reducible_.src.push_back(v);
+          mg_reducible_.next.push_back(next);
+          mg_reducible_.posture.push_back(lib.posture[k]);
+          mg_reducible_.dominator.push_back(dominator);
           insert(next, lib.posture[k]);
         }
       }
     }
     // Clear what this clip inserted (an entry that did not raise a prefix maximum left none).
-    for (size_t e = clip_start; e < mg_.src.size(); ++e) insert(mg_.next[e], kNone);
+    for (size_t e = clip_start; e < mg_reducible_.src.size(); ++e) insert(mg_reducible_.next[e], kNone);
     if (c + 1 == chunk_clip_begin_[chunk + 1]) {
-      mg_chunk_begin_.push_back(static_cast<int32_t>(mg_.src.size()));
+      mg_chunk_begin_.push_back(static_cast<int32_t>(mg_reducible_.src.size()));
       ++chunk;
     }
   }
 }
 
-// At most one reduced edge per entry, plus one slot the branch-free loops may write past the
-// last.
+namespace {
+
+// Room for `edges` reduced edges (at most one per entry), plus one slot the branch-free loops
+// may write past the last.
+void reserve_reduced(std::vector<int32_t>& src, std::vector<int32_t>& next, size_t edges) {
+  if (src.size() < edges + 1) {
+    src.resize(edges + 1);
+    next.resize(edges + 1);
+  }
+}
+
+}  // namespace
+
 void MotionGraphBuilder::reduce_mg_chunk(int64_t item, float t_mg) {
   Chunk& ch = chunks_[item];
   const int32_t e0 = mg_chunk_begin_[item], e1 = mg_chunk_begin_[item + 1];
-  const size_t need = static_cast<size_t>(e1 - e0) + 1;
-  if (ch.src.size() < need) {
-    ch.src.resize(need);
-    ch.next.resize(need);
-  }
+  reserve_reduced(ch.src, ch.next, static_cast<size_t>(e1 - e0));
   // Filled through raw pointers so the loop keeps its state in registers.
   int32_t* red_src = ch.src.data();
   int32_t* red_next = ch.next.data();
   size_t reduced = 0;
-  const int32_t* src = mg_.src.data();
-  const int32_t* next = mg_.next.data();
-  const float* p = mg_.posture.data();
-  const float* dominator = mg_.dominator.data();
+  const int32_t* src = mg_reducible_.src.data();
+  const int32_t* next = mg_reducible_.next.data();
+  const float* p = mg_reducible_.posture.data();
+  const float* dominator = mg_reducible_.dominator.data();
   for (int32_t e = e0; e < e1; ++e) {
     red_src[reduced] = src[e];
     red_next[reduced] = next[e];
@@ -107,11 +114,7 @@ void MotionGraphBuilder::reduce_lma_chunk(int64_t item, const uint8_t* pass) {
   const int32_t* row_begin = lib.row_begin.data();
   const int32_t r0 = row_begin[lib.clip_node_begin[c0]];
   const int32_t r1 = row_begin[lib.clip_node_begin[c1]];
-  const size_t need = static_cast<size_t>(ch.playable) + 1;
-  if (ch.src.size() < need) {
-    ch.src.resize(need);
-    ch.next.resize(need);
-  }
+  reserve_reduced(ch.src, ch.next, static_cast<size_t>(ch.playable));
   int32_t* red_src = ch.src.data();
   int32_t* red_next = ch.next.data();
   size_t reduced = 0;

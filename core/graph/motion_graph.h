@@ -25,7 +25,7 @@
 
 #include "core/analysis/candidates.h"
 #include "core/analysis/posture_distance.h"
-#include "core/analysis/style.h"
+#include "core/analysis/style_options.h"
 #include "core/base/result.h"
 #include "core/graph/strongly_connected.h"
 #include "core/jobs/thread_pool.h"
@@ -280,7 +280,7 @@ class MotionGraphBuilder {
   std::shared_ptr<GraphLibrary> library_;
   std::vector<int32_t> chunk_clip_begin_;
   std::vector<Chunk> chunks_;
-  MgReducible mg_;
+  MgReducible mg_reducible_;
   std::vector<int32_t> mg_chunk_begin_;
   // 1 for entries with a node to continue at, 0 for unplayable ones.
   std::vector<uint8_t> playable_;
