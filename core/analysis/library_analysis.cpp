@@ -22,15 +22,12 @@ int64_t LibraryAnalysis::frame_count() const {
   return n;
 }
 
-Result<LibraryAnalysis> analyze_library(const std::vector<std::string>& inputs,
-                                        const LibraryAnalysisOptions& options) {
-  if (!(options.min_posture >= 0 && options.min_posture <= 1))
-    return Error{"the posture floor must be between 0 and 1"};
-  const auto start = std::chrono::steady_clock::now();
-  ThreadPool& pool = options.pool ? *options.pool : shared_thread_pool();
-  LibraryAnalysis out;
+namespace {
 
-  // Load: one slot per file, filled in parallel, merged in file order.
+// Load: one slot per file, filled in parallel, merged in file order; clips without a window
+// become warnings.
+Status load_library(const std::vector<std::string>& inputs, const LibraryAnalysisOptions& options,
+                    ThreadPool& pool, LibraryAnalysis& out) {
   std::vector<std::string> paths = find_bvh_files(inputs, out.warnings);
   LoadOptions load = options.load;
   load.fps = 30.0;
@@ -72,18 +69,12 @@ Result<LibraryAnalysis> analyze_library(const std::vector<std::string>& inputs,
     out.motions.push_back(std::move(r->clip));
     out.canonical.push_back(std::move(canonical[i]));
   }
-  loaded.clear();
-  out.seconds.load = seconds_since(start);
-  if (out.clips.empty()) {
-    // Say why, file by file: that is what the user has to fix.
-    std::string why = "no clip could be analysed (no readable BVH file with a 35-frame window)";
-    for (size_t k = 0; k < out.warnings.size() && k < 5; ++k) why += "\n  " + out.warnings[k];
-    if (out.warnings.size() > 5)
-      why += "\n  ... and " + std::to_string(out.warnings.size() - 5) + " more";
-    return Error{why};
-  }
+  return Ok{};
+}
 
-  // Posture.
+// Posture: the candidates and the distance range.
+Status analyze_library_posture(const LibraryAnalysisOptions& options, ThreadPool& pool,
+                               LibraryAnalysis& out) {
   const auto posture_start = std::chrono::steady_clock::now();
   PostureOptions posture;
   posture.min_posture = options.min_posture;
@@ -99,22 +90,50 @@ Result<LibraryAnalysis> analyze_library(const std::vector<std::string>& inputs,
   out.window_pairs = p->window_pairs;
   out.posture_stats = p->stats;
   out.seconds.posture = seconds_since(posture_start);
+  return Ok{};
+}
 
-  // Style.
+// Style: the four similarities of every candidate.
+Status analyze_library_lma(const LibraryAnalysisOptions& options, ThreadPool& pool,
+                           LibraryAnalysis& out) {
+  const auto lma_start = std::chrono::steady_clock::now();
+  if (options.progress) options.progress->lma.start(1);
+  StyleLibraryOptions style;
+  style.pool = &pool;
+  style.cancel = options.cancel;
+  Result<LibraryStyle> s = analyze_library_style(out.canonical, style);
+  if (!s) return cancel_requested(options.cancel) ? Error{"analysis cancelled"} : s.error();
+  Status filled = fill_style_columns(out.candidates, s->vectors, style);
+  if (!filled)
+    return cancel_requested(options.cancel) ? Error{"analysis cancelled"} : filled.error();
+  out.style_stats = s->stats;
+  if (options.progress) options.progress->lma.advance();
+  out.seconds.lma = seconds_since(lma_start);
+  return Ok{};
+}
+
+}  // namespace
+
+Result<LibraryAnalysis> analyze_library(const std::vector<std::string>& inputs,
+                                        const LibraryAnalysisOptions& options) {
+  if (!(options.min_posture >= 0 && options.min_posture <= 1))
+    return Error{"the posture floor must be between 0 and 1"};
+  const auto start = std::chrono::steady_clock::now();
+  ThreadPool& pool = options.pool ? *options.pool : shared_thread_pool();
+  LibraryAnalysis out;
+  if (Status s = load_library(inputs, options, pool, out); !s) return s.error();
+  out.seconds.load = seconds_since(start);
+  if (out.clips.empty()) {
+    // Say why, file by file: that is what the user has to fix.
+    std::string why = "no clip could be analysed (no readable BVH file with a 35-frame window)";
+    for (size_t k = 0; k < out.warnings.size() && k < 5; ++k) why += "\n  " + out.warnings[k];
+    if (out.warnings.size() > 5)
+      why += "\n  ... and " + std::to_string(out.warnings.size() - 5) + " more";
+    return Error{why};
+  }
+  if (Status s = analyze_library_posture(options, pool, out); !s) return s.error();
   if (options.style) {
-    const auto lma_start = std::chrono::steady_clock::now();
-    if (options.progress) options.progress->lma.start(1);
-    StyleLibraryOptions style;
-    style.pool = &pool;
-    style.cancel = options.cancel;
-    Result<LibraryStyle> s = analyze_library_style(out.canonical, style);
-    if (!s) return cancel_requested(options.cancel) ? Error{"analysis cancelled"} : s.error();
-    Status filled = fill_style_columns(out.candidates, s->vectors, style);
-    if (!filled)
-      return cancel_requested(options.cancel) ? Error{"analysis cancelled"} : filled.error();
-    out.style_stats = s->stats;
-    if (options.progress) options.progress->lma.advance();
-    out.seconds.lma = seconds_since(lma_start);
+    if (Status s = analyze_library_lma(options, pool, out); !s) return s.error();
   }
   out.seconds.total = seconds_since(start);
   return out;

@@ -154,30 +154,20 @@ std::vector<Vec3> smooth_point_reflected(const std::vector<Vec3>& x, int stride,
   return out;
 }
 
-Result<LmaKinematics> compute_kinematics(const CanonicalMotion& m, const KinematicsOptions& o,
-                                         double deceleration_threshold) {
-  if (Status s = validate_motion(m, 2); !s) return s.error();
-  if (!(o.smoothing_sigma >= 0.0) || !std::isfinite(o.smoothing_sigma) ||
-      o.smoothing_sigma > 100.0) {
-    return Error{"pre-smoothing sigma must be between 0 and 100 frames"};
-  }
-  if (!(o.path_min_speed >= 0.0) || !std::isfinite(o.path_min_speed)) {
-    return Error{"path minimum speed must be a finite non-negative number"};
-  }
-  const int n = m.frame_count;
-  const double fps = m.fps;
-  LmaKinematics k;
-  k.frame_count = n;
-  k.fps = fps;
+namespace {
 
-  // Derivatives (C-05) of raw and, where C-06 asks for it, pre-smoothed positions.
+// Derivatives (C-05) of raw and, where C-06 asks for it, pre-smoothed positions: k's velocity
+// and acceleration, and the smoothed velocity and jerk the peaks and jerk read.
+void derivatives(const CanonicalMotion& m, const KinematicsOptions& o, LmaKinematics& k,
+                 std::vector<Vec3>& v_smooth, std::vector<Vec3>& j_smooth) {
+  const double fps = m.fps;
   const bool any_smoothing = o.smoothing != PreSmoothing::none;
   const std::vector<Vec3> smoothed =
       any_smoothing ? smooth_point_reflected(m.positions, kRoleCount, o.smoothing_sigma)
                     : m.positions;
-  const std::vector<Vec3> v_smooth = gradient(smoothed, kRoleCount, fps);
+  v_smooth = gradient(smoothed, kRoleCount, fps);
   const std::vector<Vec3> a_smooth = gradient(v_smooth, kRoleCount, fps);
-  const std::vector<Vec3> j_smooth = gradient(a_smooth, kRoleCount, fps);
+  j_smooth = gradient(a_smooth, kRoleCount, fps);
   if (o.smoothing == PreSmoothing::all) {
     k.velocity = v_smooth;
     k.acceleration = a_smooth;
@@ -185,8 +175,12 @@ Result<LmaKinematics> compute_kinematics(const CanonicalMotion& m, const Kinemat
     k.velocity = gradient(m.positions, kRoleCount, fps);
     k.acceleration = gradient(k.velocity, kRoleCount, fps);
   }
+}
 
-  // Deceleration peaks (C-20), detected once on the whole clip; the end frames never count.
+// Deceleration peaks (C-20), detected once on the whole clip; the end frames never count.
+void deceleration_peaks(const std::vector<Vec3>& v_smooth, double fps, double threshold,
+                        LmaKinematics& k) {
+  const int n = k.frame_count;
   k.peak_speed.resize(n);
   for (int t = 0; t < n; ++t)
     k.peak_speed[t] = v_smooth[static_cast<size_t>(t) * kRoleCount + kPelvis].norm();
@@ -198,12 +192,17 @@ Result<LmaKinematics> compute_kinematics(const CanonicalMotion& m, const Kinemat
   k.peak.assign(n, 0.0);
   for (int t = 1; t + 1 < n; ++t) {
     const double d = k.deceleration[t];
-    if (d > deceleration_threshold && d > k.deceleration[t - 1] && d >= k.deceleration[t + 1]) {
+    if (d > threshold && d > k.deceleration[t - 1] && d >= k.deceleration[t + 1]) {
       k.peak[t] = 1.0;
     }
   }
+}
 
-  // Jerk (C-16).
+// Jerk (C-16), then the root-relative limb velocities (C-17 alternative), which come after the
+// jerk because it stays world.
+void jerk_and_relative_velocity(const std::vector<Vec3>& j_smooth, const KinematicsOptions& o,
+                                LmaKinematics& k) {
+  const int n = k.frame_count;
   k.jerk.resize(n);
   const Role jerk_roles[] = {Role::pelvis, Role::l_hand, Role::r_hand, Role::l_foot, Role::r_foot};
   const int jerk_count = o.jerk == JerkSource::pelvis ? 1 : 5;
@@ -214,8 +213,6 @@ Result<LmaKinematics> compute_kinematics(const CanonicalMotion& m, const Kinemat
     }
     k.jerk[t] = s / jerk_count;
   }
-
-  // Root-relative limb velocities (C-17 alternative) are taken after the jerk, which stays world.
   if (o.root_relative_velocity) {
     for (int t = 0; t < n; ++t) {
       const size_t base = static_cast<size_t>(t) * kRoleCount;
@@ -226,8 +223,11 @@ Result<LmaKinematics> compute_kinematics(const CanonicalMotion& m, const Kinemat
       }
     }
   }
+}
 
-  // Centroid (C-07).
+// Centroid (C-07).
+void centroids(const CanonicalMotion& m, const KinematicsOptions& o, LmaKinematics& k) {
+  const int n = k.frame_count;
   k.centroid.resize(n);
   for (int t = 0; t < n; ++t) {
     Vec3 c = Vec3::Zero();
@@ -242,15 +242,18 @@ Result<LmaKinematics> compute_kinematics(const CanonicalMotion& m, const Kinemat
     }
     k.centroid[t] = c;
   }
+}
 
-  // Heading (C-08): the hip line, or the pelvis rotation's best axis.
+// Heading (C-08): the hip line, or the pelvis rotation's best axis. Returns the hip line's
+// forward, which the head's axis is always chosen against (f10), whatever C-08 picks.
+std::vector<Vec3> headings(const CanonicalMotion& m, const KinematicsOptions& o, LmaKinematics& k) {
+  const int n = k.frame_count;
   k.forward.resize(n);
   for (int t = 0; t < n; ++t) {
     k.forward[t] =
         facing_from_right_vector(m.position(t, Role::r_hip) - m.position(t, Role::l_hip));
   }
   fill_undefined_directions(k.forward);
-  // The head's forward axis is always chosen against the hip line (f10), whatever C-08 picks.
   const std::vector<Vec3> hip_forward = k.forward;
   if (o.heading == HeadingSource::pelvis_rotation && !m.pelvis_rotations.empty()) {
     const Vec3 axis = signed_axis(best_signed_axis(m.pelvis_rotations, k.forward));
@@ -263,9 +266,14 @@ Result<LmaKinematics> compute_kinematics(const CanonicalMotion& m, const Kinemat
   }
   k.heading.resize(n);
   for (int t = 0; t < n; ++t) k.heading[t] = std::atan2(k.forward[t].x(), k.forward[t].z());
+  return hip_forward;
+}
 
-  // Head facing (f10): the signed principal axis of the head's local frame that best matches the
-  // pelvis forward; without rotations, the shoulder line.
+// Head facing (f10): the signed principal axis of the head's local frame that best matches the
+// pelvis forward; without rotations, the shoulder line.
+void head_facing(const CanonicalMotion& m, const KinematicsOptions& o,
+                 const std::vector<Vec3>& hip_forward, LmaKinematics& k) {
+  const int n = k.frame_count;
   k.head_forward.resize(n);
   if (!m.head_rotations.empty()) {
     k.head_axis = best_signed_axis(m.head_rotations, hip_forward);
@@ -286,8 +294,12 @@ Result<LmaKinematics> compute_kinematics(const CanonicalMotion& m, const Kinemat
       k.head_forward[t] = h;
     }
   }
+}
 
-  // Body path (C-18) and head angle.
+// Body path (C-18) and head angle, and hand levels (f25) in world vertical (the floor height
+// cancels).
+void path_and_levels(const CanonicalMotion& m, const KinematicsOptions& o, LmaKinematics& k) {
+  const int n = k.frame_count;
   k.path.resize(n);
   k.head_angle.resize(n);
   for (int t = 0; t < n; ++t) {
@@ -297,8 +309,6 @@ Result<LmaKinematics> compute_kinematics(const CanonicalMotion& m, const Kinemat
         vh.norm() >= o.path_min_speed && vh.norm() > kTiny ? Vec3(vh.normalized()) : k.forward[t];
     k.head_angle[t] = std::acos(std::clamp(k.head_forward[t].dot(k.path[t]), -1.0, 1.0));
   }
-
-  // Hand levels (f25) in world vertical; the floor height cancels.
   k.left_level.resize(n);
   k.right_level.resize(n);
   for (int t = 0; t < n; ++t) {
@@ -309,6 +319,31 @@ Result<LmaKinematics> compute_kinematics(const CanonicalMotion& m, const Kinemat
     k.left_level[t] = level(m.position(t, Role::l_hand).y());
     k.right_level[t] = level(m.position(t, Role::r_hand).y());
   }
+}
+
+}  // namespace
+
+Result<LmaKinematics> compute_kinematics(const CanonicalMotion& m, const KinematicsOptions& o,
+                                         double deceleration_threshold) {
+  if (Status s = validate_motion(m, 2); !s) return s.error();
+  if (!(o.smoothing_sigma >= 0.0) || !std::isfinite(o.smoothing_sigma) ||
+      o.smoothing_sigma > 100.0) {
+    return Error{"pre-smoothing sigma must be between 0 and 100 frames"};
+  }
+  if (!(o.path_min_speed >= 0.0) || !std::isfinite(o.path_min_speed)) {
+    return Error{"path minimum speed must be a finite non-negative number"};
+  }
+  LmaKinematics k;
+  k.frame_count = m.frame_count;
+  k.fps = m.fps;
+  std::vector<Vec3> v_smooth, j_smooth;
+  derivatives(m, o, k, v_smooth, j_smooth);
+  deceleration_peaks(v_smooth, m.fps, deceleration_threshold, k);
+  jerk_and_relative_velocity(j_smooth, o, k);
+  centroids(m, o, k);
+  const std::vector<Vec3> hip_forward = headings(m, o, k);
+  head_facing(m, o, hip_forward, k);
+  path_and_levels(m, o, k);
   return k;
 }
 
