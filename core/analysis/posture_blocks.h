@@ -1,7 +1,7 @@
 #pragma once
-// Preparation of the library posture analysis (used by posture_tiles.cpp): all clips laid end to
-// end as one frame sequence, per-anchor window sums in double, and per block of anchors the
-// float coordinate matrices the tile GEMMs multiply.
+// Preparation of the library posture analysis (used by posture_tiles.cpp and the tile kernel):
+// all clips laid end to end as one frame sequence, per-anchor window sums in double, and per
+// block of anchors the float coordinate matrices the tile GEMMs multiply.
 //
 // Precision: D is a small difference of large sums, so the float products must see small
 // coordinates. Horizontal coordinates are centred per clip (in double) and again per block and

@@ -28,6 +28,8 @@ struct CompositionSegment {
   int32_t last = 0;
   /// Number of frames the segment plays.
   int32_t length() const { return last - first + 1; }
+  /// Whether both play the same frames of the same clip.
+  bool operator==(const CompositionSegment&) const = default;
 };
 
 /// The cut between two consecutive segments.
@@ -50,6 +52,8 @@ struct CompositionTransition {
   double z0 = 0.0;
   /// The score the transition was chosen by (P or S; NaN when unknown).
   double score = 0.0;
+  /// Whether every field is equal (a NaN score never is).
+  bool operator==(const CompositionTransition&) const = default;
 };
 
 /// Makes the transition of candidate row `row` of `table` (no range check on `row`).
@@ -67,6 +71,8 @@ struct Composition {
   int64_t frame_count() const;
   /// True when there is no segment.
   bool empty() const { return segments.empty(); }
+  /// Whether both have equal segments and transitions.
+  bool operator==(const Composition&) const = default;
 };
 
 /// Checks a composition against the library's frame counts: clips in range, frames inside the

@@ -94,16 +94,6 @@ double greedy_sequence(int n) {
   return total;
 }
 
-bool same(const Composition& a, const Composition& b) {
-  if (a.segments.size() != b.segments.size()) return false;
-  for (size_t k = 0; k < a.segments.size(); ++k) {
-    if (a.segments[k].clip != b.segments[k].clip || a.segments[k].first != b.segments[k].first ||
-        a.segments[k].last != b.segments[k].last)
-      return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 TEST_CASE("global: missing guide, wrong guide and bad beam width are errors") {
@@ -222,8 +212,8 @@ TEST_CASE("global: same seed, same dance; another seed, another schedule") {
   REQUIRE(a.ok());
   REQUIRE(b.ok());
   REQUIRE(d.ok());
-  CHECK(same(*a, *b));
-  CHECK_FALSE(same(*a, *d));
+  CHECK(*a == *b);
+  CHECK_FALSE(*a == *d);
 }
 
 TEST_CASE("global on the CMU files, for mg and lmamg, drifts no more than highest") {

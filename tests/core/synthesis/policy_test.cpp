@@ -44,18 +44,6 @@ struct Library {
   }
 };
 
-bool same(const ks::Composition& x, const ks::Composition& y) {
-  if (x.segments.size() != y.segments.size()) return false;
-  for (size_t k = 0; k < x.segments.size(); ++k) {
-    const auto &a = x.segments[k], &b = y.segments[k];
-    if (a.clip != b.clip || a.first != b.first || a.last != b.last) return false;
-  }
-  for (size_t k = 0; k < x.transitions.size(); ++k) {
-    if (x.transitions[k].candidate_row != y.transitions[k].candidate_row) return false;
-  }
-  return true;
-}
-
 // Every transition is a kept graph transition and every frame is kept.
 void check_walk(const Library& lib, const ks::Composition& c) {
   REQUIRE(ks::validate_composition(c, lib.frames).ok());
@@ -209,8 +197,8 @@ TEST_CASE("policies are reproducible: same seed, same dance; another seed, anoth
     REQUIRE_MESSAGE(d.ok(), (d.ok() ? "" : d.error().message));
     check_walk(lib, *a);
     check_walk(lib, *d);
-    CHECK(same(*a, *b));
-    CHECK_FALSE(same(*a, *d));
+    CHECK(*a == *b);
+    CHECK_FALSE(*a == *d);
     // Regenerating from a cut is reproducible too.
     ks::Composition head = *a;
     head.segments.resize(11);
@@ -219,7 +207,7 @@ TEST_CASE("policies are reproducible: same seed, same dance; another seed, anoth
     o.seed = 7;
     REQUIRE(ks::extend_composition(lib.graph, lib.table, o, 20, head).ok());
     REQUIRE(ks::extend_composition(lib.graph, lib.table, o, 20, again).ok());
-    CHECK(same(head, again));
+    CHECK(head == again);
     CHECK(head.transitions.size() == 30);
   }
 }
