@@ -121,7 +121,7 @@ TEST_CASE("a CMU dance with its undo and redo history survives state -> project 
   state.library = files;
   state.graph.params.t_mg = 0.7;
   state.graph.params.t_lma = 0.5;
-  state.graph.params.weights[StyleComponent::effort] = 2.0;
+  state.graph.params.weights[ks::StyleComponent::effort] = 2.0;
   state.graph.policy = ks::PolicyKind::random;
   state.graph.seed = 9;
   state.blend.window = 12;
@@ -150,7 +150,7 @@ TEST_CASE("a CMU dance with its undo and redo history survives state -> project 
 
   CHECK(back.library == files);
   CHECK(back.graph.params.t_mg == 0.7);
-  CHECK(back.graph.params.weights[StyleComponent::effort] == 2.0);
+  CHECK(back.graph.params.weights[ks::StyleComponent::effort] == 2.0);
   CHECK(back.graph.policy == ks::PolicyKind::random);
   CHECK(back.graph.seed == 9);
   CHECK(back.graph.transitions == static_cast<int>(editor->composition().transitions.size()));
