@@ -26,20 +26,10 @@ struct GraphSettings {
   int transitions = 12;
   /// Seed of the generated dance.
   uint64_t seed = 1;
+
+  /// Whether the two settings build the same graphs and dances (every field equal).
+  bool operator==(const GraphSettings&) const = default;
 };
-
-/// True when the two parameter sets build the same graphs (every field equal).
-inline bool same_graph_params(const GraphParams& p, const GraphParams& q) {
-  return p.t_mg == q.t_mg && p.t_lma == q.t_lma && p.w_body == q.w_body &&
-         p.w_effort == q.w_effort && p.w_shape == q.w_shape && p.w_space == q.w_space &&
-         p.method == q.method;
-}
-
-/// True when the two settings would build the same graphs and dances.
-inline bool same_settings(const GraphSettings& a, const GraphSettings& b) {
-  return same_graph_params(a.params, b.params) && a.policy == b.policy &&
-         a.transitions == b.transitions && a.seed == b.seed;
-}
 
 // --- similarity map ---------------------------------------------------------------------------
 

@@ -1,5 +1,6 @@
 #include "app/cli/graph_options.h"
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 
@@ -12,7 +13,7 @@ std::set<std::string> graph_option_names(bool with_method) {
 }
 
 bool parse_weights(const std::string& text, GraphParams& params) {
-  double w[4];
+  std::array<double, 4> w{};
   const char* s = text.c_str();
   for (int i = 0; i < 4; ++i) {
     char* end = nullptr;
@@ -22,10 +23,7 @@ bool parse_weights(const std::string& text, GraphParams& params) {
     if (i == 3 && *end != '\0') return false;
     s = end + 1;
   }
-  params.w_body = w[0];
-  params.w_effort = w[1];
-  params.w_shape = w[2];
-  params.w_space = w[3];
+  params.weights.w = w;
   return true;
 }
 

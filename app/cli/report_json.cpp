@@ -24,7 +24,7 @@ ordered_json graph_params_json(const GraphParams& params) {
   return {{"method", graph_method_name(params.method)},
           {"tmg", params.t_mg},
           {"tlma", params.t_lma},
-          {"weights", {params.w_body, params.w_effort, params.w_shape, params.w_space}}};
+          {"weights", {params.weights.w[0], params.weights.w[1], params.weights.w[2], params.weights.w[3]}}};
 }
 
 ordered_json stats_json(const GraphStats& s) {
@@ -231,7 +231,7 @@ std::string synth_json(const SynthDescription& d) {
                       {"params",
                        {{"tmg", p.t_mg},
                         {"tlma", p.t_lma},
-                        {"weights", {p.w_body, p.w_effort, p.w_shape, p.w_space}},
+                        {"weights", {p.weights.w[0], p.weights.w[1], p.weights.w[2], p.weights.w[3]}},
                         {"min_interval", o.min_interval},
                         {"max_interval", o.max_interval},
                         {"avoid_recent", o.avoid_recent},

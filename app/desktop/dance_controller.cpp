@@ -124,7 +124,7 @@ void DanceController::take_over(PreparedComposer ready) {
                graph_method_name(composer_->lma().params.method),
                composer_->lma().stats.transitions_kept, 100.0 * composer_->lma().stats.coverage);
   // Sliders moved while the worker ran: the graphs follow them now (milliseconds).
-  if (!ui::same_graph_params(settings_.params, ready.built_with)) rebuild_graphs();
+  if (settings_.params != ready.built_with) rebuild_graphs();
   if (composer_->composition().empty()) {
     dance_message_ = ready.error + " (try lower Posture or Style thresholds in the Graph panel)";
     std::fprintf(stderr, "kinesphere: %s\n", ready.error.c_str());

@@ -91,7 +91,7 @@ bool autosave_is_newer(const std::string& project_path) {
 void ChangeTracker::observe(const void* composer, int dance_version,
                             const ui::GraphSettings& graph) {
   const bool changed = seen_ && (composer != composer_ || dance_version != dance_version_ ||
-                                 !ui::same_settings(graph, graph_));
+                                 graph != graph_);
   composer_ = composer;
   dance_version_ = dance_version;
   graph_ = graph;

@@ -1,6 +1,5 @@
 #include "core/analysis/candidates.h"
 
-#include <limits>
 #include <string>
 
 namespace ks {
@@ -33,15 +32,6 @@ Candidate CandidateTable::row(size_t k) const {
   return Candidate{src_clip[k], src_frame[k], dst_clip[k], dst_frame[k], distance[k],
                    theta[k],    x0[k],        z0[k],       posture[k],   s_body[k],
                    s_effort[k], s_shape[k],   s_space[k]};
-}
-
-void clear_style_columns(CandidateTable& table) {
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  const size_t n = table.size();
-  table.s_body.assign(n, nan);
-  table.s_effort.assign(n, nan);
-  table.s_shape.assign(n, nan);
-  table.s_space.assign(n, nan);
 }
 
 Status validate_candidate_table(const CandidateTable& table) {
