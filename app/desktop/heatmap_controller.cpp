@@ -7,14 +7,6 @@
 #include "core/graph/heatmap_kept.h"
 
 namespace ks::desktop {
-namespace {
-
-bool same_weights(const StyleWeights& a, const StyleWeights& b) {
-  return a.w == b.w && a.ablation_27 == b.ablation_27;
-}
-
-}  // namespace
-
 void HeatmapController::pick_first_clips(int clip_count) {
   settings_.clip_a = 0;
   settings_.clip_b = std::min<int>(1, clip_count - 1);
@@ -44,7 +36,7 @@ ui::HeatmapView HeatmapController::view(const DanceComposer& composer,
   if (!composer.has_library()) return view;
   const PairHeatmap* h = job_.heatmap();
   // Weight sliders: S follows at once, without a new run.
-  if (h != nullptr && !same_weights(h->weights, weights)) job_.reweight(weights);
+  if (h != nullptr && h->weights != weights) job_.reweight(weights);
   if (!message_.empty() || job_.state() == HeatmapJobState::failed) {
     view.status = ui::HeatmapStatus::failed;
     view.message = message_.empty() ? job_.message() : message_;
@@ -68,7 +60,7 @@ ui::HeatmapView HeatmapController::view(const DanceComposer& composer,
 }
 
 bool HeatmapController::needs_pictures(const PairHeatmap& h) const {
-  return &h != drawn_ || !same_weights(h.weights, drawn_weights_);
+  return &h != drawn_ || h.weights != drawn_weights_;
 }
 
 void HeatmapController::pictures_drawn(const PairHeatmap& h) {

@@ -44,7 +44,7 @@ TEST_CASE("the pictures are drawn again only for another map or other weights") 
   a.weights.w[0] += 1.0;
   CHECK(heatmap.needs_pictures(a));
   heatmap.pictures_drawn(a);
-  a.weights.ablation_27 = !a.weights.ablation_27;
+  a.weights.w[3] = 0.0;  // SPACE dropped, as LMA MG* weighs
   CHECK(heatmap.needs_pictures(a));
 }
 
