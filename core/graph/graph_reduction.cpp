@@ -60,7 +60,8 @@ void MotionGraphBuilder::find_mg_reducible() {
       }
     }
     // Clear what this clip inserted (an entry that did not raise a prefix maximum left none).
-    for (size_t e = clip_start; e < mg_reducible_.src.size(); ++e) insert(mg_reducible_.next[e], kNone);
+    for (size_t e = clip_start; e < mg_reducible_.src.size(); ++e)
+      insert(mg_reducible_.next[e], kNone);
     if (c + 1 == chunk_clip_begin_[chunk + 1]) {
       mg_chunk_begin_.push_back(static_cast<int32_t>(mg_reducible_.src.size()));
       ++chunk;
