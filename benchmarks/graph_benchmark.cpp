@@ -105,40 +105,41 @@ struct Series {
   std::vector<double> cpu_ms;
 };
 
-}  // namespace
-
-int measure(const Options& o, const ks::CandidateTable& table,
-            const std::vector<int32_t>& frame_counts);
-
-int main(int argc, char** argv) {
-  Options o;
-  if (!parse(argc, argv, o)) {
-    usage();
-    return 2;
+// Reads a dump written by write_cache into `table` and `frame_counts`; false (both left empty)
+// when there is none or it is unreadable.
+bool read_cache(const std::string& path, ks::CandidateTable& table,
+                std::vector<int32_t>& frame_counts) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return false;
+  bool ok = read_vector(f, frame_counts);
+  ks::for_each_column(table, [&](auto& column) { ok = ok && read_vector(f, column); });
+  std::fclose(f);
+  if (!ok) {
+    table.clear();
+    frame_counts.clear();
   }
-  ks::CandidateTable table;
-  std::vector<int32_t> frame_counts;
-  if (!o.cache.empty()) {
-    if (std::FILE* f = std::fopen(o.cache.c_str(), "rb")) {
-      bool ok = read_vector(f, frame_counts);
-      ks::for_each_column(table, [&](auto& column) { ok = ok && read_vector(f, column); });
-      std::fclose(f);
-      if (ok) {
-        std::printf("table read from %s: %zu rows, %zu clips\n", o.cache.c_str(), table.size(),
-                    frame_counts.size());
-        return measure(o, table, frame_counts);
-      }
-      table.clear();
-      frame_counts.clear();
-    }
+  return ok;
+}
+
+void write_cache(const std::string& path, const ks::CandidateTable& table,
+                 const std::vector<int32_t>& frame_counts) {
+  if (std::FILE* f = std::fopen(path.c_str(), "wb")) {
+    write_vector(f, frame_counts);
+    ks::for_each_column(table, [&](auto& column) { write_vector(f, column); });
+    std::fclose(f);
   }
+}
+
+// The library of the file comment, from the clips under o.data; empty (after saying why) when
+// there is no usable clip.
+std::vector<ks::CanonicalMotion> load_library(const Options& o) {
   std::vector<std::string> errors;
   const std::vector<std::string> files = ks::find_bvh_files({o.data}, errors);
   if (files.empty()) {
     std::printf("graph_benchmark: skipped, no BVH file under %s\n", o.data.c_str());
-    return 0;
+    return {};
   }
-  auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = std::chrono::steady_clock::now();
   std::vector<ks::CanonicalMotion> corpus;
   for (const std::string& f : files) {
     auto loaded = ks::load_clip(f);
@@ -149,7 +150,7 @@ int main(int argc, char** argv) {
   }
   if (corpus.empty()) {
     std::printf("graph_benchmark: skipped, no usable clip under %s\n", o.data.c_str());
-    return 0;
+    return {};
   }
   std::vector<ks::CanonicalMotion> library;
   int64_t frames = 0;
@@ -168,16 +169,20 @@ int main(int argc, char** argv) {
   }
   std::printf("library: %zu clips, %lld frames (from %zu corpus clips), loaded in %.1f s\n",
               library.size(), static_cast<long long>(frames), corpus.size(), seconds_since(t0));
-  corpus.clear();
+  return library;
+}
 
-  ks::ThreadPool pool(o.threads);
-  t0 = std::chrono::steady_clock::now();
+// The candidate table of the library by the posture and style stages on `pool`, with their
+// timings printed; false after printing the error.
+bool analyze_table(const std::vector<ks::CanonicalMotion>& library, ks::ThreadPool& pool,
+                   ks::CandidateTable& table) {
+  auto t0 = std::chrono::steady_clock::now();
   ks::PostureOptions posture_options;
   posture_options.pool = &pool;
   auto posture = ks::analyze_posture(library, posture_options);
   if (!posture) {
     std::fprintf(stderr, "%s\n", posture.error().message.c_str());
-    return 1;
+    return false;
   }
   const double posture_s = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
@@ -186,28 +191,111 @@ int main(int argc, char** argv) {
   auto style = ks::analyze_library_style(library, style_options);
   if (!style) {
     std::fprintf(stderr, "%s\n", style.error().message.c_str());
-    return 1;
+    return false;
   }
   table = std::move(posture->candidates);
   if (ks::Status s = ks::fill_style_columns(table, style->vectors, style_options); !s) {
     std::fprintf(stderr, "%s\n", s.error().message.c_str());
-    return 1;
+    return false;
   }
   std::printf("analysis: posture %.1f s, style %.1f s (%d threads); candidate table %zu rows\n",
               posture_s, seconds_since(t0), pool.thread_count(), table.size());
-
-  for (const auto& m : library) frame_counts.push_back(m.frame_count);
-  library.clear();
-  if (!o.cache.empty()) {
-    if (std::FILE* f = std::fopen(o.cache.c_str(), "wb")) {
-      write_vector(f, frame_counts);
-      ks::for_each_column(table, [&](auto& column) { write_vector(f, column); });
-      std::fclose(f);
-    }
-  }
-  return measure(o, table, frame_counts);
+  return true;
 }
 
+// One build of each method at the default sliders, with its counts printed; false after
+// printing the error.
+bool print_default_graphs(ks::MotionGraphBuilder& builder, ks::MotionGraph& graph) {
+  for (ks::GraphMethod m :
+       {ks::GraphMethod::mg, ks::GraphMethod::lmamg, ks::GraphMethod::lmamg27}) {
+    ks::GraphParams p;
+    p.method = m;
+    if (ks::Status s = builder.build(p, graph); !s) {
+      std::fprintf(stderr, "%s\n", s.error().message.c_str());
+      return false;
+    }
+    const ks::GraphStats& st = graph.stats;
+    std::printf(
+        "%-7s T_MG 0.9 T_LMA 0.8: passing %lld (unplayable %lld), kept %lld transitions, "
+        "%lld of %lld frames (coverage %.3f), %lld segments, %lld cyclic components\n",
+        ks::graph_method_name(m), static_cast<long long>(st.passing),
+        static_cast<long long>(st.unplayable), static_cast<long long>(st.transitions_kept),
+        static_cast<long long>(st.frames_kept), static_cast<long long>(st.frames_valid),
+        st.coverage, static_cast<long long>(st.segments),
+        static_cast<long long>(st.cyclic_components));
+  }
+  return true;
+}
+
+// Slider sequences: each step changes one value, as dragging a slider does.
+std::vector<Series> slider_series() {
+  std::vector<Series> all = {{"T_MG slider (mg)", {}, {}, {}},
+                             {"T_LMA slider (lmamg)", {}, {}, {}},
+                             {"weight slider (lmamg)", {}, {}, {}},
+                             {"method switch", {}, {}, {}}};
+  for (int k = 0; k < 11; ++k) {
+    ks::GraphParams p;
+    p.method = ks::GraphMethod::mg;
+    p.t_mg = 0.85 + 0.01 * k;
+    all[0].steps.push_back(p);
+    p = {};
+    p.t_lma = 0.70 + 0.02 * k;
+    all[1].steps.push_back(p);
+    p = {};
+    p.w_body = 0.05 + 0.04 * k;
+    all[2].steps.push_back(p);
+    p = {};
+    p.method = static_cast<ks::GraphMethod>(k % 3);
+    all[3].steps.push_back(p);
+  }
+  return all;
+}
+
+// Runs every series o.rounds times, timing each rebuild after the first round; false after
+// printing the error.
+bool time_rebuilds(const Options& o, ks::MotionGraphBuilder& builder, ks::MotionGraph& graph,
+                   std::vector<Series>& all) {
+  for (int round = 0; round < o.rounds; ++round) {
+    for (Series& s : all) {
+      for (const ks::GraphParams& p : s.steps) {
+        const double cpu0 = thread_cpu_seconds();
+        const auto start = std::chrono::steady_clock::now();
+        const ks::Status st = builder.build(p, graph);
+        const double ms = 1e3 * seconds_since(start);
+        const double cpu_ms = 1e3 * (thread_cpu_seconds() - cpu0);
+        if (!st) {
+          std::fprintf(stderr, "%s\n", st.error().message.c_str());
+          return false;
+        }
+        if (round > 0) {  // the first round grows the buffers
+          s.ms.push_back(ms);
+          s.cpu_ms.push_back(cpu_ms);
+        }
+      }
+    }
+  }
+  return true;
+}
+
+void print_series(const std::vector<Series>& all) {
+  std::vector<double> every, every_cpu;
+  for (const Series& s : all) {
+    std::printf(
+        "%-22s wall median %.2f ms, 90%% %.2f ms, max %.2f ms; thread CPU median %.2f ms "
+        "(%zu rebuilds)\n",
+        s.name, quantile(s.ms, 0.5), quantile(s.ms, 0.9),
+        *std::max_element(s.ms.begin(), s.ms.end()), quantile(s.cpu_ms, 0.5), s.ms.size());
+    every.insert(every.end(), s.ms.begin(), s.ms.end());
+    every_cpu.insert(every_cpu.end(), s.cpu_ms.begin(), s.cpu_ms.end());
+  }
+  std::printf(
+      "all slider changes: wall median %.2f ms, 90%% %.2f ms, max %.2f ms; thread CPU "
+      "median %.2f ms, min %.2f ms\n",
+      quantile(every, 0.5), quantile(every, 0.9), *std::max_element(every.begin(), every.end()),
+      quantile(every_cpu, 0.5), *std::min_element(every_cpu.begin(), every_cpu.end()));
+}
+
+// The rebuild measurements on the table: set_library once, each method once, then the sliders.
 int measure(const Options& o, const ks::CandidateTable& table,
             const std::vector<int32_t>& frame_counts) {
   ks::ThreadPool graph_pool(o.graph_threads);
@@ -220,81 +308,35 @@ int measure(const Options& o, const ks::CandidateTable& table,
   }
   std::printf("set_library (validate + copy, once per analysis): %.1f ms\n",
               1e3 * seconds_since(t0));
-
   ks::MotionGraph graph;
-  for (ks::GraphMethod m :
-       {ks::GraphMethod::mg, ks::GraphMethod::lmamg, ks::GraphMethod::lmamg27}) {
-    ks::GraphParams p;
-    p.method = m;
-    if (ks::Status s = builder.build(p, graph); !s) {
-      std::fprintf(stderr, "%s\n", s.error().message.c_str());
-      return 1;
-    }
-    const ks::GraphStats& st = graph.stats;
-    std::printf(
-        "%-7s T_MG 0.9 T_LMA 0.8: passing %lld (unplayable %lld), kept %lld transitions, "
-        "%lld of %lld frames (coverage %.3f), %lld segments, %lld cyclic components\n",
-        ks::graph_method_name(m), static_cast<long long>(st.passing),
-        static_cast<long long>(st.unplayable), static_cast<long long>(st.transitions_kept),
-        static_cast<long long>(st.frames_kept), static_cast<long long>(st.frames_valid),
-        st.coverage, static_cast<long long>(st.segments),
-        static_cast<long long>(st.cyclic_components));
-  }
-
-  // Slider sequences: each step changes one value, as dragging a slider does.
-  Series t_mg{"T_MG slider (mg)", {}, {}, {}};
-  Series t_lma{"T_LMA slider (lmamg)", {}, {}, {}};
-  Series weights{"weight slider (lmamg)", {}, {}, {}};
-  Series method{"method switch", {}, {}, {}};
-  for (int k = 0; k < 11; ++k) {
-    ks::GraphParams p;
-    p.method = ks::GraphMethod::mg;
-    p.t_mg = 0.85 + 0.01 * k;
-    t_mg.steps.push_back(p);
-    p = {};
-    p.t_lma = 0.70 + 0.02 * k;
-    t_lma.steps.push_back(p);
-    p = {};
-    p.w_body = 0.05 + 0.04 * k;
-    weights.steps.push_back(p);
-    p = {};
-    p.method = static_cast<ks::GraphMethod>(k % 3);
-    method.steps.push_back(p);
-  }
-  std::vector<Series*> all = {&t_mg, &t_lma, &weights, &method};
-  for (int round = 0; round < o.rounds; ++round) {
-    for (Series* s : all) {
-      for (const ks::GraphParams& p : s->steps) {
-        const double cpu0 = thread_cpu_seconds();
-        const auto start = std::chrono::steady_clock::now();
-        const ks::Status st = builder.build(p, graph);
-        const double ms = 1e3 * seconds_since(start);
-        const double cpu_ms = 1e3 * (thread_cpu_seconds() - cpu0);
-        if (!st) {
-          std::fprintf(stderr, "%s\n", st.error().message.c_str());
-          return 1;
-        }
-        if (round > 0) {  // the first round grows the buffers
-          s->ms.push_back(ms);
-          s->cpu_ms.push_back(cpu_ms);
-        }
-      }
-    }
-  }
-  std::vector<double> every, every_cpu;
-  for (Series* s : all) {
-    std::printf(
-        "%-22s wall median %.2f ms, 90%% %.2f ms, max %.2f ms; thread CPU median %.2f ms "
-        "(%zu rebuilds)\n",
-        s->name, quantile(s->ms, 0.5), quantile(s->ms, 0.9),
-        *std::max_element(s->ms.begin(), s->ms.end()), quantile(s->cpu_ms, 0.5), s->ms.size());
-    every.insert(every.end(), s->ms.begin(), s->ms.end());
-    every_cpu.insert(every_cpu.end(), s->cpu_ms.begin(), s->cpu_ms.end());
-  }
-  std::printf(
-      "all slider changes: wall median %.2f ms, 90%% %.2f ms, max %.2f ms; thread CPU "
-      "median %.2f ms, min %.2f ms\n",
-      quantile(every, 0.5), quantile(every, 0.9), *std::max_element(every.begin(), every.end()),
-      quantile(every_cpu, 0.5), *std::min_element(every_cpu.begin(), every_cpu.end()));
+  if (!print_default_graphs(builder, graph)) return 1;
+  std::vector<Series> all = slider_series();
+  if (!time_rebuilds(o, builder, graph, all)) return 1;
+  print_series(all);
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (!parse(argc, argv, o)) {
+    usage();
+    return 2;
+  }
+  ks::CandidateTable table;
+  std::vector<int32_t> frame_counts;
+  if (!o.cache.empty() && read_cache(o.cache, table, frame_counts)) {
+    std::printf("table read from %s: %zu rows, %zu clips\n", o.cache.c_str(), table.size(),
+                frame_counts.size());
+    return measure(o, table, frame_counts);
+  }
+  std::vector<ks::CanonicalMotion> library = load_library(o);
+  if (library.empty()) return 0;
+  ks::ThreadPool pool(o.threads);
+  if (!analyze_table(library, pool, table)) return 1;
+  for (const auto& m : library) frame_counts.push_back(m.frame_count);
+  library.clear();
+  if (!o.cache.empty()) write_cache(o.cache, table, frame_counts);
+  return measure(o, table, frame_counts);
 }
