@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -109,22 +110,23 @@ double reference_gemm_seconds(ks::ThreadPool& pool, double flops) {
   return s * (flops / (static_cast<double>(products) * per_product));
 }
 
-}  // namespace
+// The wall and CPU seconds of each timed run.
+struct Timings {
+  std::vector<double> walls;
+  std::vector<double> cpus;
+};
 
-int main(int argc, char** argv) {
-  Options o;
-  if (!parse(argc, argv, o)) {
-    usage();
-    return 2;
-  }
+// The library of the file comment, from the clips under o.data, with what was loaded printed;
+// nothing (after saying why) when there is no BVH file.
+std::optional<std::vector<ks::CanonicalMotion>> load_library(const Options& o) {
   std::vector<std::string> errors;
   const std::vector<std::string> files = ks::find_bvh_files({o.data}, errors);
   for (const std::string& e : errors) std::fprintf(stderr, "%s\n", e.c_str());
   if (files.empty()) {
     std::fprintf(stderr, "posture_benchmark: no BVH file under %s\n", o.data.c_str());
-    return 1;
+    return std::nullopt;
   }
-  auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = std::chrono::steady_clock::now();
   std::vector<ks::CanonicalMotion> corpus;
   int skipped = 0;
   for (const std::string& f : files) {
@@ -154,33 +156,28 @@ int main(int argc, char** argv) {
               corpus.size(), static_cast<long long>(corpus_frames), skipped, load_seconds);
   std::printf("library: %zu clips, %lld frames (corpus, then its clips again from the first)\n",
               library.size(), static_cast<long long>(frames));
-  corpus.clear();
-  corpus.shrink_to_fit();
+  return library;
+}
 
-  ks::ThreadPool pool(o.threads);
-  ks::PostureOptions options;
-  options.pool = &pool;
-  options.tile_anchors = o.tile;
-  options.min_posture = o.min_posture;
-  std::printf("threads %d, tile %d anchors, posture floor %.2f\n", pool.thread_count(), o.tile,
-              o.min_posture);
-
-  std::vector<double> walls, cpus;
-  ks::PostureAnalysis last;
+// Runs the posture stage o.runs times, printing each run; `last` keeps the last analysis. False
+// after printing the error.
+bool time_runs(const Options& o, const std::vector<ks::CanonicalMotion>& library,
+               const ks::PostureOptions& options, Timings& timings, ks::PostureAnalysis& last) {
+  const int threads = options.pool->thread_count();
   for (int run = 0; run < o.runs; ++run) {
-    t0 = std::chrono::steady_clock::now();
+    const auto t0 = std::chrono::steady_clock::now();
     const double cpu0 = cpu_seconds();
     auto r = ks::analyze_posture(library, options);
     const double wall = seconds_since(t0);
     const double cpu = cpu_seconds() - cpu0;
     if (!r) {
       std::fprintf(stderr, "%s\n", r.error().message.c_str());
-      return 1;
+      return false;
     }
-    walls.push_back(wall);
-    cpus.push_back(cpu);
+    timings.walls.push_back(wall);
+    timings.cpus.push_back(cpu);
     const ks::PostureStats& s = r->stats;
-    const double gemm_wall = s.gemm_thread_seconds / pool.thread_count();
+    const double gemm_wall = s.gemm_thread_seconds / threads;
     std::printf(
         "run %d: %.3f s (prepare %.3f, tiles %.3f, merge %.3f), CPU %.2f s; GEMM %.1f%% of tile "
         "time, %.1f GFLOP/s; peak RSS %.0f MiB\n",
@@ -189,30 +186,40 @@ int main(int argc, char** argv) {
         peak_rss_mib());
     last = std::move(*r);
   }
-  if (o.cancel_after > 0.0) {
-    ks::CancelFlag cancel;
-    ks::PostureOptions cancellable = options;
-    cancellable.cancel = &cancel;
-    std::chrono::steady_clock::time_point requested;
-    std::thread stopper([&] {
-      std::this_thread::sleep_for(std::chrono::duration<double>(o.cancel_after));
-      requested = std::chrono::steady_clock::now();
-      cancel.request();
-    });
-    auto r = ks::analyze_posture(library, cancellable);
-    const auto returned = std::chrono::steady_clock::now();
-    stopper.join();
-    std::printf("cancel after %.2f s: %s, returned %.1f ms after the request\n", o.cancel_after,
-                r && r->cancelled ? "cancelled" : "NOT cancelled",
-                std::chrono::duration<double, std::milli>(returned - requested).count());
-  }
+  return true;
+}
+
+// How fast a cancel request o.cancel_after seconds into a run is honoured.
+void time_cancel(const Options& o, const std::vector<ks::CanonicalMotion>& library,
+                 const ks::PostureOptions& options) {
+  ks::CancelFlag cancel;
+  ks::PostureOptions cancellable = options;
+  cancellable.cancel = &cancel;
+  std::chrono::steady_clock::time_point requested;
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::duration<double>(o.cancel_after));
+    requested = std::chrono::steady_clock::now();
+    cancel.request();
+  });
+  auto r = ks::analyze_posture(library, cancellable);
+  const auto returned = std::chrono::steady_clock::now();
+  stopper.join();
+  std::printf("cancel after %.2f s: %s, returned %.1f ms after the request\n", o.cancel_after,
+              r && r->cancelled ? "cancelled" : "NOT cancelled",
+              std::chrono::duration<double, std::milli>(returned - requested).count());
+}
+
+// The timings over the runs, the GEMM rate beside plain Eigen's, and the last run's candidates.
+void print_summary(const Options& o, ks::ThreadPool& pool, const Timings& timings,
+                   const ks::PostureAnalysis& last) {
+  const std::vector<double>& walls = timings.walls;
   const ks::PostureStats& s = last.stats;
   const double gemm_wall = s.gemm_thread_seconds / pool.thread_count();
   const double reference = reference_gemm_seconds(pool, s.gemm_flops);
   std::printf("posture wall time: median %.3f s of %d runs (min %.3f, max %.3f)\n", median(walls),
               o.runs, *std::min_element(walls.begin(), walls.end()),
               *std::max_element(walls.begin(), walls.end()));
-  std::printf("posture CPU time: median %.2f s (both threads together)\n", median(cpus));
+  std::printf("posture CPU time: median %.2f s (both threads together)\n", median(timings.cpus));
   std::printf("peak RSS: %.0f MiB\n", peak_rss_mib());
   std::printf(
       "GEMM: %.3g flop in %d-thread tiles at %.1f GFLOP/s; plain Eigen float GEMM (512^3) "
@@ -238,5 +245,29 @@ int main(int argc, char** argv) {
     std::printf("P of candidates, 10/50/90/99 %%: %.3f / %.3f / %.3f / %.3f\n", q(0.1), q(0.5),
                 q(0.9), q(0.99));
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (!parse(argc, argv, o)) {
+    usage();
+    return 2;
+  }
+  std::optional<std::vector<ks::CanonicalMotion>> library = load_library(o);
+  if (!library) return 1;
+  ks::ThreadPool pool(o.threads);
+  ks::PostureOptions options;
+  options.pool = &pool;
+  options.tile_anchors = o.tile;
+  options.min_posture = o.min_posture;
+  std::printf("threads %d, tile %d anchors, posture floor %.2f\n", pool.thread_count(), o.tile,
+              o.min_posture);
+  Timings timings;
+  ks::PostureAnalysis last;
+  if (!time_runs(o, *library, options, timings, last)) return 1;
+  if (o.cancel_after > 0.0) time_cancel(o, *library, options);
+  print_summary(o, pool, timings, last);
   return 0;
 }
