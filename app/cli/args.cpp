@@ -42,6 +42,21 @@ Result<double> read_number(const std::string& option, const std::string& text) {
   return value;
 }
 
+Status read_whole_number(const ParsedArgs& parsed, const std::string& option, double lo, double hi,
+                         int64_t& out) {
+  const auto text = parsed.get(option);
+  if (!text) return Ok{};
+  Result<double> v = read_number(option, *text);
+  if (!v) return v.error();
+  if (*v < lo || *v > hi || *v != std::floor(*v)) {
+    char range[96];
+    std::snprintf(range, sizeof(range), " must be a whole number from %.0f to %.0f", lo, hi);
+    return Error{option + range};
+  }
+  out = static_cast<int64_t>(*v);
+  return Ok{};
+}
+
 std::optional<ParsedArgs> parse_args(const std::string& command, const Args& args,
                                      const std::set<std::string>& flags,
                                      const std::set<std::string>& valued) {

@@ -2,6 +2,7 @@
 // A small command-line parser shared by the subcommands: positional inputs, flags and
 // options with a value, with one-line errors for anything unknown or malformed.
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
@@ -35,6 +36,11 @@ Result<ParsedArgs> read_args(const Args& args, const std::set<std::string>& flag
 
 /// Reads a finite number given to `option`; the error quotes the text.
 Result<double> read_number(const std::string& option, const std::string& text);
+
+/// Reads the whole number given to `option`, in [lo, hi], into `out` (left as it is when the
+/// option is not given); the error says the range.
+Status read_whole_number(const ParsedArgs& parsed, const std::string& option, double lo, double hi,
+                         int64_t& out);
 
 /// Parses `args` knowing which names are flags and which take a value. On error prints one
 /// line "kinesphere-cli <command>: ..." to stderr and returns nullopt.

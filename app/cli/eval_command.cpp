@@ -8,7 +8,6 @@
 
 #include "app/cli/eval_command.h"
 
-#include <cmath>
 #include <cstdio>
 
 #include "app/cli/args.h"
@@ -23,31 +22,15 @@ namespace {
 
 constexpr const char* kName = "eval";
 
-// Reads a whole number option in [lo, hi] when given; the error says the range.
-Status read_count(const ParsedArgs& parsed, const std::string& option, double lo, double hi,
-                  int64_t& out) {
-  const auto text = parsed.get(option);
-  if (!text) return Ok{};
-  Result<double> v = read_number(option, *text);
-  if (!v) return v.error();
-  if (*v < lo || *v > hi || *v != std::floor(*v)) {
-    char range[96];
-    std::snprintf(range, sizeof(range), " must be a whole number from %.0f to %.0f", lo, hi);
-    return Error{option + range};
-  }
-  out = static_cast<int64_t>(*v);
-  return Ok{};
-}
-
 // The run counts, blend window, beam width and threads.
 Status read_counts(const ParsedArgs& parsed, EvalOptions& o) {
   int64_t beam = o.policy.beam_width;
-  for (const Status& s :
-       {read_count(parsed, "--runs", 1, 1000, o.runs),
-        read_count(parsed, "--transitions", 1, 1e6, o.transitions),
-        read_count(parsed, "--seed", 0, 9007199254740992.0, o.seed),
-        read_count(parsed, "--blend", 1, 60, o.blend), read_count(parsed, "--beam", 1, 4096, beam),
-        read_count(parsed, "--threads", 1, 1024, o.threads)}) {
+  for (const Status& s : {read_whole_number(parsed, "--runs", 1, 1000, o.runs),
+                          read_whole_number(parsed, "--transitions", 1, 1e6, o.transitions),
+                          read_whole_number(parsed, "--seed", 0, 9007199254740992.0, o.seed),
+                          read_whole_number(parsed, "--blend", 1, 60, o.blend),
+                          read_whole_number(parsed, "--beam", 1, 4096, beam),
+                          read_whole_number(parsed, "--threads", 1, 1024, o.threads)}) {
     if (!s) return s;
   }
   o.policy.beam_width = static_cast<int>(beam);
