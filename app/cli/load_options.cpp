@@ -1,7 +1,5 @@
 #include "app/cli/load_options.h"
 
-#include <cstdio>
-
 namespace ks::cli {
 
 const std::set<std::string>& load_option_names() {
@@ -9,31 +7,25 @@ const std::set<std::string>& load_option_names() {
   return names;
 }
 
-int parse_load_options(const std::string& command, const ParsedArgs& parsed, LoadOptions& out) {
-  const char* name = command.c_str();
+Outcome<LoadOptions> read_load_options(const std::string& command, const ParsedArgs& parsed) {
+  LoadOptions out;
   if (auto s = parsed.get("--scale")) {
-    if (!parse_number(command, "--scale", *s, out.scale)) return 2;
-    if (!(out.scale > 0)) {
-      std::fprintf(stderr, "kinesphere-cli %s: --scale must be a positive number\n", name);
-      return 2;
-    }
+    Result<double> scale = read_number("--scale", *s);
+    if (!scale) return usage_failure(command, scale.error().message);
+    if (!(*scale > 0)) return usage_failure(command, "--scale must be a positive number");
+    out.scale = *scale;
   }
   if (auto u = parsed.get("--up")) {
-    if (*u != "y" && *u != "z") {
-      std::fprintf(stderr, "kinesphere-cli %s: --up must be y or z, not '%s'\n", name, u->c_str());
-      return 2;
-    }
+    if (*u != "y" && *u != "z")
+      return usage_failure(command, "--up must be y or z, not '" + *u + "'");
     out.up = *u == "y" ? UpAxis::y : UpAxis::z;
   }
   if (auto m = parsed.get("--joint-map")) {
     Result<JointMapOverrides> read = read_joint_map_overrides(*m);
-    if (!read) {
-      std::fprintf(stderr, "kinesphere-cli %s: %s\n", name, read.error().message.c_str());
-      return 1;
-    }
+    if (!read) return command_failure(command, read.error().message);
     out.overrides = std::move(*read);
   }
-  return 0;
+  return out;
 }
 
 }  // namespace ks::cli

@@ -6,15 +6,16 @@
 #include <string>
 
 #include "app/cli/args.h"
+#include "app/cli/command_steps.h"
 #include "core/motion/clip_loader.h"
 
 namespace ks::cli {
 
-/// The option names parse_load_options reads: --scale X, --up y|z, --joint-map MAP.json.
+/// The option names read_load_options reads: --scale X, --up y|z, --joint-map MAP.json.
 const std::set<std::string>& load_option_names();
 
-/// Fills `out` from the parsed options. On error prints one line and returns the exit code (2
-/// for a malformed value, 1 for a joint map file that cannot be read); 0 on success.
-int parse_load_options(const std::string& command, const ParsedArgs& parsed, LoadOptions& out);
+/// The load options of `command`, from the parsed arguments. A malformed value is a usage error
+/// (exit 2), a joint map file that cannot be read an error (exit 1).
+Outcome<LoadOptions> read_load_options(const std::string& command, const ParsedArgs& parsed);
 
 }  // namespace ks::cli
