@@ -15,6 +15,7 @@
 
 #include <imgui.h>
 
+#include "tests/ui/headless_imgui.h"
 #include "ui/heatmap_panel.h"
 
 using namespace ks;
@@ -37,6 +38,27 @@ HeatmapCandidate candidate(const PairHeatmap& h, int frame_a, int frame_b) {
   c.cell_a = h.axis_a.cell_of_frame(frame_a);
   c.cell_b = h.axis_b.cell_of_frame(frame_b);
   return c;
+}
+
+// Clips 1 and 2 (300 and 400 frames in 10 cells a side), every cell at the same figures, and one
+// marker: candidate row 42 from frame 150 to frame 200.
+PairHeatmap one_marker_heatmap() {
+  PairHeatmap h = shell(300, 400, 10);
+  h.clip_a = 1;
+  h.clip_b = 2;
+  h.has_style = true;
+  const size_t cells = static_cast<size_t>(h.rows()) * h.cols();
+  h.posture.assign(cells, 0.6f);
+  h.distance.assign(cells, 1.0f);
+  for (auto& s : h.style) s.assign(cells, 0.7f);
+  h.similarity.assign(cells, 0.7f);
+  HeatmapCandidate c = candidate(h, 150, 200);
+  c.row = 42;
+  c.posture = 0.95f;
+  c.s = {0.9f, 0.8f, 0.7f, 0.6f};
+  c.similarity = 0.75f;
+  h.candidates = {c};
+  return h;
 }
 
 }  // namespace
@@ -157,30 +179,9 @@ TEST_CASE("the colour scale is ordered, clamped, and grey for cells that are not
 // transition marker asks for its preview, naming the clips and the candidate row; clicking
 // away from every marker asks for nothing.
 TEST_CASE("clicking a marker in the panel asks to preview that transition") {
-  ImGui::CreateContext();
+  test::HeadlessImGui imgui(900.0f, 700.0f);
   ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;
-  io.DisplaySize = ImVec2(900.0f, 700.0f);
-  io.DeltaTime = 1.0f / 60.0f;
-  unsigned char* pixels = nullptr;
-  int tw = 0, th = 0;
-  io.Fonts->GetTexDataAsRGBA32(&pixels, &tw, &th);
-
-  PairHeatmap h = shell(300, 400, 10);
-  h.clip_a = 1;
-  h.clip_b = 2;
-  h.has_style = true;
-  const size_t cells = static_cast<size_t>(h.rows()) * h.cols();
-  h.posture.assign(cells, 0.6f);
-  h.distance.assign(cells, 1.0f);
-  for (auto& s : h.style) s.assign(cells, 0.7f);
-  h.similarity.assign(cells, 0.7f);
-  HeatmapCandidate c = candidate(h, 150, 200);
-  c.row = 42;
-  c.posture = 0.95f;
-  c.s = {0.9f, 0.8f, 0.7f, 0.6f};
-  c.similarity = 0.75f;
-  h.candidates = {c};
+  PairHeatmap h = one_marker_heatmap();
   const std::vector<std::string> names = {"walk", "leap", "spin"};
   const std::vector<uint8_t> kept = {0};
   HeatmapView view;
@@ -238,21 +239,12 @@ TEST_CASE("clicking a marker in the panel asks to preview that transition") {
   view.status = HeatmapStatus::failed;
   view.message = "no such clip";
   CHECK_FALSE(frame(450, 350, false).preview);
-  ImGui::DestroyContext();
 }
 
 // Worst case for drawing: 256 × 256 cells of noise (no run of equal colour to merge) in both
 // maps. The program's OpenGL backend renders large draw lists with vertex offsets; so does this.
 TEST_CASE("a noisy 256 x 256 map in both modes is drawn within a frame budget") {
-  ImGui::CreateContext();
-  ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;
-  io.DisplaySize = ImVec2(1600.0f, 900.0f);
-  io.DeltaTime = 1.0f / 60.0f;
-  io.BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset;
-  unsigned char* pixels = nullptr;
-  int tw = 0, th = 0;
-  io.Fonts->GetTexDataAsRGBA32(&pixels, &tw, &th);
+  test::HeadlessImGui imgui(1600.0f, 900.0f, ImGuiBackendFlags_RendererHasVtxOffset);
   PairHeatmap h = shell(7200, 7200, 256);
   h.has_style = true;
   const size_t cells = static_cast<size_t>(h.rows()) * h.cols();
@@ -286,5 +278,4 @@ TEST_CASE("a noisy 256 x 256 map in both modes is drawn within a frame budget") 
   MESSAGE("noisy 256x256, both maps: " << ms << " ms per frame on the UI thread, "
                                        << ImGui::GetDrawData()->TotalVtxCount << " vertices");
   CHECK(ms < 100.0);
-  ImGui::DestroyContext();
 }
