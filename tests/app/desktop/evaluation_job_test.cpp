@@ -9,6 +9,7 @@
 
 #include <fstream>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "core/motion/canonical_motion.h"
 #include "core/synthesis/style_guide.h"
 #include "tests/test_support.h"
+#include "tests/ui/headless_imgui.h"
 #include "ui/evaluation_panel.h"
 #include "ui/library_panel.h"
 
@@ -71,6 +73,65 @@ struct Fixture {
 const Fixture& fixture() {
   static const Fixture f;
   return f;
+}
+
+// The label costs of the fixture's CSV, computed directly: labels of the analysed clips and the
+// 0/1 distances between them.
+LabelCosts direct_label_costs(const Fixture& f) {
+  std::vector<std::string> analysed_paths;
+  for (const LibraryClip& c : f.analysis->clips) analysed_paths.push_back(c.path);
+  Result<LabelRule> rule = parse_label_spec(f.labels_csv);
+  REQUIRE(rule.ok());
+  Result<ClipLabels> labels = label_clips(*rule, analysed_paths);
+  REQUIRE(labels.ok());
+  REQUIRE(labels->names == std::vector<std::string>{"boxing", "walk"});
+  Result<std::vector<double>> matrix =
+      label_distance_matrix(unit_label_distances(labels->names), labels->names);
+  REQUIRE(matrix.ok());
+  return LabelCosts{labels->clip_label, 2, *matrix};
+}
+
+// The canonical motions of the loaded clips, in analysis order (matched by path).
+std::vector<CanonicalMotion> canonical_in_analysis_order(const Fixture& f) {
+  std::vector<CanonicalMotion> canonical;
+  for (const LibraryClip& c : f.analysis->clips) {
+    for (size_t i = 0; i < f.paths.size(); ++i) {
+      if (f.paths[i] == c.path)
+        canonical.push_back(canonical_motion(f.loaded[i].clip, f.loaded[i].map));
+    }
+  }
+  REQUIRE(canonical.size() == f.analysis->clips.size());
+  return canonical;
+}
+
+// The transition scores and style drift of the request's runs on `graph`, composed directly:
+// run r starts at the common start of the three graphs drawn with seed + r.
+struct DirectRuns {
+  std::vector<TransitionScore> scores;
+  std::vector<double> drift;
+};
+
+DirectRuns direct_runs(const EvaluationRequest& request, std::span<const MotionGraph* const> all,
+                       const MotionGraph& graph, const CandidateTable& candidates,
+                       const StyleGuide& guide, const LabelCosts& costs) {
+  DirectRuns runs;
+  for (int r = 0; r < request.runs; ++r) {
+    Result<StartFrame> start = common_start(all, static_cast<uint64_t>(request.seed + r));
+    REQUIRE(start.ok());
+    PolicyOptions o;
+    o.kind = request.policy;
+    o.guide = &guide;
+    o.seed = static_cast<uint64_t>(request.seed + r);
+    o.start_clip = start->clip;
+    o.start_frame = start->frame;
+    Result<Composition> c = compose(graph, candidates, o, request.transitions);
+    REQUIRE(c.ok());
+    runs.scores.push_back(score_transitions(*c, costs));
+    Result<double> d = style_drift(*c, guide, guide_weights(graph.params));
+    REQUIRE(d.ok());
+    runs.drift.push_back(*d);
+  }
+  return runs;
 }
 
 }  // namespace
@@ -132,29 +193,10 @@ TEST_CASE("the figures equal a direct computation with core/eval, for any thread
 
   // Directly: labels, costs, the three graphs, common starts, R dances per graph, scores.
   const CachedAnalysis& an = *f.analysis;
-  std::vector<std::string> analysed_paths;
   std::vector<int32_t> frames;
-  for (const LibraryClip& c : an.clips) {
-    analysed_paths.push_back(c.path);
-    frames.push_back(c.frames);
-  }
-  Result<LabelRule> rule = parse_label_spec(f.labels_csv);
-  REQUIRE(rule.ok());
-  Result<ClipLabels> labels = label_clips(*rule, analysed_paths);
-  REQUIRE(labels.ok());
-  REQUIRE(labels->names == std::vector<std::string>{"boxing", "walk"});
-  Result<std::vector<double>> matrix =
-      label_distance_matrix(unit_label_distances(labels->names), labels->names);
-  REQUIRE(matrix.ok());
-  LabelCosts costs{labels->clip_label, 2, *matrix};
-  std::vector<CanonicalMotion> canonical;
-  for (const LibraryClip& c : an.clips) {
-    for (size_t i = 0; i < f.paths.size(); ++i) {
-      if (f.paths[i] == c.path)
-        canonical.push_back(canonical_motion(f.loaded[i].clip, f.loaded[i].map));
-    }
-  }
-  REQUIRE(canonical.size() == an.clips.size());
+  for (const LibraryClip& c : an.clips) frames.push_back(c.frames);
+  const LabelCosts costs = direct_label_costs(f);
+  const std::vector<CanonicalMotion> canonical = canonical_in_analysis_order(f);
   Result<StyleGuide> guide =
       make_style_guide(canonical, an.style_stats, an.distance_min, an.distance_max);
   REQUIRE(guide.ok());
@@ -169,25 +211,9 @@ TEST_CASE("the figures equal a direct computation with core/eval, for any thread
   const MotionGraph* all[3] = {&graphs[0], &graphs[1], &graphs[2]};
   REQUIRE(a->method_count == 3);
   for (int m = 0; m < 3; ++m) {
-    std::vector<TransitionScore> scores;
-    std::vector<double> drift;
-    for (int r = 0; r < request.runs; ++r) {
-      Result<StartFrame> start = common_start(all, static_cast<uint64_t>(request.seed + r));
-      REQUIRE(start.ok());
-      PolicyOptions o;
-      o.kind = request.policy;
-      o.guide = &*guide;
-      o.seed = static_cast<uint64_t>(request.seed + r);
-      o.start_clip = start->clip;
-      o.start_frame = start->frame;
-      Result<Composition> c = compose(graphs[m], an.candidates, o, request.transitions);
-      REQUIRE(c.ok());
-      scores.push_back(score_transitions(*c, costs));
-      Result<double> d = style_drift(*c, *guide, guide_weights(graphs[m].params));
-      REQUIRE(d.ok());
-      drift.push_back(*d);
-    }
-    const RunSummary s = summarize_runs(scores);
+    const DirectRuns runs = direct_runs(request, all, graphs[m], an.candidates, *guide, costs);
+    const std::vector<double>& drift = runs.drift;
+    const RunSummary s = summarize_runs(runs.scores);
     const EdgeLabelScore e = score_graph_edges(graphs[m], costs);
     const MethodFigures& got = a->methods[static_cast<size_t>(m)];
     CAPTURE(m);
@@ -259,21 +285,6 @@ TEST_CASE("a cancelled evaluation says so; the job hands back the direct figures
 
 namespace {
 
-// A headless ImGui context (no renderer: ImGui only builds its draw lists).
-struct HeadlessImGui {
-  HeadlessImGui() {
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    io.DisplaySize = ImVec2(700.0f, 900.0f);
-    io.DeltaTime = 1.0f / 60.0f;
-    unsigned char* pixels = nullptr;
-    int w = 0, h = 0;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
-  }
-  ~HeadlessImGui() { ImGui::DestroyContext(); }
-};
-
 // Clicks a grid over the window, top to bottom, calling `frame` with the mouse at each point
 // (down, then up) until `done` says to stop; returns whether it did.
 template <typename Frame, typename Done>
@@ -301,7 +312,7 @@ TEST_CASE("evaluation panel drawn headless: the dataset button fills the rule, R
   const Fixture& f = fixture();
   Result<EvaluationResult> figures = evaluate(f.request());
   REQUIRE(figures.ok());
-  HeadlessImGui imgui;
+  test::HeadlessImGui imgui(700.0f, 900.0f);
   ui::EvaluationSettings settings;
   settings.folded_at_start = false;
   ui::EvaluationView view;
@@ -350,7 +361,7 @@ TEST_CASE("evaluation panel drawn headless: the dataset button fills the rule, R
 TEST_CASE("library panel drawn headless: labels column and the fix-it button of a failed file") {
   KS_REQUIRE_CMU();
   const Fixture& f = fixture();
-  HeadlessImGui imgui;
+  test::HeadlessImGui imgui(700.0f, 900.0f);
   const std::vector<ui::FailedFile> failed = {
       {"/x/broken.bvh", "/x/broken.bvh:3: bad"},
       {"/x/joints.bvh", "joint map: could not find roles l_hand"}};
