@@ -84,26 +84,11 @@ TEST_CASE("input errors exit 1 and name the file (and line)") {
   std::filesystem::remove(table);
 }
 
-TEST_CASE("eval on the CMU files: JSON keys, determinism over thread counts, label reports") {
-  KS_REQUIRE_CMU();
-  const std::string ksa = cmu_library();
-  const std::string labels = test::temp_path("cmu_labels.csv");
-  write(labels, "file,label\n01_01.bvh,walk\n01_03.bvh,walk\nBoxing_Toes.bvh,box\nnone.bvh,x\n");
-  const std::string table = test::temp_path("cmu_distances.csv");
-  write(table, "label,walk,box,jump\nwalk,0,0.6,0.2\nbox,0.6,0,0.9\njump,0.2,0.9,0\n");
-  const std::vector<std::string> args = {"eval",          ksa,   "--labels", labels,
-                                         "--distances",   table, "--runs",   "2",
-                                         "--transitions", "30",  "--json"};
-  std::vector<std::string> one = args, two = args;
-  one.insert(one.end(), {"--threads", "1"});
-  two.insert(two.end(), {"--threads", "2"});
-  test::CommandResult r1 = test::run_cli(one);
-  REQUIRE_MESSAGE(r1.exit_code == 0, r1.err);
-  test::CommandResult r2 = test::run_cli(two);
-  REQUIRE_MESSAGE(r2.exit_code == 0, r2.err);
-  CHECK(r1.out == r2.out);  // runs are independent items: no dependence on the thread count
+namespace {
 
-  const nlohmann::json j = nlohmann::json::parse(r1.out);
+// The JSON figures of a two-run, 30-transition evaluation with the labels and table of the CMU
+// test below.
+void check_cmu_json(const nlohmann::json& j) {
   for (const char* m : {"mg", "lmamg", "lmamg27"}) {
     INFO(m);
     const nlohmann::json& b = j[m];
@@ -129,17 +114,12 @@ TEST_CASE("eval on the CMU files: JSON keys, determinism over thread counts, lab
   CHECK(j["labels"]["unused_distance_labels"] == nlohmann::json::array({"jump"}));
   CHECK(j["starts"].size() == 2);
   CHECK(j["smoothness_clip_p95"].get<double>() > 0.0);
+}
 
-  // The human-readable table.
-  test::CommandResult text = test::run_cli({"eval", ksa, "--labels", labels, "--runs", "1",
-                                            "--transitions", "10", "--policy", "random"});
-  REQUIRE_MESSAGE(text.exit_code == 0, text.err);
-  CHECK(contains(text.out, "lmamg27"));
-  CHECK(contains(text.out, "edge reduction"));
-  CHECK(contains(text.out, "label rows matching no clip: 1"));
-
-  // By example: 01_01 (688 frames at 30 fps, so 688 / 90 = 7 transitions), labelled walk by the
-  // CSV; guided policies need the style guide, --policy example needs --example.
+// By example: 01_01 (688 frames at 30 fps, so 688 / 90 = 7 transitions), labelled walk by the
+// CSV; guided policies need the style guide, --policy example needs --example.
+void check_cmu_by_example(const std::string& ksa, const std::string& labels,
+                          const std::string& table) {
   test::CommandResult ex = test::run_cli(
       {"eval", ksa, "--labels", labels, "--distances", table, "--runs", "1", "--transitions", "10",
        "--policy", "global", "--example", test::cmu_bvh("01_01.bvh"), "--json"});
@@ -159,6 +139,53 @@ TEST_CASE("eval on the CMU files: JSON keys, determinism over thread counts, lab
                      "--example-labels", "walk@0,run@100"});
   CHECK(unknown.exit_code == 2);
   CHECK(contains(unknown.err, "'run' is not a label of the library"));
+}
+
+// A label missing from the distance table (rewritten here) is an error naming the table; a rule
+// that labels no clip is an error too.
+void check_cmu_label_errors(const std::string& ksa, const std::string& labels,
+                            const std::string& table) {
+  write(table, "label,walk\nwalk,0\n");
+  test::CommandResult missing = test::run_cli(
+      {"eval", ksa, "--labels", labels, "--distances", table, "--runs", "1", "--transitions", "5"});
+  CHECK(missing.exit_code == 1);
+  CHECK(contains(missing.err, table + ": no row for label 'box'"));
+  test::CommandResult none = test::run_cli({"eval", ksa, "--labels", "regex:^zz(q)"});
+  CHECK(none.exit_code == 1);
+  CHECK(contains(none.err, "gives no clip"));
+}
+
+}  // namespace
+
+TEST_CASE("eval on the CMU files: JSON keys, determinism over thread counts, label reports") {
+  KS_REQUIRE_CMU();
+  const std::string ksa = cmu_library();
+  const std::string labels = test::temp_path("cmu_labels.csv");
+  write(labels, "file,label\n01_01.bvh,walk\n01_03.bvh,walk\nBoxing_Toes.bvh,box\nnone.bvh,x\n");
+  const std::string table = test::temp_path("cmu_distances.csv");
+  write(table, "label,walk,box,jump\nwalk,0,0.6,0.2\nbox,0.6,0,0.9\njump,0.2,0.9,0\n");
+  const std::vector<std::string> args = {"eval",          ksa,   "--labels", labels,
+                                         "--distances",   table, "--runs",   "2",
+                                         "--transitions", "30",  "--json"};
+  std::vector<std::string> one = args, two = args;
+  one.insert(one.end(), {"--threads", "1"});
+  two.insert(two.end(), {"--threads", "2"});
+  test::CommandResult r1 = test::run_cli(one);
+  REQUIRE_MESSAGE(r1.exit_code == 0, r1.err);
+  test::CommandResult r2 = test::run_cli(two);
+  REQUIRE_MESSAGE(r2.exit_code == 0, r2.err);
+  CHECK(r1.out == r2.out);  // runs are independent items: no dependence on the thread count
+  check_cmu_json(nlohmann::json::parse(r1.out));
+
+  // The human-readable table.
+  test::CommandResult text = test::run_cli({"eval", ksa, "--labels", labels, "--runs", "1",
+                                            "--transitions", "10", "--policy", "random"});
+  REQUIRE_MESSAGE(text.exit_code == 0, text.err);
+  CHECK(contains(text.out, "lmamg27"));
+  CHECK(contains(text.out, "edge reduction"));
+  CHECK(contains(text.out, "label rows matching no clip: 1"));
+
+  check_cmu_by_example(ksa, labels, table);
 
   // SPACE-only weights leave LMA MG* (which drops SPACE) without a weight: it is left out.
   test::CommandResult space =
@@ -167,16 +194,7 @@ TEST_CASE("eval on the CMU files: JSON keys, determinism over thread counts, lab
   REQUIRE_MESSAGE(space.exit_code == 0, space.err);
   CHECK(nlohmann::json::parse(space.out)["lmamg27"].is_null());
 
-  // A label missing from the distance table is an error naming the table.
-  write(table, "label,walk\nwalk,0\n");
-  test::CommandResult missing = test::run_cli(
-      {"eval", ksa, "--labels", labels, "--distances", table, "--runs", "1", "--transitions", "5"});
-  CHECK(missing.exit_code == 1);
-  CHECK(contains(missing.err, table + ": no row for label 'box'"));
-  // A rule that labels no clip is an error too.
-  test::CommandResult none = test::run_cli({"eval", ksa, "--labels", "regex:^zz(q)"});
-  CHECK(none.exit_code == 1);
-  CHECK(contains(none.err, "gives no clip"));
+  check_cmu_label_errors(ksa, labels, table);
   std::filesystem::remove(labels);
   std::filesystem::remove(table);
   std::filesystem::remove(ksa);
