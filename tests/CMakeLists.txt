@@ -37,13 +37,15 @@ ks_test_suite(workflow core/workflow ks_workflow)
 ks_test_suite(cli app/cli kinesphere_core)
 add_dependencies(cli_tests kinesphere-cli)
 
-# The source checks: includes against the layers, and file and function sizes.
+# The source checks: includes against the layers, file and function sizes, test names.
 foreach(check check_layers check_sizes)
   add_test(NAME ${check} COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/${check}.py
                                  ${CMAKE_SOURCE_DIR})
   add_test(NAME ${check}_self_test
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/${check}_test.py)
 endforeach()
+add_test(NAME check_test_names
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_test_names.py ${CMAKE_SOURCE_DIR})
 
 if(KS_BUILD_APP)
   ks_test_suite(render render kinesphere_render)

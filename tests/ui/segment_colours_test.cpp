@@ -39,7 +39,7 @@ TEST_CASE("labels are the last word of a clip name that is not a number") {
   CHECK(ks::ui::clip_label("__") == "__");
 }
 
-TEST_CASE("every clip gets its own colour; clips of one label share a hue") {
+TEST_CASE("every clip gets its own colour, clips of one label share a hue") {
   const std::vector<std::string> names{
       "d_walk_angry_001", "d_run_angry_001", "d_walk_happy_001", "01_01", "01_03",
       "d_bow_angry_002"};

@@ -66,7 +66,7 @@ TEST_CASE("stepping pauses and stays inside the clip") {
   CHECK(t.frame() == 4);
 }
 
-TEST_CASE("seeking clamps and keeps play or pause; a new clip plays from its beginning") {
+TEST_CASE("seeking clamps and keeps play or pause, a new clip plays from its beginning") {
   Transport t;
   t.load(50, 30.0);
   t.seek(70);

@@ -59,7 +59,7 @@ TEST_CASE("analyze --json, then candidates: the table with posture and style col
   std::filesystem::remove(csv);
 }
 
-TEST_CASE("analyze reads the library with --up and --joint-map; the candidates follow the map") {
+TEST_CASE("analyze reads the library with --up and --joint-map, the candidates follow the map") {
   KS_REQUIRE_CMU();
   const std::string cmu = test::cmu_bvh("01_01.bvh");
   const std::string ksa = test::temp_path("map.ksa"), map = test::temp_path("map.json");

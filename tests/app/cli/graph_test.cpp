@@ -86,7 +86,7 @@ void check_against_core(const std::string& ksa, const std::vector<std::string>& 
 
 }  // namespace
 
-TEST_CASE("graph: usage errors exit 2; missing, foreign, corrupt and stale caches exit 1") {
+TEST_CASE("graph: usage errors exit 2, missing, foreign, corrupt and stale caches exit 1") {
   CHECK(test::run_cli({"graph"}).exit_code == 2);
   CHECK(test::run_cli({"graph", "a.ksa", "b.ksa"}).exit_code == 2);
   CHECK(test::run_cli({"graph", "a.ksa", "--bogus"}).exit_code == 2);

@@ -318,7 +318,7 @@ TEST_CASE(
   check_glb_dance(test::bandai_library(), "synth_bandai_dance");
 }
 
-TEST_CASE("synth -o .bvh reads back to the baked clip's world positions; assimp reads it") {
+TEST_CASE("synth -o .bvh reads back to the baked clip's world positions, assimp reads it") {
   KS_REQUIRE_CMU();
   const std::string ksa = test::cmu_library();
   const std::string bvh = test::temp_path("synth_dance.bvh");

@@ -58,7 +58,7 @@ const Fixture& fixture() {
 
 }  // namespace
 
-TEST_CASE("clips are matched to the analysis by path; a missing one is named") {
+TEST_CASE("clips are matched to the analysis by path, a missing one is named") {
   const Fixture& f = fixture();
   auto clips = ks::desktop::clips_in_analysis_order(*f.analysis, f.loaded, f.paths);
   REQUIRE(clips.ok());

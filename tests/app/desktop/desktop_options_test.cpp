@@ -58,7 +58,7 @@ TEST_CASE("no arguments mean the default library in the default window") {
   CHECK(sweep->inputs == std::vector<std::string>{"clips"});
 }
 
-TEST_CASE("a screenshot renders N frames; without one, N frames close the window") {
+TEST_CASE("a screenshot renders N frames, without one, N frames close the window") {
   const auto shot = parse({"a.bvh", "--screenshot", "out.png", "--frames", "7"});
   REQUIRE(shot.ok());
   CHECK(shot->inputs == std::vector<std::string>{"a.bvh"});

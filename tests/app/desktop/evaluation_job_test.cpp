@@ -242,7 +242,7 @@ TEST_CASE("the figures equal a direct computation with core/eval, for any thread
   }
 }
 
-TEST_CASE("a cancelled evaluation says so; the job hands back the direct figures") {
+TEST_CASE("a cancelled evaluation says so, the job hands back the direct figures") {
   KS_REQUIRE_CMU();
   const Fixture& f = fixture();
   CancelFlag cancel;

@@ -205,7 +205,7 @@ TEST_CASE("a project without compositions gives a session without a dance") {
 }
 
 TEST_CASE(
-    "recent projects: missing or corrupt file is an empty list; newest first, no "
+    "recent projects: missing or corrupt file is an empty list, newest first, no "
     "duplicates, at most ten") {
   const std::string file = ks::test::temp_path("recent/kinesphere/recent.json");
   fs::remove_all(fs::path(file).parent_path().parent_path());

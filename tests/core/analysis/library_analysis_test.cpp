@@ -65,7 +65,7 @@ TEST_CASE("bad and short files are reported and skipped, the rest is analysed") 
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("one and two threads give identical results; progress reaches the end") {
+TEST_CASE("one and two threads give identical results, progress reaches the end") {
   KS_REQUIRE_CMU();
   ThreadPool one(1), two(2);
   AnalysisProgress progress;

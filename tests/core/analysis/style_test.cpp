@@ -87,7 +87,7 @@ TEST_CASE("invalid libraries, layouts, options and pairs are rejected") {
   CHECK_FALSE(window_similarity(*v, 17, *w, 17).ok());
 }
 
-TEST_CASE("z-scores pool every window of the library; a constant measurement scores 0") {
+TEST_CASE("z-scores pool every window of the library, a constant measurement scores 0") {
   std::array<double, kLmaFeatureCount> a{}, b{}, c{};
   a.fill(3.0);
   b.fill(3.0);

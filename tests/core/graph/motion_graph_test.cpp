@@ -488,7 +488,7 @@ TEST_CASE("the Motion Graph reduction matches the brute force on dense tables as
   }
 }
 
-TEST_CASE("clip groups leave out the rows between groups; entries keep their row numbers") {
+TEST_CASE("clip groups leave out the rows between groups, entries keep their row numbers") {
   // Clips 0 and 1 share a skeleton, clip 2 has another: of rows 0 → 1, 1 → 0, 0 → 2 and
   // 2 → 1 only the first two may become transitions.
   const std::vector<int32_t> frames = {120, 120, 120};

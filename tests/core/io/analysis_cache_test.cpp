@@ -106,7 +106,7 @@ TEST_CASE("every truncation and flipped bytes all over the file are detected") {
   CHECK(flipped > 200);
 }
 
-TEST_CASE("the key follows the inputs' contents and every parameter; stale caches are refused") {
+TEST_CASE("the key follows the inputs' contents and every parameter, stale caches are refused") {
   KS_REQUIRE_CMU();
   namespace fs = std::filesystem;
   const fs::path dir = test::temp_path("key_test");

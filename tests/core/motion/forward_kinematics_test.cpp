@@ -53,7 +53,7 @@ TEST_CASE("each rotation order composes intrinsically in the listed order") {
   }
 }
 
-TEST_CASE("root translation and rotation carry the children; positions replace offsets") {
+TEST_CASE("root translation and rotation carry the children, positions replace offsets") {
   // Root at (10, 0, -2) rotated 90 about z (its ZXY channels: Z=90): B = (10,0,-2) + Rz90 (1,2,3).
   const Vec3 p = joint_b("XYZ", "10 0 -2 90 0 0 0 0 0");
   CHECK((p - Vec3(10 - 2, 1, -2 + 3)).norm() < 1e-9);

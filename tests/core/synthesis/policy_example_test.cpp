@@ -205,7 +205,7 @@ TEST_CASE("example (MG): every transition goes to the clip whose posture is near
   MESSAGE("transitions whose example window straddles a block boundary: " << crossing);
 }
 
-TEST_CASE("example: same seed, same dance; extension from a cut is reproducible") {
+TEST_CASE("example: same seed, same dance, extension from a cut is reproducible") {
   const PairLibrary lib = four_clips(GraphMethod::lmamg);
   const StyleGuide guide = angle_guide(1200);
   PolicyOptions o;

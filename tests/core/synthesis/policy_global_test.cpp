@@ -198,7 +198,7 @@ TEST_CASE("global with an example follows the example's windows") {
   CHECK(stats.total_drift == doctest::Approx(best(p, 6)));
 }
 
-TEST_CASE("global: same seed, same dance; another seed, another schedule") {
+TEST_CASE("global: same seed, same dance, another seed, another schedule") {
   const PairLibrary lib = trap_library(GraphMethod::lmamg);
   const StyleGuide guide = trap_guide();
   PolicyOptions o;

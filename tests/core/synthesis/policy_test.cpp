@@ -182,7 +182,7 @@ TEST_CASE("the anti-cycle rule breaks the two-clip loop and counts its skips") {
   CHECK(stats.recent_skips == 4);
 }
 
-TEST_CASE("policies are reproducible: same seed, same dance; another seed, another dance") {
+TEST_CASE("policies are reproducible: same seed, same dance, another seed, another dance") {
   const Library lib;
   for (ks::PolicyKind kind : {ks::PolicyKind::highest, ks::PolicyKind::random}) {
     ks::PolicyOptions o;

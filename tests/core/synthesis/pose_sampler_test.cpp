@@ -40,7 +40,7 @@ TEST_CASE("invalid clips and times are rejected with an error") {
   CHECK_FALSE(ks::sample_clip(short_data, 0.0, ks::SampleWrap::clamp, pose).ok());
 }
 
-TEST_CASE("poses between frames are interpolated; outside the clip clamped or wrapped") {
+TEST_CASE("poses between frames are interpolated, outside the clip clamped or wrapped") {
   const ks::Clip c = line_clip();
   ks::SampledPose pose;
   REQUIRE(ks::sample_clip(c, 0.5 / 30.0, ks::SampleWrap::clamp, pose).ok());
