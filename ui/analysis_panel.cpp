@@ -214,16 +214,10 @@ AnalysisAction AnalysisPanel::draw(const AnalysisView& view, const Rect& rect, b
       summary(*view.result, view.timings);
     }
     if (view.status == AnalysisStatus::failed) {
-      ImGui::PushTextWrapPos(0.0f);
-      ImGui::TextColored(kErrorColour, "%.*s", static_cast<int>(view.message.size()),
-                         view.message.data());
-      ImGui::PopTextWrapPos();
+      wrapped_text(kErrorColour, view.message);
     }
     if (!view.cache_note.empty()) {
-      ImGui::PushTextWrapPos(0.0f);
-      ImGui::TextColored(kNoteColour, "%.*s", static_cast<int>(view.cache_note.size()),
-                         view.cache_note.data());
-      ImGui::PopTextWrapPos();
+      wrapped_text(kNoteColour, view.cache_note);
     }
     if (view.result != nullptr && !view.result->warnings.empty()) {
       warning_list(view.result->warnings);

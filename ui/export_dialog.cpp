@@ -39,10 +39,7 @@ std::optional<ExportSettings> ExportDialog::draw() {
     ImGui::OpenPopup(kTitle);
     opening_ = false;
   }
-  const ImGuiViewport* screen = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(screen->WorkPos.x + screen->WorkSize.x * 0.5f,
-                                 screen->WorkPos.y + screen->WorkSize.y * 0.5f),
-                          ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  centre_next_window();
   bool keep = true;
   if (!ImGui::BeginPopupModal(kTitle, &keep, ImGuiWindowFlags_AlwaysAutoResize)) {
     open_ = false;

@@ -37,10 +37,8 @@ std::optional<std::string> FileDialog::draw() {
     ImGui::OpenPopup(id);
     opening_ = false;
   }
+  centre_next_window();
   const ImGuiViewport* screen = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(screen->WorkPos.x + screen->WorkSize.x * 0.5f,
-                                 screen->WorkPos.y + screen->WorkSize.y * 0.5f),
-                          ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowSize(
       ImVec2(std::min(640.0f, screen->WorkSize.x), std::min(460.0f, screen->WorkSize.y)),
       ImGuiCond_Appearing);

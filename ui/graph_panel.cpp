@@ -168,9 +168,7 @@ GraphRequest draw_graph_panel(GraphSettings& s, const GraphView& view, const Rec
 
   ImGui::Separator();
   if (view.message != nullptr && !view.message->empty()) {
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextColored(kErrorColour, "%s", view.message->c_str());
-    ImGui::PopTextWrapPos();
+    wrapped_text(kErrorColour, *view.message);
   } else if (!view.ready) {
     ImGui::TextWrapped("The graphs are built once the analysis is ready.");
   } else {

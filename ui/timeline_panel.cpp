@@ -282,10 +282,7 @@ TimelineRequest draw_timeline_panel(Transport& transport, const TimelineView& vi
   ImGui::Dummy(ImVec2(0.0f, 2.0f));
   draw_strip(transport, view);
   if (!view.message.empty()) {
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextColored(kErrorColour, "%.*s", static_cast<int>(view.message.size()),
-                       view.message.data());
-    ImGui::PopTextWrapPos();
+    wrapped_text(kErrorColour, view.message);
   }
   if (view.is_dance) {
     edit_buttons(view, request);
