@@ -15,15 +15,6 @@ namespace {
 const ImVec4 kPaperColour(0.65f, 0.65f, 0.70f, 1.0f);
 constexpr const char* kMethodNames[3] = {"MG", "LMA MG", "LMA MG*"};
 
-void hint(const char* text) {
-  if (!ImGui::IsItemHovered()) return;
-  ImGui::BeginTooltip();
-  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 26.0f);
-  ImGui::TextUnformatted(text);
-  ImGui::PopTextWrapPos();
-  ImGui::EndTooltip();
-}
-
 // One row of the results table: a name with its tooltip, a cell per method, the paper's value.
 template <typename Cell>
 void result_row(const char* name, const char* tooltip, const EvaluationFigures& f,
@@ -31,14 +22,15 @@ void result_row(const char* name, const char* tooltip, const EvaluationFigures& 
   ImGui::TableNextRow();
   ImGui::TableNextColumn();
   ImGui::TextUnformatted(name);
-  hint(tooltip);
+  hover_tip(tooltip);
   for (int m = 0; m < 3; ++m) {
     ImGui::TableNextColumn();
     if (m < f.method_count) {
       cell(f.methods[static_cast<size_t>(m)]);
     } else {
       ImGui::TextDisabled("-");
-      hint("LMA MG* leaves out SPACE; with only SPACE weighted it has nothing left to compare.");
+      hover_tip(
+          "LMA MG* leaves out SPACE; with only SPACE weighted it has nothing left to compare.");
     }
   }
   ImGui::TableNextColumn();
@@ -82,7 +74,7 @@ void results_table(const EvaluationFigures& f) {
 
 void per_label_table(const EvaluationFigures& f) {
   if (!ImGui::CollapsingHeader("Links within each style")) return;
-  hint(
+  hover_tip(
       "For the clips of each style: how many of the graph's links to other clips stay in that "
       "style. Chance is what random links would give.");
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
@@ -121,35 +113,113 @@ void per_label_table(const EvaluationFigures& f) {
   ImGui::EndTable();
 }
 
+// What the label rule left over: clips without a label, rows naming no clip, unused distances.
+void label_notes(const EvaluationFigures& f) {
+  if (f.unlabelled.empty() && f.unmatched_entries.empty() && f.unused_distance_labels.empty()) {
+    return;
+  }
+  if (!ImGui::TreeNode("Label notes")) return;
+  if (!f.unlabelled.empty()) {
+    ImGui::Text("%d clip%s without a label (left out):", static_cast<int>(f.unlabelled.size()),
+                f.unlabelled.size() == 1 ? "" : "s");
+    for (const std::string& s : f.unlabelled) ImGui::BulletText("%s", s.c_str());
+  }
+  if (!f.unmatched_entries.empty()) {
+    ImGui::Text("Label rows naming no clip:");
+    for (const std::string& s : f.unmatched_entries) ImGui::BulletText("%s", s.c_str());
+  }
+  if (!f.unused_distance_labels.empty()) {
+    ImGui::Text("Distance labels no clip has:");
+    for (const std::string& s : f.unused_distance_labels) ImGui::BulletText("%s", s.c_str());
+  }
+  ImGui::TreePop();
+}
+
 void figures_section(const EvaluationFigures& f, bool stale) {
   if (stale) ImGui::TextDisabled("The last results, from before the current run:");
   ImGui::Text("%d run%s of %d cuts per graph; distances %s.", f.runs, f.runs == 1 ? "" : "s",
               f.transitions, f.distances.c_str());
   results_table(f);
   ImGui::Text("Chance of a cut within a style: %.1f %%", 100 * f.chance);
-  hint("What cuts between randomly chosen clips would give, from how many clips each style has.");
+  hover_tip(
+      "What cuts between randomly chosen clips would give, from how many clips each style has.");
   ImGui::Text("Links the LMA threshold removes: %.1f %% (paper 83.7 %%)", 100 * f.edge_reduction);
-  hint(
+  hover_tip(
       "Of the Motion Graph's links, how many the LMA graph drops because the two moments do not "
       "feel alike, at the same pose threshold.");
   per_label_table(f);
-  if (!f.unlabelled.empty() || !f.unmatched_entries.empty() || !f.unused_distance_labels.empty()) {
-    if (ImGui::TreeNode("Label notes")) {
-      if (!f.unlabelled.empty()) {
-        ImGui::Text("%d clip%s without a label (left out):", static_cast<int>(f.unlabelled.size()),
-                    f.unlabelled.size() == 1 ? "" : "s");
-        for (const std::string& s : f.unlabelled) ImGui::BulletText("%s", s.c_str());
-      }
-      if (!f.unmatched_entries.empty()) {
-        ImGui::Text("Label rows naming no clip:");
-        for (const std::string& s : f.unmatched_entries) ImGui::BulletText("%s", s.c_str());
-      }
-      if (!f.unused_distance_labels.empty()) {
-        ImGui::Text("Distance labels no clip has:");
-        for (const std::string& s : f.unused_distance_labels) ImGui::BulletText("%s", s.c_str());
-      }
-      ImGui::TreePop();
-    }
+  label_notes(f);
+}
+
+// The label rule, the button that fills in the dataset-1 rule, and what the rule as typed gives.
+void label_rule_inputs(EvaluationSettings& settings, const EvaluationView& view,
+                       EvaluationAction& action) {
+  ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 6.0f);
+  if (ImGui::InputTextWithHint("Labels", "regex:", &settings.label_rule)) {
+    action.labels_changed = true;
+  }
+  hover_tip(
+      "How each clip's style is found: regex:PATTERN, whose first group in brackets is taken "
+      "from the file name, or the path of a CSV file with rows file,label.");
+  if (ImGui::SmallButton("Use file names like dataset-1_<action>_<style>_<take>")) {
+    settings.label_rule = kDatasetOneLabelRule;
+    action.labels_changed = true;
+  }
+  hover_tip("The Bandai-Namco dataset-1 names: the style is the third part of the file name.");
+  if (!view.rule_message.empty()) {
+    wrapped_text(kErrorColour, view.rule_message);
+  } else if (view.labelled_clips >= 0) {
+    ImGui::TextDisabled("%d of %d clips labelled, %d style%s", view.labelled_clips, view.clip_count,
+                        view.label_count, view.label_count == 1 ? "" : "s");
+  }
+}
+
+// The label distances, and how many runs of how many cuts each graph makes.
+void run_inputs(EvaluationSettings& settings) {
+  ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 6.0f);
+  ImGui::InputTextWithHint("Distances", "0 same style, 1 different", &settings.distances_path);
+  hover_tip(
+      "Optional: a CSV table of how far apart two styles are (e.g. the paper's emotion table, "
+      "assets/emotion_distances.csv). Without it every change of style costs 1.");
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
+  if (ImGui::InputInt("Runs", &settings.runs)) settings.runs = std::clamp(settings.runs, 1, 1000);
+  hover_tip("How many dances each graph makes; more runs give steadier numbers.");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+  if (ImGui::InputInt("Cuts", &settings.transitions, 100, 1000)) {
+    settings.transitions = std::clamp(settings.transitions, 1, 1000000);
+  }
+  hover_tip("How many cuts each dance has.");
+}
+
+// Run, Cancel with the progress while running, and how the last run ended.
+void run_controls(const EvaluationSettings& settings, const EvaluationView& view,
+                  EvaluationAction& action) {
+  const bool running = view.status == EvaluationStatus::running;
+  const bool can_run = !running && view.rule_message.empty() && !settings.label_rule.empty();
+  ImGui::BeginDisabled(!can_run);
+  if (ImGui::Button("Run")) action.run = true;
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    ImGui::SetTooltip(settings.label_rule.empty()
+                          ? "Give a label rule first."
+                          : "Build the three graphs with the current sliders and make the dances "
+                            "(each graph's dance starts from the same moment).");
+  }
+  if (running) {
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) action.cancel = true;
+    ImGui::SameLine();
+    ImGui::ProgressBar(static_cast<float>(view.progress), ImVec2(-1.0f, 0.0f));
+  } else if (!view.policy.empty()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("walking rule: %.*s", static_cast<int>(view.policy.size()),
+                        view.policy.data());
+  }
+  if (view.status == EvaluationStatus::failed && !view.message.empty()) {
+    wrapped_text(kErrorColour, view.message);
+  } else if (view.status == EvaluationStatus::cancelled) {
+    ImGui::TextDisabled("Cancelled.");
   }
 }
 
@@ -174,72 +244,9 @@ EvaluationAction draw_evaluation_panel(EvaluationSettings& settings, const Evalu
       "Does the LMA graph keep a dance in its style better than the Motion Graph? Give each "
       "clip a style label and compare.");
   ImGui::PopTextWrapPos();
-
-  ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 6.0f);
-  if (ImGui::InputTextWithHint("Labels", "regex:", &settings.label_rule)) {
-    action.labels_changed = true;
-  }
-  hint(
-      "How each clip's style is found: regex:PATTERN, whose first group in brackets is taken "
-      "from the file name, or the path of a CSV file with rows file,label.");
-  if (ImGui::SmallButton("Use file names like dataset-1_<action>_<style>_<take>")) {
-    settings.label_rule = kDatasetOneLabelRule;
-    action.labels_changed = true;
-  }
-  hint("The Bandai-Namco dataset-1 names: the style is the third part of the file name.");
-  if (!view.rule_message.empty()) {
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextColored(kErrorColour, "%.*s", static_cast<int>(view.rule_message.size()),
-                       view.rule_message.data());
-    ImGui::PopTextWrapPos();
-  } else if (view.labelled_clips >= 0) {
-    ImGui::TextDisabled("%d of %d clips labelled, %d style%s", view.labelled_clips, view.clip_count,
-                        view.label_count, view.label_count == 1 ? "" : "s");
-  }
-  ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 6.0f);
-  ImGui::InputTextWithHint("Distances", "0 same style, 1 different", &settings.distances_path);
-  hint(
-      "Optional: a CSV table of how far apart two styles are (e.g. the paper's emotion table, "
-      "assets/emotion_distances.csv). Without it every change of style costs 1.");
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
-  if (ImGui::InputInt("Runs", &settings.runs)) settings.runs = std::clamp(settings.runs, 1, 1000);
-  hint("How many dances each graph makes; more runs give steadier numbers.");
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
-  if (ImGui::InputInt("Cuts", &settings.transitions, 100, 1000)) {
-    settings.transitions = std::clamp(settings.transitions, 1, 1000000);
-  }
-  hint("How many cuts each dance has.");
-
-  const bool running = view.status == EvaluationStatus::running;
-  const bool can_run = !running && view.rule_message.empty() && !settings.label_rule.empty();
-  ImGui::BeginDisabled(!can_run);
-  if (ImGui::Button("Run")) action.run = true;
-  ImGui::EndDisabled();
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
-    ImGui::SetTooltip(settings.label_rule.empty()
-                          ? "Give a label rule first."
-                          : "Build the three graphs with the current sliders and make the dances "
-                            "(each graph's dance starts from the same moment).");
-  }
-  if (running) {
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) action.cancel = true;
-    ImGui::SameLine();
-    ImGui::ProgressBar(static_cast<float>(view.progress), ImVec2(-1.0f, 0.0f));
-  } else if (!view.policy.empty()) {
-    ImGui::SameLine();
-    ImGui::TextDisabled("walking rule: %.*s", static_cast<int>(view.policy.size()),
-                        view.policy.data());
-  }
-  if (view.status == EvaluationStatus::failed && !view.message.empty()) {
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextColored(kErrorColour, "%.*s", static_cast<int>(view.message.size()),
-                       view.message.data());
-    ImGui::PopTextWrapPos();
-  } else if (view.status == EvaluationStatus::cancelled) {
-    ImGui::TextDisabled("Cancelled.");
-  }
+  label_rule_inputs(settings, view, action);
+  run_inputs(settings);
+  run_controls(settings, view, action);
   if (view.figures != nullptr) {
     ImGui::Separator();
     figures_section(*view.figures, view.status != EvaluationStatus::finished);
