@@ -47,13 +47,30 @@ std::optional<std::string> FileDialog::draw() {
     open_ = keep && ImGui::IsPopupOpen(id);
     return std::nullopt;
   }
-  std::optional<std::string> chosen;
-  bool confirm = false;
-
   if (ImGui::Button("Up")) go_to(parent_folder(listing_.folder));
   ImGui::SameLine();
   ImGui::TextUnformatted(listing_.folder.c_str());
+  bool confirm = draw_listing();
+  if (draw_name_field()) confirm = true;
+  draw_notes();
+  if (ImGui::Button(config_.confirm.c_str())) confirm = true;
+  ImGui::SameLine();
+  bool cancel = ImGui::Button("Cancel");
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) cancel = true;
 
+  std::optional<std::string> chosen;
+  if (confirm) chosen = follow_choice();
+  if (chosen || cancel) {
+    open_ = false;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+  if (!keep) open_ = false;
+  return chosen;
+}
+
+bool FileDialog::draw_listing() {
+  bool confirm = false;
   // The listing takes what the name field, the messages and the buttons leave.
   const float footer = ImGui::GetFrameHeightWithSpacing() * 3.0f + ImGui::GetTextLineHeight();
   ImGui::BeginChild("##files", ImVec2(0.0f, -footer), true);
@@ -87,15 +104,19 @@ std::optional<std::string> FileDialog::draw() {
     go_to(navigate);
     if (config_.mode != FileDialogMode::save) name_[0] = '\0';
   }
+  return confirm;
+}
 
+bool FileDialog::draw_name_field() {
   ImGui::SetNextItemWidth(-1.0f);
-  if (ImGui::InputTextWithHint("##name",
-                               config_.mode == FileDialogMode::add_inputs
-                                   ? "file or folder name (empty: this folder)"
-                                   : "file name",
-                               name_, sizeof name_, ImGuiInputTextFlags_EnterReturnsTrue)) {
-    confirm = true;
-  }
+  return ImGui::InputTextWithHint("##name",
+                                  config_.mode == FileDialogMode::add_inputs
+                                      ? "file or folder name (empty: this folder)"
+                                      : "file name",
+                                  name_, sizeof name_, ImGuiInputTextFlags_EnterReturnsTrue);
+}
+
+void FileDialog::draw_notes() const {
   std::string filter = "Shows folders and ";
   for (size_t k = 0; k < config_.extensions.size(); ++k) {
     filter += (k > 0 ? ", " : "") + config_.extensions[k];
@@ -108,36 +129,24 @@ std::optional<std::string> FileDialog::draw() {
     ImGui::TextWrapped("%s", message.c_str());
     ImGui::PopStyleColor();
   }
+}
 
-  if (ImGui::Button(config_.confirm.c_str())) confirm = true;
-  ImGui::SameLine();
-  bool cancel = ImGui::Button("Cancel");
-  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) cancel = true;
-
-  if (confirm) {
-    const FileChoice choice = choose_path(config_.mode, listing_.folder, name_, config_.extensions,
-                                          config_.default_extension);
-    switch (choice.kind) {
-      case FileChoice::Kind::navigate:
-        go_to(choice.path);
-        name_[0] = '\0';
-        error_.clear();
-        break;
-      case FileChoice::Kind::accept:
-        chosen = choice.path;
-        break;
-      case FileChoice::Kind::reject:
-        error_ = choice.error;
-        break;
-    }
+std::optional<std::string> FileDialog::follow_choice() {
+  const FileChoice choice = choose_path(config_.mode, listing_.folder, name_, config_.extensions,
+                                        config_.default_extension);
+  switch (choice.kind) {
+    case FileChoice::Kind::navigate:
+      go_to(choice.path);
+      name_[0] = '\0';
+      error_.clear();
+      break;
+    case FileChoice::Kind::accept:
+      return choice.path;
+    case FileChoice::Kind::reject:
+      error_ = choice.error;
+      break;
   }
-  if (chosen || cancel) {
-    open_ = false;
-    ImGui::CloseCurrentPopup();
-  }
-  ImGui::EndPopup();
-  if (!keep) open_ = false;
-  return chosen;
+  return std::nullopt;
 }
 
 }  // namespace ks::ui

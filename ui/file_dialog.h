@@ -44,6 +44,12 @@ class FileDialog {
 
  private:
   void go_to(const std::string& folder);
+  // The sections of draw(), top to bottom; the bool ones return true when the user confirmed.
+  bool draw_listing();
+  bool draw_name_field();
+  void draw_notes() const;
+  // Acts on a confirmed name: goes into a folder, returns the chosen path, or keeps the error.
+  std::optional<std::string> follow_choice();
 
   FileDialogConfig config_;
   FolderListing listing_;
