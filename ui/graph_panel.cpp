@@ -111,42 +111,39 @@ void stats_table(const GraphView& view, GraphMethod lma_method) {
   ImGui::EndTable();
 }
 
-}  // namespace
-
-GraphMethod compared_lma_method(GraphMethod walked) {
-  return walked == GraphMethod::lmamg27 ? GraphMethod::lmamg27 : GraphMethod::lmamg;
+// The two thresholds: how alike poses, and (for the LMA graphs) movements, must be to cut.
+bool threshold_sliders(GraphParams& p, const GraphView& view) {
+  ImGui::TextDisabled("Where may the dance cut?");
+  bool moved = slider("Posture", p.t_mg, std::clamp(view.posture_floor, 0.0, 1.0), 1.0,
+                      "T_MG: how alike two poses must be for the dance to cut between them. "
+                      "Higher means smoother, less visible cuts, but fewer of them.");
+  moved |= slider("Style", p.t_lma, 0.0, 1.0,
+                  "T_LMA: how alike the character of the two movements must be (the LMA "
+                  "graphs only). Higher keeps the dance in one mood and quality.");
+  return moved;
 }
 
-GraphRequest draw_graph_panel(GraphSettings& s, const GraphView& view, const Rect& rect,
-                              bool relayout) {
-  place_next_panel(rect, relayout);
-  GraphRequest request;
-  if (!ImGui::Begin("Graph")) {
-    ImGui::End();
-    return request;
-  }
-  GraphParams& p = s.params;
-  ImGui::TextDisabled("Where may the dance cut?");
-  request.rebuild |= slider("Posture", p.t_mg, std::clamp(view.posture_floor, 0.0, 1.0), 1.0,
-                            "T_MG: how alike two poses must be for the dance to cut between them. "
-                            "Higher means smoother, less visible cuts, but fewer of them.");
-  request.rebuild |= slider("Style", p.t_lma, 0.0, 1.0,
-                            "T_LMA: how alike the character of the two movements must be (the LMA "
-                            "graphs only). Higher keeps the dance in one mood and quality.");
+// The weights of the four LMA components in the style distance.
+bool style_weight_sliders(GraphParams& p) {
   ImGui::TextDisabled("What counts in the style?");
-  request.rebuild |= slider("Body", p.w_body, 0.0, 1.0,
-                            "How much the use of the body counts: which parts move, how far the "
-                            "limbs are from each other and from the centre.");
-  request.rebuild |= slider("Effort", p.w_effort, 0.0, 1.0,
-                            "How much the dynamics count: speed, acceleration and sharpness of the "
-                            "movement (Laban's Effort: weight, time, flow).");
-  request.rebuild |= slider("Shape", p.w_shape, 0.0, 1.0,
-                            "How much the body's form counts: growing and shrinking, rising and "
-                            "sinking, opening and closing.");
-  request.rebuild |= slider("Space", p.w_space, 0.0, 1.0,
-                            "How much the path through the room counts: how far and how directly "
-                            "the dancer travels.");
+  bool moved = slider("Body", p.w_body, 0.0, 1.0,
+                      "How much the use of the body counts: which parts move, how far the "
+                      "limbs are from each other and from the centre.");
+  moved |= slider("Effort", p.w_effort, 0.0, 1.0,
+                  "How much the dynamics count: speed, acceleration and sharpness of the "
+                  "movement (Laban's Effort: weight, time, flow).");
+  moved |= slider("Shape", p.w_shape, 0.0, 1.0,
+                  "How much the body's form counts: growing and shrinking, rising and "
+                  "sinking, opening and closing.");
+  moved |= slider("Space", p.w_space, 0.0, 1.0,
+                  "How much the path through the room counts: how far and how directly "
+                  "the dancer travels.");
+  return moved;
+}
 
+// The graph the dance walks; returns true when another one was picked.
+bool method_combo(GraphParams& p) {
+  bool changed = false;
   const MethodText* current = &kMethods[0];
   for (const MethodText& m : kMethods) {
     if (m.method == p.method) current = &m;
@@ -156,17 +153,18 @@ GraphRequest draw_graph_panel(GraphSettings& s, const GraphView& view, const Rec
     for (const MethodText& m : kMethods) {
       if (ImGui::Selectable(m.label, m.method == p.method) && m.method != p.method) {
         p.method = m.method;
-        request.rebuild = true;
+        changed = true;
       }
       hover_tip(m.tip);
     }
     ImGui::EndCombo();
   }
   hover_tip(current->tip);
-  // The graphs follow the sliders in the same frame, so the counts below are current.
-  if (request.rebuild && view.rebuild) view.rebuild();
+  return changed;
+}
 
-  ImGui::Separator();
+// Why there are no graphs yet, or how long they took and how they compare.
+void graph_status(const GraphView& view, GraphMethod walked) {
   if (view.message != nullptr && !view.message->empty()) {
     wrapped_text(kErrorColour, *view.message);
   } else if (!view.ready) {
@@ -176,7 +174,7 @@ GraphRequest draw_graph_panel(GraphSettings& s, const GraphView& view, const Rec
     hover_tip(
         "How long the last change took to rebuild both graphs: the Motion Graph and the LMA "
         "graph it is compared with.");
-    stats_table(view, compared_lma_method(p.method));
+    stats_table(view, compared_lma_method(walked));
     if (view.mixed_skeleton_cuts > 0) {
       ImGui::TextDisabled("%lld cuts across skeletons left out",
                           static_cast<long long>(view.mixed_skeleton_cuts));
@@ -185,9 +183,10 @@ GraphRequest draw_graph_panel(GraphSettings& s, const GraphView& view, const Rec
           "skeleton into another, so those cuts are not offered.");
     }
   }
+}
 
-  ImGui::Separator();
-  ImGui::TextDisabled("How is the dance chosen?");
+// The rule that picks the cuts; rules this panel cannot run are shown disabled.
+void policy_combo(GraphSettings& s) {
   ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 5.5f);
   if (ImGui::BeginCombo("Rule", policy_name(s.policy))) {
     for (const char* name : kPolicyNames) {
@@ -209,6 +208,10 @@ GraphRequest draw_graph_panel(GraphSettings& s, const GraphView& view, const Rec
     ImGui::EndCombo();
   }
   hover_tip(policy_tip(s.policy));
+}
+
+// The number of cuts, the seed and Generate; returns true when Generate was pressed.
+bool dance_controls(GraphSettings& s, const GraphView& view) {
   ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 5.5f);
   ImGui::SliderInt("Cuts", &s.transitions, 1, 60);
   s.transitions = std::clamp(s.transitions, 1, 200);
@@ -219,12 +222,40 @@ GraphRequest draw_graph_panel(GraphSettings& s, const GraphView& view, const Rec
   hover_tip("The same seed always gives the same dance; change it for another one.");
   ImGui::SameLine();
   ImGui::BeginDisabled(!view.ready);
-  if (ImGui::Button("Generate", ImVec2(-FLT_MIN, 0.0f))) request.generate = true;
+  const bool generate = ImGui::Button("Generate", ImVec2(-FLT_MIN, 0.0f));
   ImGui::EndDisabled();
   hover_tip(
       "Compose a new dance from the library with these settings. The dance on the timeline "
       "is replaced (Ctrl+Z brings it back).");
+  return generate;
+}
 
+}  // namespace
+
+GraphMethod compared_lma_method(GraphMethod walked) {
+  return walked == GraphMethod::lmamg27 ? GraphMethod::lmamg27 : GraphMethod::lmamg;
+}
+
+GraphRequest draw_graph_panel(GraphSettings& s, const GraphView& view, const Rect& rect,
+                              bool relayout) {
+  place_next_panel(rect, relayout);
+  GraphRequest request;
+  if (!ImGui::Begin("Graph")) {
+    ImGui::End();
+    return request;
+  }
+  GraphParams& p = s.params;
+  request.rebuild = threshold_sliders(p, view);
+  request.rebuild |= style_weight_sliders(p);
+  request.rebuild |= method_combo(p);
+  // The graphs follow the sliders in the same frame, so the counts below are current.
+  if (request.rebuild && view.rebuild) view.rebuild();
+  ImGui::Separator();
+  graph_status(view, p.method);
+  ImGui::Separator();
+  ImGui::TextDisabled("How is the dance chosen?");
+  policy_combo(s);
+  request.generate = dance_controls(s, view);
   ImGui::End();
   return request;
 }
