@@ -56,6 +56,85 @@ const char* joint_label(const JointMapFix& fix, int joint) {
   return fix.skeleton.joints[static_cast<size_t>(joint)].name.c_str();
 }
 
+// One body part: its name (coloured when missing, doubled or changed) and its joint picker.
+void role_row(JointMapFix& fix, int r, const std::vector<Role>& duplicates) {
+  const Role role = static_cast<Role>(r);
+  int& chosen = fix.chosen[static_cast<size_t>(r)];
+  const bool is_missing = chosen < 0;
+  const bool is_duplicate =
+      std::find(duplicates.begin(), duplicates.end(), role) != duplicates.end();
+  ImGui::TableNextRow();
+  ImGui::TableNextColumn();
+  if (is_missing || is_duplicate) {
+    ImGui::TextColored(kErrorColour, "%s", role_name(role));
+  } else if (chosen != fix.guessed.joint[static_cast<size_t>(r)]) {
+    ImGui::TextColored(kChangedColour, "%s", role_name(role));
+  } else {
+    ImGui::TextUnformatted(role_name(role));
+  }
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("%s%s", role_words(role),
+                      is_duplicate ? "\nThis joint is already used by another part." : "");
+  }
+  ImGui::TableNextColumn();
+  ImGui::PushID(r);
+  ImGui::SetNextItemWidth(-1.0f);
+  if (ImGui::BeginCombo("##joint", joint_label(fix, chosen))) {
+    if (ImGui::Selectable("missing", chosen < 0)) chosen = -1;
+    for (int j : candidate_joints(fix.skeleton, role)) {
+      if (ImGui::Selectable(joint_label(fix, j), j == chosen)) chosen = j;
+      if (j == chosen) ImGui::SetItemDefaultFocus();
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::PopID();
+}
+
+// The table of body parts; it scrolls, so the status line and the buttons below it always show.
+void roles_table(JointMapFix& fix, const std::vector<Role>& duplicates) {
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
+                                ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollY;
+  const float footer = ImGui::GetTextLineHeightWithSpacing() + ImGui::GetFrameHeightWithSpacing();
+  if (!ImGui::BeginTable("roles", 2, flags, ImVec2(0.0f, -footer))) return;
+  ImGui::TableSetupScrollFreeze(0, 1);
+  ImGui::TableSetupColumn("Body part");
+  ImGui::TableSetupColumn("Joint", ImGuiTableColumnFlags_WidthStretch);
+  ImGui::TableHeadersRow();
+  for (int r = 0; r < kRoleCount; ++r) role_row(fix, r, duplicates);
+  ImGui::EndTable();
+}
+
+// What still stops Apply: missing parts, or a joint picked twice.
+void status_line(const std::vector<Role>& missing, const std::vector<Role>& duplicates) {
+  if (!missing.empty()) {
+    ImGui::TextColored(kErrorColour, "%d part%s still missing", static_cast<int>(missing.size()),
+                       missing.size() == 1 ? " is" : "s are");
+  } else if (!duplicates.empty()) {
+    ImGui::TextColored(kErrorColour, "A joint is picked for two parts");
+  } else {
+    ImGui::TextDisabled("Every part has its joint.");
+  }
+}
+
+// Apply (once every part has its own joint) and Cancel; either one closes the window.
+void editor_buttons(const JointMapFix& fix, JointMapEditorAction& action, bool& still_open) {
+  const bool ready = joint_map_fix_ready(fix);
+  ImGui::BeginDisabled(!ready);
+  if (ImGui::Button("Apply")) {
+    action.apply = true;
+    action.path = fix.path;
+    action.overrides = joint_map_fix_overrides(fix);
+    still_open = false;
+  }
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    ImGui::SetTooltip(ready ? "Load the file again with these joints and add it to the library."
+                            : "Pick a different joint for every part first.");
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) still_open = false;
+}
+
 }  // namespace
 
 JointMapEditorAction draw_joint_map_editor(JointMapFix& fix, bool& open) {
@@ -77,72 +156,9 @@ JointMapEditorAction draw_joint_map_editor(JointMapFix& fix, bool& open) {
     ImGui::PopTextWrapPos();
     const std::vector<Role> missing = missing_roles(fix.chosen);
     const std::vector<Role> duplicates = duplicate_roles(fix.chosen);
-    // The table scrolls; the status line and the buttons below it always show.
-    const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
-                                  ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollY;
-    const float footer = ImGui::GetTextLineHeightWithSpacing() + ImGui::GetFrameHeightWithSpacing();
-    if (ImGui::BeginTable("roles", 2, flags, ImVec2(0.0f, -footer))) {
-      ImGui::TableSetupScrollFreeze(0, 1);
-      ImGui::TableSetupColumn("Body part");
-      ImGui::TableSetupColumn("Joint", ImGuiTableColumnFlags_WidthStretch);
-      ImGui::TableHeadersRow();
-      for (int r = 0; r < kRoleCount; ++r) {
-        const Role role = static_cast<Role>(r);
-        int& chosen = fix.chosen[static_cast<size_t>(r)];
-        const bool is_missing = chosen < 0;
-        const bool is_duplicate =
-            std::find(duplicates.begin(), duplicates.end(), role) != duplicates.end();
-        ImGui::TableNextRow();
-        ImGui::TableNextColumn();
-        if (is_missing || is_duplicate) {
-          ImGui::TextColored(kErrorColour, "%s", role_name(role));
-        } else if (chosen != fix.guessed.joint[static_cast<size_t>(r)]) {
-          ImGui::TextColored(kChangedColour, "%s", role_name(role));
-        } else {
-          ImGui::TextUnformatted(role_name(role));
-        }
-        if (ImGui::IsItemHovered()) {
-          ImGui::SetTooltip("%s%s", role_words(role),
-                            is_duplicate ? "\nThis joint is already used by another part." : "");
-        }
-        ImGui::TableNextColumn();
-        ImGui::PushID(r);
-        ImGui::SetNextItemWidth(-1.0f);
-        if (ImGui::BeginCombo("##joint", joint_label(fix, chosen))) {
-          if (ImGui::Selectable("missing", chosen < 0)) chosen = -1;
-          for (int j : candidate_joints(fix.skeleton, role)) {
-            if (ImGui::Selectable(joint_label(fix, j), j == chosen)) chosen = j;
-            if (j == chosen) ImGui::SetItemDefaultFocus();
-          }
-          ImGui::EndCombo();
-        }
-        ImGui::PopID();
-      }
-      ImGui::EndTable();
-    }
-    if (!missing.empty()) {
-      ImGui::TextColored(kErrorColour, "%d part%s still missing", static_cast<int>(missing.size()),
-                         missing.size() == 1 ? " is" : "s are");
-    } else if (!duplicates.empty()) {
-      ImGui::TextColored(kErrorColour, "A joint is picked for two parts");
-    } else {
-      ImGui::TextDisabled("Every part has its joint.");
-    }
-    const bool ready = joint_map_fix_ready(fix);
-    ImGui::BeginDisabled(!ready);
-    if (ImGui::Button("Apply")) {
-      action.apply = true;
-      action.path = fix.path;
-      action.overrides = joint_map_fix_overrides(fix);
-      still_open = false;
-    }
-    ImGui::EndDisabled();
-    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
-      ImGui::SetTooltip(ready ? "Load the file again with these joints and add it to the library."
-                              : "Pick a different joint for every part first.");
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) still_open = false;
+    roles_table(fix, duplicates);
+    status_line(missing, duplicates);
+    editor_buttons(fix, action, still_open);
   }
   ImGui::End();
   if (!still_open) {
