@@ -123,21 +123,31 @@ bool threshold_sliders(GraphParams& p, const GraphView& view) {
   return moved;
 }
 
-// The weights of the four LMA components in the style distance.
+// The weights of the four LMA components in the style distance, one slider each.
+struct WeightText {
+  const char* label;
+  double GraphParams::*weight;
+  const char* tip;
+};
+
+const std::array<WeightText, 4> kWeights{{
+    {"Body", &GraphParams::w_body,
+     "How much the use of the body counts: which parts move, how far the limbs are from each "
+     "other and from the centre."},
+    {"Effort", &GraphParams::w_effort,
+     "How much the dynamics count: speed, acceleration and sharpness of the movement (Laban's "
+     "Effort: weight, time, flow)."},
+    {"Shape", &GraphParams::w_shape,
+     "How much the body's form counts: growing and shrinking, rising and sinking, opening and "
+     "closing."},
+    {"Space", &GraphParams::w_space,
+     "How much the path through the room counts: how far and how directly the dancer travels."},
+}};
+
 bool style_weight_sliders(GraphParams& p) {
   ImGui::TextDisabled("What counts in the style?");
-  bool moved = slider("Body", p.w_body, 0.0, 1.0,
-                      "How much the use of the body counts: which parts move, how far the "
-                      "limbs are from each other and from the centre.");
-  moved |= slider("Effort", p.w_effort, 0.0, 1.0,
-                  "How much the dynamics count: speed, acceleration and sharpness of the "
-                  "movement (Laban's Effort: weight, time, flow).");
-  moved |= slider("Shape", p.w_shape, 0.0, 1.0,
-                  "How much the body's form counts: growing and shrinking, rising and "
-                  "sinking, opening and closing.");
-  moved |= slider("Space", p.w_space, 0.0, 1.0,
-                  "How much the path through the room counts: how far and how directly "
-                  "the dancer travels.");
+  bool moved = false;
+  for (const WeightText& w : kWeights) moved |= slider(w.label, p.*w.weight, 0.0, 1.0, w.tip);
   return moved;
 }
 
