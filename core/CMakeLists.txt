@@ -1,4 +1,4 @@
-# The core: one static library per module, each linking only the modules below it, in the order
+# The core: one static library per module, each linking only the modules before it, in the order
 # that core/LAYERS.md declares (tests/layers checks every #include against it). No GL, GLFW or
 # ImGui here. A module's sources are its folder's .cpp files, picked up at configure time.
 function(ks_core_module name)

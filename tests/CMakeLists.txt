@@ -1,6 +1,6 @@
 # Tests, mirroring the source tree: one doctest executable per module (tests/core/<module>,
 # tests/render, tests/ui, tests/app/desktop, tests/app/cli), whose test cases CTest runs one by
-# one in parallel. A module's tests link that module and what is below it, so code that calls
+# one in parallel. A module's tests link that module and those before it, so code that calls
 # upward fails to link here. tests/layers checks every #include against core/LAYERS.md.
 find_package(doctest REQUIRED)
 include(${doctest_DIR}/doctest.cmake)
@@ -38,14 +38,12 @@ ks_test_suite(cli app/cli kinesphere_core)
 add_dependencies(cli_tests kinesphere-cli)
 
 # The source checks: includes against the layers, file and function sizes, test names.
-foreach(check check_layers check_sizes)
+foreach(check check_layers check_sizes check_test_names)
   add_test(NAME ${check} COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/${check}.py
                                  ${CMAKE_SOURCE_DIR})
   add_test(NAME ${check}_self_test
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/${check}_test.py)
 endforeach()
-add_test(NAME check_test_names
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_test_names.py ${CMAKE_SOURCE_DIR})
 
 if(KS_BUILD_APP)
   ks_test_suite(render render kinesphere_render)

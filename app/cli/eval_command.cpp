@@ -165,9 +165,9 @@ void print_eval(const EvalOptions& o, const EvalReport& r) {
   std::printf(
       "T_MG %.3g, T_LMA %.3g, weights %.3g,%.3g,%.3g,%.3g; policy %s, %lld runs x %lld "
       "transitions, seed %lld\n\n",
-      p.t_mg, p.t_lma, p.weights.w[0], p.weights.w[1], p.weights.w[2], p.weights.w[3], policy_name(o.policy.kind),
-      static_cast<long long>(o.runs), static_cast<long long>(o.transitions),
-      static_cast<long long>(o.seed));
+      p.t_mg, p.t_lma, p.weights.w[0], p.weights.w[1], p.weights.w[2], p.weights.w[3],
+      policy_name(o.policy.kind), static_cast<long long>(o.runs),
+      static_cast<long long>(o.transitions), static_cast<long long>(o.seed));
   print_method_table(r.evaluation);
   std::printf(
       "\nchance same-label share %.3f; edge reduction MG -> LMA MG %.1f %% (kept edges "

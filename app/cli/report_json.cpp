@@ -1,5 +1,5 @@
-// The JSON printed by graph, eval and synth: every nlohmann/json use of the command line is
-// here, behind the plain report structs of the commands' headers.
+// The JSON printed by graph, eval and synth, behind the plain report structs of the commands'
+// headers (analyze and info write their smaller objects in their own files).
 
 #include <nlohmann/json.hpp>
 
@@ -24,7 +24,7 @@ ordered_json graph_params_json(const GraphParams& params) {
   return {{"method", graph_method_name(params.method)},
           {"tmg", params.t_mg},
           {"tlma", params.t_lma},
-          {"weights", {params.weights.w[0], params.weights.w[1], params.weights.w[2], params.weights.w[3]}}};
+          {"weights", params.weights.w}};
 }
 
 ordered_json stats_json(const GraphStats& s) {
@@ -231,7 +231,7 @@ std::string synth_json(const SynthDescription& d) {
                       {"params",
                        {{"tmg", p.t_mg},
                         {"tlma", p.t_lma},
-                        {"weights", {p.weights.w[0], p.weights.w[1], p.weights.w[2], p.weights.w[3]}},
+                        {"weights", p.weights.w},
                         {"min_interval", o.min_interval},
                         {"max_interval", o.max_interval},
                         {"avoid_recent", o.avoid_recent},

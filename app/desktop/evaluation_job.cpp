@@ -82,7 +82,7 @@ Result<EvaluationResult> evaluate(const EvaluationRequest& request, StageProgres
   canonical.reserve(request.clips.size());
   for (const LoadedClip& c : request.clips) canonical.push_back(canonical_motion(c.clip, c.map));
   if (cancel_requested(cancel)) return Error{"cancelled"};
-  const LibraryView library{"the library", &a, canonical};
+  const LibraryView library{"library", &a, canonical};
   Result<EvaluationSetup> setup = make_evaluation_setup(*sources, library, {});
   if (!setup) return setup.error();
 

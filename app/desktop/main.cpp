@@ -1,5 +1,5 @@
-// kinesphere: the desktop authoring tool. Everything is in app.cpp; this only reads the command
-// line.
+// kinesphere: the desktop authoring tool. This reads the command line; app.cpp runs the window and
+// wires the controllers to the panels.
 
 #include <cstdio>
 

@@ -55,13 +55,4 @@ Result<AnalysedLibrary> open_analysed_library(const std::string& path,
   return out;
 }
 
-Result<StyleGuide> make_style_guide(const AnalysedLibrary& library, const CanonicalMotion* example,
-                                    const StyleLibraryOptions& o) {
-  if (library.canonical.size() != library.frame_counts.size()) {
-    return Error{"style guide: " + library.path + " was opened without its motions"};
-  }
-  return make_style_guide(library.canonical, library.analysis.style_stats,
-                          library.analysis.distance_min, library.analysis.distance_max, example, o);
-}
-
 }  // namespace ks

@@ -12,7 +12,6 @@
 #include "core/jobs/thread_pool.h"
 #include "core/motion/canonical_motion.h"
 #include "core/motion/clip.h"
-#include "core/synthesis/style_guide.h"
 
 namespace ks {
 
@@ -44,12 +43,5 @@ struct AnalysedLibrary {
 /// inputs are read as given, relative to the folder the analysis ran in).
 Result<AnalysedLibrary> open_analysed_library(const std::string& path,
                                               const OpenLibraryOptions& options = {});
-
-/// The style guide of an opened library (which must have been opened with load_motions, and must
-/// outlive the guide's use). The analysis runs with the default style options, so the defaults
-/// here reproduce its vectors.
-Result<StyleGuide> make_style_guide(const AnalysedLibrary& library,
-                                    const CanonicalMotion* example = nullptr,
-                                    const StyleLibraryOptions& options = {});
 
 }  // namespace ks

@@ -3,8 +3,8 @@
 
 usage: check_layers.py ROOT   (exit 0 when clean; 1 with one line per violation)
 
-A file's module is its folder under core/ (core/motion/clip.h is 'motion') or its top-level
-folder (render, ui, app). It may include its own module and modules on earlier layers only.
+A file's module is its folder under core/ (core/motion/clip.h is 'motion'), its program under
+app/ ('app/cli', 'app/desktop') or its top-level folder (render, ui). It may include its own module and modules on earlier layers only.
 """
 import re
 import sys
@@ -12,7 +12,7 @@ from pathlib import Path
 
 from source_tree import report, source_files
 
-LAYER_LINE = re.compile(r"^\s*(\d+)\.\s+([a-z_]+(?:\s*,\s*[a-z_]+)*)\s*$")
+LAYER_LINE = re.compile(r"^\s*(\d+)\.\s+([a-z_/]+(?:\s*,\s*[a-z_/]+)*)\s*$")
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 TOP_LEVEL = ("render", "ui", "app")
 # System headers a module may not include: (module prefix, header prefix, why).
@@ -38,6 +38,8 @@ def module_of(rel):
     parts = Path(rel).parts
     if len(parts) >= 3 and parts[0] == "core":
         return parts[1]
+    if len(parts) >= 3 and parts[0] == "app":
+        return "app/" + parts[1]
     if len(parts) >= 2 and parts[0] in TOP_LEVEL:
         return parts[0]
     return None

@@ -40,7 +40,7 @@ CLEAN = {
     "core/motion/clip.h": '#include "core/base/result.h"\n#include "core/motion/skeleton.h"\n',
     "core/io/cache.cpp": '#include <vector>\n#include "core/analysis/candidates.h"\n',
     "ui/panel.cpp": '#include <imgui.h>\n#include "render/camera.h"\n#include "core/io/x.h"\n',
-    "app/main.cpp": '#include "ui/panel.h"\n',
+    "app/desktop/main.cpp": '#include "ui/panel.h"\n',
 }
 results = [
     expect("a clean tree passes", problems(CLEAN)),
@@ -56,6 +56,8 @@ results = [
     expect("ImGui in render", problems({"render/r.cpp": "#include <imgui.h>\n"}), "ImGui"),
     expect("render includes ui",
            problems({"render/r.cpp": '#include "ui/panel.h"\n'}), "upward", "render/r.cpp:1"),
+    expect("sideways: the command line includes the desktop program",
+           problems({"app/cli/x.cpp": '#include "app/desktop/app.h"\n'}), "sideways"),
     expect("an undeclared module",
            problems({"core/misc/m.cpp": '#include "core/base/result.h"\n'}), "not in"),
 ]

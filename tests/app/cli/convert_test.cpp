@@ -121,10 +121,7 @@ TEST_CASE("convert to BVH reads back to the same world positions, in Kinesphere 
   CHECK(range_back.fps == 60);
   CHECK(max_position_error(resample(part, 60), range_back) <= 1e-4);
 
-  if (!assimp_available()) {
-    MESSAGE("skipped the assimp read: assimp (assimp-utils) is not installed");
-    return;
-  }
+  REQUIRE_MESSAGE(assimp_available(), "assimp (assimp-utils) is missing: run scripts/setup.sh");
   r = test::run_cli({"convert", cmu, "-o", out});
   REQUIRE(r.exit_code == 0);
   const test::CommandResult info = test::run_program({"assimp", "info", out});
@@ -141,10 +138,7 @@ TEST_CASE("convert to BVH reads back to the same world positions, in Kinesphere 
 TEST_CASE("convert to glTF gives a file assimp reads: one mesh, one animation, every joint") {
   const std::string cmu = test::cmu_bvh("01_01.bvh");
   KS_REQUIRE_DATA(cmu);
-  if (!assimp_available()) {
-    MESSAGE("skipped: assimp (assimp-utils) is not installed");
-    return;
-  }
+  REQUIRE_MESSAGE(assimp_available(), "assimp (assimp-utils) is missing: run scripts/setup.sh");
   const std::string out = temp_path("out.glb");
   REQUIRE(test::run_cli({"convert", cmu, "-o", out}).exit_code == 0);
   const test::CommandResult info = test::run_program({"assimp", "info", out});

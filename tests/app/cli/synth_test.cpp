@@ -347,19 +347,17 @@ TEST_CASE("synth -o .bvh reads back to the baked clip's world positions, assimp 
     REQUIRE(p.ok());
     CHECK(p->find("dance")->history.size() == (units == "1" ? 0u : 1u));
   }
-  if (test::run_program({"assimp", "version"}).exit_code == 0) {
-    const test::CommandResult info = test::run_program({"assimp", "info", bvh});
-    INFO(info.out << info.err);
-    CHECK(info.exit_code == 0);
-    // assimp makes a node of every joint and of every End Site, and animates every joint.
-    int end_sites = 0;
-    for (const Joint& j : baked.skeleton.joints) end_sites += j.end_site ? 1 : 0;
-    CHECK(assimp_count(info.out, "Nodes") == baked.joint_count() + end_sites);
-    CHECK(assimp_count(info.out, "Animation Channels") == baked.joint_count());
-    CHECK(assimp_count(info.out, "Animations") == 1);
-  } else {
-    MESSAGE("skipped the assimp check: assimp is not installed");
-  }
+  REQUIRE_MESSAGE(test::run_program({"assimp", "version"}).exit_code == 0,
+                  "assimp (assimp-utils) is missing: run scripts/setup.sh");
+  const test::CommandResult info = test::run_program({"assimp", "info", bvh});
+  INFO(info.out << info.err);
+  CHECK(info.exit_code == 0);
+  // assimp makes a node of every joint and of every End Site, and animates every joint.
+  int end_sites = 0;
+  for (const Joint& j : baked.skeleton.joints) end_sites += j.end_site ? 1 : 0;
+  CHECK(assimp_count(info.out, "Nodes") == baked.joint_count() + end_sites);
+  CHECK(assimp_count(info.out, "Animation Channels") == baked.joint_count());
+  CHECK(assimp_count(info.out, "Animations") == 1);
   std::filesystem::remove(bvh);
   std::filesystem::remove(project);
 }
