@@ -39,8 +39,10 @@ if(KS_FUZZ)
   target_link_options(ks_flags INTERFACE -fsanitize=address,undefined)
 endif()
 if(KS_SANITIZE)
+  # The sanitizers' instrumentation makes GCC 12 report "may be used uninitialized" inside
+  # libstdc++ itself (std::function in <regex>): a known false positive, not our code.
   target_compile_options(ks_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                            -fno-sanitize-recover=undefined)
+                                            -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
   target_link_options(ks_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
