@@ -4,7 +4,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <numbers>
+#include <optional>
 #include <string>
 
 namespace ks::test {
@@ -36,6 +40,42 @@ inline std::string temp_path(const std::string& name) {
       .string();
 }
 
+/// Whether `text` contains `part`.
+inline bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+/// Sets an environment variable (unsets it for nullptr) for one scope and puts the old value back.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const char* value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    if (value) {
+      ::setenv(name, value, 1);
+    } else {
+      ::unsetenv(name);
+    }
+  }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+  ~ScopedEnv() {
+    if (old_) {
+      ::setenv(name_.c_str(), old_->c_str(), 1);
+    } else {
+      ::unsetenv(name_.c_str());
+    }
+  }
+
+ private:
+  std::string name_;
+  std::optional<std::string> old_;
+};
+/// Radians per degree.
+inline constexpr double kDegree = std::numbers::pi / 180.0;
+/// The absolute difference of two angles in radians, wrapped to [0, pi].
+inline double angle_difference(double a, double b) {
+  return std::abs(std::remainder(a - b, 2.0 * std::numbers::pi));
+}
+
 }  // namespace ks::test
 
 /// The CMU files come with the project's set-up (assimp-testmodels): their absence is a failure.
@@ -46,15 +86,15 @@ inline std::string temp_path(const std::string& name) {
 /// Skips the rest of a test case, with a message, when shared motion capture is absent (it lives
 /// outside the repository). Any other data comes with the repository or the project's set-up, so
 /// its absence fails the test.
-#define KS_REQUIRE_DATA(path)                                                          \
-  do {                                                                                 \
-    const std::string ks_required_path_ = (path);                                      \
-    if (!ks::test::exists(ks_required_path_)) {                                        \
-      REQUIRE_MESSAGE(ks::test::is_shared_mocap(ks_required_path_),                    \
-                      ks_required_path_ << " is missing: run scripts/setup.sh");       \
-      MESSAGE("skipped: " << ks_required_path_ << " is absent");                       \
-      return;                                                                          \
-    }                                                                                  \
+#define KS_REQUIRE_DATA(path)                                                    \
+  do {                                                                           \
+    const std::string ks_required_path_ = (path);                                \
+    if (!ks::test::exists(ks_required_path_)) {                                  \
+      REQUIRE_MESSAGE(ks::test::is_shared_mocap(ks_required_path_),              \
+                      ks_required_path_ << " is missing: run scripts/setup.sh"); \
+      MESSAGE("skipped: " << ks_required_path_ << " is absent");                 \
+      return;                                                                    \
+    }                                                                            \
   } while (0)
 
 #include <cstdlib>

@@ -1,27 +1,22 @@
 #include "ui/file_listing.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <system_error>
+
+#include "core/base/text.h"
 
 namespace ks::ui {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
 // Case-insensitive order, with the exact spelling as a tie-break so the order is total.
 bool name_before(const FileEntry& a, const FileEntry& b) {
   if (a.folder != b.folder) return a.folder;
-  const std::string la = lower(a.name), lb = lower(b.name);
+  const std::string la = lower_case(a.name), lb = lower_case(b.name);
   return la != lb ? la < lb : a.name < b.name;
 }
 
@@ -36,9 +31,9 @@ std::string normal(const fs::path& p) {
 
 bool has_extension(const std::string& name, const std::vector<std::string>& extensions) {
   if (extensions.empty()) return true;
-  const std::string l = lower(name);
+  const std::string l = lower_case(name);
   for (const std::string& ext : extensions) {
-    const std::string e = lower(ext);
+    const std::string e = lower_case(ext);
     if (l.size() > e.size() && l.compare(l.size() - e.size(), e.size(), e) == 0) return true;
   }
   return false;

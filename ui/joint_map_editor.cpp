@@ -13,7 +13,7 @@ namespace {
 const ImVec4 kChangedColour(0.55f, 0.85f, 1.0f, 1.0f);
 
 // Plain words for each role, for the tooltip.
-const char* role_words(Role role) {
+const char* role_hint(Role role) {
   switch (role) {
     case Role::pelvis:
       return "the hips, where the legs meet the body";
@@ -73,7 +73,7 @@ void role_row(JointMapFix& fix, int r, const std::vector<Role>& duplicates) {
     ImGui::TextUnformatted(role_name(role));
   }
   if (ImGui::IsItemHovered()) {
-    ImGui::SetTooltip("%s%s", role_words(role),
+    ImGui::SetTooltip("%s%s", role_hint(role),
                       is_duplicate ? "\nThis joint is already used by another part." : "");
   }
   ImGui::TableNextColumn();

@@ -1,10 +1,10 @@
 #include "ui/joint_map_fixit.h"
 
 #include <algorithm>
-#include <cctype>
 #include <string_view>
 #include <utility>
 
+#include "core/base/text.h"
 #include "core/motion/bvh.h"
 
 namespace ks::ui {
@@ -56,16 +56,10 @@ Side role_side(Role role) {
   }
 }
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 // The side a joint name says, by "Left"/"Right", a separated "l"/"r" prefix or suffix
 // ("L_Hand", "hand.r"), or a capital L/R before a capital ("LHand", "RThigh").
 Side name_side(const std::string& name) {
-  const std::string n = lower(name);
+  const std::string n = lower_case(name);
   if (n.find("left") != std::string::npos) return Side::left;
   if (n.find("right") != std::string::npos) return Side::right;
   auto separator = [](char c) { return c == '_' || c == '.' || c == '-' || c == ' ' || c == ':'; };
@@ -135,7 +129,7 @@ double role_name_similarity(const std::string& joint_name, Role role) {
   const Side want = role_side(role);
   const Side have = name_side(joint_name);
   if (want != Side::none && have != Side::none && want != have) return 0.0;
-  const std::string n = lower(joint_name);
+  const std::string n = lower_case(joint_name);
   const std::vector<std::string_view>& words = role_words(role);
   double word = 0.0;
   for (size_t i = 0; i < words.size(); ++i) {

@@ -18,7 +18,7 @@ namespace ks::cli {
 
 namespace {
 
-constexpr const char* kName = "analyze";
+constexpr const char* kAnalyzeName = "analyze";
 
 double peak_rss_mb() {
   rusage usage{};
@@ -68,9 +68,9 @@ Outcome<AnalyzeOptions> parse_analyze_options(const Args& args) {
   std::set<std::string> valued = {"-o", "--threads", "--min-posture"};
   valued.insert(load_option_names().begin(), load_option_names().end());
   Result<ParsedArgs> parsed = read_args(args, {"--json", "--no-style"}, valued);
-  if (!parsed) return usage_failure(kName, parsed.error().message);
+  if (!parsed) return usage_failure(kAnalyzeName, parsed.error().message);
   const auto output = parsed->get("-o");
-  if (parsed->positional.empty() || !output) return usage_line_failure(kName);
+  if (parsed->positional.empty() || !output) return usage_line_failure(kAnalyzeName);
   AnalyzeOptions o;
   o.inputs = parsed->positional;
   o.output = *output;
@@ -79,10 +79,10 @@ Outcome<AnalyzeOptions> parse_analyze_options(const Args& args) {
   int64_t threads = 0;
   for (Status s : {read_whole_number(*parsed, "--threads", 1, 1024, threads),
                    read_min_posture(*parsed, o.analysis.min_posture)}) {
-    if (!s) return usage_failure(kName, s.error().message);
+    if (!s) return usage_failure(kAnalyzeName, s.error().message);
   }
   o.threads = static_cast<int>(threads);
-  Outcome<LoadOptions> load = read_load_options(kName, *parsed);
+  Outcome<LoadOptions> load = read_load_options(kAnalyzeName, *parsed);
   if (const Failure* f = std::get_if<Failure>(&load)) return *f;
   o.analysis.load = std::move(std::get<LoadOptions>(load));
   return o;
@@ -100,7 +100,7 @@ Outcome<AnalyzeReport> run_analyze(const AnalyzeOptions& o) {
     TerminalProgress bar(progress, !o.json);
     return analyze_library(o.inputs, options);
   }();
-  if (!analysis) return command_failure(kName, analysis.error().message);
+  if (!analysis) return command_failure(kAnalyzeName, analysis.error().message);
   for (const std::string& w : analysis->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   if (Status saved = save_analysis(o.output, *analysis, recipe, key); !saved) {
     return file_failure(saved.error().message);

@@ -20,7 +20,7 @@ namespace ks::cli {
 
 namespace {
 
-constexpr const char* kName = "eval";
+constexpr const char* kEvalName = "eval";
 
 // The run counts, blend window, beam width and threads.
 Status read_counts(const ParsedArgs& parsed, EvalOptions& o) {
@@ -95,9 +95,9 @@ Outcome<EvalOptions> parse_eval_options(const Args& args) {
   valued.insert({"--labels", "--distances", "--runs", "--transitions", "--seed", "--policy",
                  "--blend", "--beam", "--threads", "--example", "--example-labels"});
   Result<ParsedArgs> parsed = read_args(args, {"--json"}, valued);
-  if (!parsed) return usage_failure(kName, parsed.error().message);
+  if (!parsed) return usage_failure(kEvalName, parsed.error().message);
   const auto label_spec = parsed->get("--labels");
-  if (parsed->positional.size() != 1 || !label_spec) return usage_line_failure(kName);
+  if (parsed->positional.size() != 1 || !label_spec) return usage_line_failure(kEvalName);
   EvalOptions o;
   o.library = parsed->positional[0];
   o.labels.label_spec = *label_spec;
@@ -105,15 +105,15 @@ Outcome<EvalOptions> parse_eval_options(const Args& args) {
   o.blend = BlendOptions{}.window;
   o.json = parsed->has("--json");
   for (Status s : {read_graph_options(*parsed, o.params), read_counts(*parsed, o)}) {
-    if (!s) return usage_failure(kName, s.error().message);
+    if (!s) return usage_failure(kEvalName, s.error().message);
   }
-  if (Status s = read_policy(*parsed, o); !s) return usage_failure(kName, s.error().message);
+  if (Status s = read_policy(*parsed, o); !s) return usage_failure(kEvalName, s.error().message);
   return o;
 }
 
 Outcome<EvalReport> run_eval(const EvalOptions& o) {
   Result<LabelSources> sources = read_label_sources(o.labels);
-  if (!sources) return command_failure(kName, sources.error().message);
+  if (!sources) return command_failure(kEvalName, sources.error().message);
   if (o.threads > 0) configure_shared_thread_pool(static_cast<int>(o.threads));
   OpenLibraryOptions open;
   open.load_motions = true;  // the smoothness figure reads the canonical joints
@@ -126,8 +126,9 @@ Outcome<EvalReport> run_eval(const EvalOptions& o) {
   Result<EvaluationSetup> setup = make_evaluation_setup(*sources, view, o.example, &step);
   if (!setup) {
     // A written schedule naming labels the library lacks is a usage error.
-    return step == EvaluationSetupStep::schedule ? usage_failure(kName, setup.error().message)
-                                                 : command_failure(kName, setup.error().message);
+    return step == EvaluationSetupStep::schedule
+               ? usage_failure(kEvalName, setup.error().message)
+               : command_failure(kEvalName, setup.error().message);
   }
   // The three graphs at the same thresholds and weights, the runs and their scores.
   EvaluationInput input = setup->input(view);
@@ -138,7 +139,7 @@ Outcome<EvalReport> run_eval(const EvalOptions& o) {
   input.seed = o.seed;
   input.blend = static_cast<int>(o.blend);
   Result<Evaluation> evaluated = run_evaluation(input);
-  if (!evaluated) return command_failure(kName, evaluated.error().message);
+  if (!evaluated) return command_failure(kEvalName, evaluated.error().message);
 
   EvalReport r;
   r.library = lib.path;

@@ -19,7 +19,7 @@ namespace ks::cli {
 
 namespace {
 
-constexpr const char* kName = "export";
+constexpr const char* kExportName = "export";
 
 // The output's format and the options only one format takes.
 Status read_format(const ParsedArgs& parsed, ExportOptions& o) {
@@ -85,15 +85,15 @@ void warn_on_other_inputs(const ExportOptions& o, const std::string& analysis,
 Outcome<ExportOptions> parse_export_options(const Args& args) {
   Result<ParsedArgs> parsed = read_args(
       args, {"--no-mesh"}, {"-o", "--composition", "--library", "--fps", "--units-per-metre"});
-  if (!parsed) return usage_failure(kName, parsed.error().message);
+  if (!parsed) return usage_failure(kExportName, parsed.error().message);
   const auto output = parsed->get("-o");
-  if (parsed->positional.size() != 1 || !output) return usage_line_failure(kName);
+  if (parsed->positional.size() != 1 || !output) return usage_line_failure(kExportName);
   ExportOptions o;
   o.project = parsed->positional[0];
   o.output = *output;
   o.composition = parsed->get("--composition");
   o.library = parsed->get("--library");
-  if (Status s = read_format(*parsed, o); !s) return usage_failure(kName, s.error().message);
+  if (Status s = read_format(*parsed, o); !s) return usage_failure(kExportName, s.error().message);
   return o;
 }
 

@@ -20,7 +20,7 @@ namespace ks::cli {
 
 namespace {
 
-constexpr const char* kName = "graph";
+constexpr const char* kGraphName = "graph";
 
 // Slider changes timed for rebuild_ms: each nudges one slider, then the next puts it back.
 constexpr int kRebuilds = 9;
@@ -57,7 +57,8 @@ Outcome<GraphStats> build_stats(MotionGraphBuilder& builder, GraphParams params,
                                 GraphMethod method) {
   params.method = method;
   MotionGraph graph;
-  if (Status s = builder.build(params, graph); !s) return command_failure(kName, s.error().message);
+  if (Status s = builder.build(params, graph); !s)
+    return command_failure(kGraphName, s.error().message);
   return graph.stats;
 }
 
@@ -69,7 +70,7 @@ Outcome<GraphReport> time_rebuilds(MotionGraphBuilder& builder, const GraphParam
   for (int i = 1; i <= kRebuilds; ++i) {
     const Clock::time_point t0 = Clock::now();
     if (Status s = builder.build(nudged(params, i), scratch); !s) {
-      return command_failure(kName, s.error().message);
+      return command_failure(kGraphName, s.error().message);
     }
     times.push_back(ms_since(t0));
   }
@@ -96,13 +97,13 @@ Outcome<GraphOptions> parse_graph_options(const Args& args) {
   GraphOptions o;
   o.started = Clock::now();
   Result<ParsedArgs> parsed = read_args(args, {"--json"}, graph_option_names(false));
-  if (!parsed) return usage_failure(kName, parsed.error().message);
-  if (parsed->positional.size() != 1) return usage_line_failure(kName);
+  if (!parsed) return usage_failure(kGraphName, parsed.error().message);
+  if (parsed->positional.size() != 1) return usage_line_failure(kGraphName);
   o.library = parsed->positional[0];
   o.json = parsed->has("--json");
   o.params.method = GraphMethod::lmamg;
   if (Status s = read_graph_options(*parsed, o.params); !s) {
-    return usage_failure(kName, s.error().message);
+    return usage_failure(kGraphName, s.error().message);
   }
   return o;
 }

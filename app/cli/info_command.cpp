@@ -17,7 +17,7 @@ namespace ks::cli {
 
 namespace {
 
-constexpr const char* kName = "info";
+constexpr const char* kInfoName = "info";
 
 // What one file holds, as read with the options' scale and joint map corrections.
 FileInfo read_file_info(const InfoOptions& o, const std::string& path) {
@@ -86,18 +86,18 @@ int InfoReport::exit_code() const {
 
 Outcome<InfoOptions> parse_info_options(const Args& args) {
   Result<ParsedArgs> parsed = read_args(args, {"--json"}, {"--scale", "--joint-map"});
-  if (!parsed) return usage_failure(kName, parsed.error().message);
+  if (!parsed) return usage_failure(kInfoName, parsed.error().message);
   if (parsed->positional.empty()) {
-    return usage_failure(kName,
-                         std::string("no input files (usage: ") + command_usage(kName) + ")");
+    return usage_failure(kInfoName,
+                         std::string("no input files (usage: ") + command_usage(kInfoName) + ")");
   }
   InfoOptions o;
   o.inputs = parsed->positional;
   o.json = parsed->has("--json");
   if (auto s = parsed->get("--scale")) {
     Result<double> scale = read_number("--scale", *s);
-    if (!scale) return usage_failure(kName, scale.error().message);
-    if (*scale <= 0) return usage_failure(kName, "--scale must be positive");
+    if (!scale) return usage_failure(kInfoName, scale.error().message);
+    if (*scale <= 0) return usage_failure(kInfoName, "--scale must be positive");
     o.scale = *scale;
   }
   if (auto m = parsed->get("--joint-map")) {

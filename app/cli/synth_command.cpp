@@ -20,7 +20,7 @@ namespace ks::cli {
 
 namespace {
 
-constexpr const char* kName = "synth";
+constexpr const char* kSynthName = "synth";
 
 // Parses a whole non-negative integer that fits T; false on any other text.
 template <class T>
@@ -175,16 +175,16 @@ Outcome<SynthOptions> parse_synth_options(const Args& args) {
   valued.insert({"--policy", "--example", "--lookahead", "--beam", "--transitions", "--seconds",
                  "--seed", "--blend", "-o", "--units-per-metre", "--project", "--name"});
   Result<ParsedArgs> parsed = read_args(args, {"--no-mesh"}, valued);
-  if (!parsed) return usage_failure(kName, parsed.error().message);
+  if (!parsed) return usage_failure(kSynthName, parsed.error().message);
   if (parsed->positional.size() != 1 || (!parsed->get("-o") && !parsed->get("--project"))) {
-    return usage_line_failure(kName);
+    return usage_line_failure(kSynthName);
   }
   SynthOptions o;
   o.library = parsed->positional[0];
   for (Status s :
        {read_output(*parsed, o), read_graph_options(*parsed, o.params),
         read_dance(*parsed, o.dance), read_details(*parsed, o), read_example(*parsed, o)}) {
-    if (!s) return usage_failure(kName, s.error().message);
+    if (!s) return usage_failure(kSynthName, s.error().message);
   }
   return o;
 }

@@ -2,25 +2,15 @@
 
 #include <algorithm>
 #include <chrono>
-#include <filesystem>
 #include <map>
 
+#include "app/desktop/file_paths.h"
 #include "core/synthesis/skeleton_groups.h"
 #include "core/synthesis/transition_blend.h"
 #include "core/workflow/dance_duration.h"
 #include "ui/graph_panel.h"
 
 namespace ks::desktop {
-namespace {
-
-// One spelling per file, so "./a.bvh" and "/x/a.bvh" match.
-std::string same_file_key(const std::string& path) {
-  std::error_code ec;
-  const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
-  return ec ? path : canonical.string();
-}
-
-}  // namespace
 
 Result<std::vector<Clip>> clips_in_analysis_order(const CachedAnalysis& analysis,
                                                   std::span<const LoadedClip> clips,

@@ -1,34 +1,25 @@
 #include "app/desktop/evaluation_job.h"
 
-#include <filesystem>
 #include <optional>
 #include <utility>
 
+#include "app/desktop/file_paths.h"
 #include "core/eval/style_labels.h"
 #include "core/motion/canonical_motion.h"
 #include "core/workflow/evaluation_setup.h"
 
 namespace ks::desktop {
-namespace {
-
-// One spelling per file, so "./a.bvh" and "/abs/a.bvh" name the same clip.
-std::string file_key(const std::string& path) {
-  std::error_code ec;
-  const std::filesystem::path p = std::filesystem::weakly_canonical(path, ec);
-  return ec ? std::filesystem::path(path).lexically_normal().string() : p.string();
-}
-
-}  // namespace
 
 Result<EvaluationRequest> make_evaluation_request(std::shared_ptr<const CachedAnalysis> analysis,
                                                   std::span<const LoadedClip> clips,
                                                   std::span<const std::string> paths) {
   if (!analysis) return Error{"there is no analysed library to evaluate yet"};
   std::vector<std::string> keys;
-  for (size_t i = 0; i < clips.size() && i < paths.size(); ++i) keys.push_back(file_key(paths[i]));
+  for (size_t i = 0; i < clips.size() && i < paths.size(); ++i)
+    keys.push_back(same_file_key(paths[i]));
   EvaluationRequest r;
   for (const LibraryClip& analysed : analysis->clips) {
-    const std::string key = file_key(analysed.path);
+    const std::string key = same_file_key(analysed.path);
     std::optional<size_t> found;
     for (size_t i = 0; i < keys.size(); ++i) {
       if (keys[i] == key) {

@@ -1,26 +1,20 @@
 #include "app/desktop/heatmap_job.h"
 
-#include <filesystem>
 #include <utility>
 
+#include "app/desktop/file_paths.h"
 #include "core/analysis/lma_features.h"
 #include "core/motion/canonical_motion.h"
 
 namespace ks::desktop {
-namespace {
 
-// One spelling per file, so "./a.bvh" and "/abs/a.bvh" name the same clip.
-std::string file_key(const std::string& path) {
-  std::error_code ec;
-  const std::filesystem::path p = std::filesystem::weakly_canonical(path, ec);
-  return ec ? std::filesystem::path(path).lexically_normal().string() : p.string();
-}
+namespace {
 
 Result<size_t> loaded_index(const LibraryClip& analysed, std::span<const LoadedClip> clips,
                             std::span<const std::string> paths) {
-  const std::string key = file_key(analysed.path);
+  const std::string key = same_file_key(analysed.path);
   for (size_t i = 0; i < clips.size() && i < paths.size(); ++i) {
-    if (file_key(paths[i]) != key) continue;
+    if (same_file_key(paths[i]) != key) continue;
     if (clips[i].clip.frame_count != analysed.frames) {
       return Error{"the analysed clip " + analysed.path + " has " +
                    std::to_string(analysed.frames) + " frames but was loaded with " +

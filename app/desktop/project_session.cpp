@@ -4,19 +4,11 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "app/desktop/file_paths.h"
+
 namespace ks::desktop {
-namespace {
 
 namespace fs = std::filesystem;
-
-std::string absolute_path(const std::string& path) {
-  if (path.empty()) return path;
-  std::error_code ec;
-  const fs::path p = fs::absolute(path, ec);
-  return (ec ? fs::path(path) : p).lexically_normal().string();
-}
-
-}  // namespace
 
 Project project_from_session(const SessionState& state, const Project& base) {
   Project p = base;
@@ -90,8 +82,8 @@ bool autosave_is_newer(const std::string& project_path) {
 
 void ChangeTracker::observe(const void* composer, int dance_version,
                             const ui::GraphSettings& graph) {
-  const bool changed = seen_ && (composer != composer_ || dance_version != dance_version_ ||
-                                 graph != graph_);
+  const bool changed =
+      seen_ && (composer != composer_ || dance_version != dance_version_ || graph != graph_);
   composer_ = composer;
   dance_version_ = dance_version;
   graph_ = graph;

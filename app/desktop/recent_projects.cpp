@@ -5,21 +5,13 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "app/desktop/file_paths.h"
 #include "core/base/atomic_file.h"
 #include "core/base/read_file.h"
 
 namespace ks::desktop {
-namespace {
 
 namespace fs = std::filesystem;
-
-std::string absolute_path(const std::string& path) {
-  std::error_code ec;
-  const fs::path p = fs::absolute(path, ec);
-  return (ec ? fs::path(path) : p).lexically_normal().string();
-}
-
-}  // namespace
 
 std::string config_folder() {
   fs::path folder;

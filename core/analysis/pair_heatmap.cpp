@@ -14,7 +14,6 @@
 namespace ks {
 namespace {
 
-constexpr int kC = kStyleComponentCount;
 constexpr int kPoints = kWindowLength * kRoleCount;  // 560 points per window cloud
 // Cell rows per pool item: large enough for an efficient GEMM, small enough that two threads
 // share a 256-row heatmap evenly and a cancel is seen within a few milliseconds.
@@ -77,10 +76,10 @@ bool in_band(const PairHeatmap& h, int row, int col) {
          std::abs(h.axis_a.sample_frame(row) - h.axis_b.sample_frame(col)) < kSameClipBand;
 }
 
-float weighted(const std::array<float, kC>& s, const StyleWeights& w) {
+float weighted(const std::array<float, kStyleComponentCount>& s, const StyleWeights& w) {
   if (std::isnan(s[0])) return kNaN;
-  std::array<double, kC> d;
-  for (int c = 0; c < kC; ++c) d[c] = s[c];
+  std::array<double, kStyleComponentCount> d;
+  for (int c = 0; c < kStyleComponentCount; ++c) d[c] = s[c];
   return static_cast<float>(combined_similarity(d, w));
 }
 
@@ -144,7 +143,7 @@ Status validate_pair_heatmap_input(const PairHeatmapInput& in) {
     if (Status s = validate_style_options(in.style); !s) return s;
     if (Status s = check_style_covers(*in.style_a, *in.a, "A"); !s) return s;
     if (Status s = check_style_covers(*in.style_b, *in.b, "B"); !s) return s;
-    for (int c = 0; c < kC; ++c) {
+    for (int c = 0; c < kStyleComponentCount; ++c) {
       if (in.style_a->unit[c].cols() != in.style_b->unit[c].cols() ||
           in.style_a->unit[c].rows() != in.style_a->rows() ||
           in.style_b->unit[c].rows() != in.style_b->rows()) {
@@ -228,8 +227,9 @@ Result<PairHeatmap> compute_pair_heatmap(const PairHeatmapInput& in) {
     Result<PairSimilarities> s = pair_similarities(*in.style_a, *in.style_b, pairs, in.style);
     if (!s) return;
     for (size_t p = 0; p < pairs.size(); ++p) {
-      std::array<float, kC> v;
-      for (int c = 0; c < kC; ++c) v[c] = h.style[c][pair_cell[p]] = static_cast<float>(s->s[c][p]);
+      std::array<float, kStyleComponentCount> v;
+      for (int c = 0; c < kStyleComponentCount; ++c)
+        v[c] = h.style[c][pair_cell[p]] = static_cast<float>(s->s[c][p]);
       h.similarity[pair_cell[p]] = weighted(v, h.weights);
     }
   };

@@ -8,8 +8,6 @@
 namespace ks {
 namespace {
 
-constexpr int kC = kStyleComponentCount;
-
 double map_correlation(double r, int c, const StyleOptions& o) {
   switch (o.mapping) {
     case SimilarityMapping::half_plus_one:
@@ -29,7 +27,7 @@ double correlation(const StyleVectors& a, int ra, const StyleVectors& b, int rb,
 }
 
 Status check_compatible(const StyleVectors& a, const StyleVectors& b) {
-  for (int c = 0; c < kC; ++c) {
+  for (int c = 0; c < kStyleComponentCount; ++c) {
     if (a.unit[c].cols() != b.unit[c].cols() || a.unit[c].rows() != a.rows() ||
         b.unit[c].rows() != b.rows()) {
       return Error{"style vectors of the two clips were built with different component layouts"};
@@ -62,7 +60,8 @@ Result<StyleVectors> style_vectors(const LmaFeatures& f, const ZScoreStats& stat
   StyleVectors v;
   v.anchors = f.anchors;
   const int rows = f.rows();
-  for (int c = 0; c < kC; ++c) v.unit[c].resize(rows, o.layout.begin[c + 1] - o.layout.begin[c]);
+  for (int c = 0; c < kStyleComponentCount; ++c)
+    v.unit[c].resize(rows, o.layout.begin[c + 1] - o.layout.begin[c]);
   std::array<double, kLmaFeatureCount> z;
   for (int r = 0; r < rows; ++r) {
     for (int k = 0; k < kLmaFeatureCount; ++k) {
@@ -72,7 +71,7 @@ Result<StyleVectors> style_vectors(const LmaFeatures& f, const ZScoreStats& stat
                      lma_feature_name(k) + " is not finite"};
       }
     }
-    for (int c = 0; c < kC; ++c) {
+    for (int c = 0; c < kStyleComponentCount; ++c) {
       const int b = o.layout.begin[c], n = o.layout.begin[c + 1] - b;
       auto row = v.unit[c].row(r);
       double mean = 0.0, scale = 0.0;
@@ -95,7 +94,7 @@ Result<PairSimilarities> pair_correlations(const StyleVectors& a, const StyleVec
                                            std::span<const WindowPair> pairs) {
   if (Status s = check_pairs(a, b, pairs); !s) return s.error();
   PairSimilarities out;
-  for (int c = 0; c < kC; ++c) {
+  for (int c = 0; c < kStyleComponentCount; ++c) {
     out.s[c].resize(pairs.size());
     for (size_t p = 0; p < pairs.size(); ++p) {
       out.s[c][p] =
@@ -106,7 +105,7 @@ Result<PairSimilarities> pair_correlations(const StyleVectors& a, const StyleVec
 }
 
 void extend_correlation_range(CorrelationRange& range, const PairSimilarities& r) {
-  for (int c = 0; c < kC; ++c) {
+  for (int c = 0; c < kStyleComponentCount; ++c) {
     for (double v : r.s[c]) {
       range.min[c] = std::min(range.min[c], v);
       range.max[c] = std::max(range.max[c], v);
@@ -133,19 +132,19 @@ Result<PairSimilarities> pair_similarities(const StyleVectors& a, const StyleVec
   const int t = static_cast<int>(g.size()) / 2;
   const int di = o.smoothing == StyleSmoothing::diagonal ? 1 : 0;
   PairSimilarities out;
-  for (int c = 0; c < kC; ++c) out.s[c].resize(pairs.size());
+  for (int c = 0; c < kStyleComponentCount; ++c) out.s[c].resize(pairs.size());
   for (size_t p = 0; p < pairs.size(); ++p) {
     const int ra = a.row_of_frame(pairs[p].frame_a), rb = b.row_of_frame(pairs[p].frame_b);
-    std::array<double, kC> sum{};
+    std::array<double, kStyleComponentCount> sum{};
     double weight = 0.0;
     for (int k = -t; k <= t; ++k) {
       const int ia = ra + di * k, jb = rb + k;
       if (ia < 0 || ia >= a.rows() || jb < 0 || jb >= b.rows()) continue;
       weight += g[k + t];
-      for (int c = 0; c < kC; ++c)
+      for (int c = 0; c < kStyleComponentCount; ++c)
         sum[c] += g[k + t] * map_correlation(correlation(a, ia, b, jb, c), c, o);
     }
-    for (int c = 0; c < kC; ++c) out.s[c][p] = sum[c] / weight;
+    for (int c = 0; c < kStyleComponentCount; ++c) out.s[c][p] = sum[c] / weight;
   }
   return out;
 }
@@ -155,8 +154,8 @@ Result<std::array<double, kStyleComponentCount>> window_similarity(
   const WindowPair pair{frame_a, frame_b};
   Result<PairSimilarities> r = pair_similarities(a, b, std::span<const WindowPair>(&pair, 1), o);
   if (!r) return r.error();
-  std::array<double, kC> s;
-  for (int c = 0; c < kC; ++c) s[c] = r->s[c][0];
+  std::array<double, kStyleComponentCount> s;
+  for (int c = 0; c < kStyleComponentCount; ++c) s[c] = r->s[c][0];
   return s;
 }
 
@@ -212,7 +211,7 @@ Result<DenseStyleBlock> dense_similarity(const StyleVectors& a, const StyleVecto
   DenseStyleBlock block;
   block.anchors_a.assign(a.anchors.begin() + a0, a.anchors.begin() + a1 + 1);
   block.anchors_b.assign(b.anchors.begin() + b0, b.anchors.begin() + b1 + 1);
-  for (int c = 0; c < kC; ++c) {
+  for (int c = 0; c < kStyleComponentCount; ++c) {
     const auto ua = a.unit[c].middleRows(ea0, ea1 - ea0 + 1);
     const auto ub = b.unit[c].middleRows(eb0, eb1 - eb0 + 1);
     StyleMatrix r(ua.rows(), ub.rows());

@@ -6,23 +6,17 @@
 
 namespace ks {
 
-namespace {
-
-constexpr int kC = kStyleComponentCount;
-
-}  // namespace
-
 Status validate_style_options(const StyleOptions& o) {
   const auto& b = o.layout.begin;
-  if (b[0] != 0 || b[kC] != kLmaFeatureCount)
+  if (b[0] != 0 || b[kStyleComponentCount] != kLmaFeatureCount)
     return Error{"component layout must start at phi1 and end at phi114"};
-  for (int c = 0; c < kC; ++c) {
+  for (int c = 0; c < kStyleComponentCount; ++c) {
     if (b[c + 1] <= b[c]) return Error{"component layout boundaries must be strictly increasing"};
   }
   if (!(o.sigma > 0.0) || o.sigma > 100.0)
     return Error{"style smoothing sigma must be in (0, 100] windows"};
   if (o.mapping == SimilarityMapping::minmax) {
-    for (int c = 0; c < kC; ++c) {
+    for (int c = 0; c < kStyleComponentCount; ++c) {
       if (!(o.range.max[c] > o.range.min[c]) || !std::isfinite(o.range.max[c]) ||
           !std::isfinite(o.range.min[c])) {
         return Error{
@@ -37,7 +31,7 @@ Status validate_style_options(const StyleOptions& o) {
 double combined_similarity(const std::array<double, kStyleComponentCount>& s,
                            const StyleWeights& weights) {
   double sum = 0.0, total = 0.0;
-  for (int c = 0; c < kC; ++c) {
+  for (int c = 0; c < kStyleComponentCount; ++c) {
     if (weights.w[c] == 0.0) continue;
     sum += weights.w[c] * s[c];
     total += weights.w[c];

@@ -1,23 +1,18 @@
 #include "core/eval/label_distance.h"
 
-#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <set>
 
-#include "core/eval/style_labels.h"
 #include "core/base/read_file.h"
+#include "core/base/text.h"
+#include "core/eval/style_labels.h"
 
 namespace ks {
 
 namespace {
 
 constexpr std::uintmax_t kMaxTableFile = 16u << 20;
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 bool parse_double(const std::string& text, double& out) {
   if (text.empty()) return false;
@@ -31,9 +26,9 @@ bool parse_double(const std::string& text, double& out) {
 }  // namespace
 
 int32_t LabelDistances::find(const std::string& label) const {
-  const std::string key = lower(label);
+  const std::string key = lower_case(label);
   for (size_t i = 0; i < labels.size(); ++i) {
-    if (lower(labels[i]) == key) return static_cast<int32_t>(i);
+    if (lower_case(labels[i]) == key) return static_cast<int32_t>(i);
   }
   return -1;
 }
@@ -64,7 +59,7 @@ Result<LabelDistances> parse_label_distances(const std::string& text, const std:
   std::set<std::string> seen;
   for (size_t i = 1; i <= n; ++i) {
     if (rows[0][i].empty()) return Error{where(0) + "empty label in the header row"};
-    if (!seen.insert(lower(rows[0][i])).second) {
+    if (!seen.insert(lower_case(rows[0][i])).second) {
       return Error{where(0) + "label '" + rows[0][i] + "' appears twice"};
     }
     out.labels.push_back(rows[0][i]);
@@ -79,7 +74,7 @@ Result<LabelDistances> parse_label_distances(const std::string& text, const std:
       return Error{where(r) + "expected " + std::to_string(n + 1) + " columns, found " +
                    std::to_string(rows[r].size())};
     }
-    if (lower(rows[r][0]) != lower(out.labels[r - 1])) {
+    if (lower_case(rows[r][0]) != lower_case(out.labels[r - 1])) {
       return Error{where(r) + "row label '" + rows[r][0] + "' does not match column " +
                    std::to_string(r) + " of the header ('" + out.labels[r - 1] + "')"};
     }

@@ -1,12 +1,12 @@
 #include "core/eval/style_labels.h"
 
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <map>
 #include <regex>
 
 #include "core/base/read_file.h"
+#include "core/base/text.h"
 
 namespace ks {
 
@@ -19,11 +19,6 @@ std::string trim(const std::string& s) {
   if (a == std::string::npos) return {};
   const size_t b = s.find_last_not_of(" \t");
   return s.substr(a, b - a + 1);
-}
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
 }
 
 std::string file_name(const std::string& path) {
@@ -86,7 +81,8 @@ Result<LabelRule> parse_label_csv(const std::string& text, const std::string& na
       return Error{where + "expected 2 columns (file,label), found " +
                    std::to_string(cells->size())};
     }
-    const bool header = first_row && lower((*cells)[0]) == "file" && lower((*cells)[1]) == "label";
+    const bool header =
+        first_row && lower_case((*cells)[0]) == "file" && lower_case((*cells)[1]) == "label";
     first_row = false;
     if (header) continue;
     if ((*cells)[0].empty() || (*cells)[1].empty()) {

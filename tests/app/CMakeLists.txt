@@ -15,6 +15,8 @@ target_compile_definitions(desktop_screenshot_test PRIVATE
   KS_APP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   KS_CMU_BVH="/usr/share/assimp/models/BVH"
   KS_BAD_BVH="${PROJECT_SOURCE_DIR}/tests/data/bad"
+  KS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  KS_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
   KS_SHARED_MOCAP="${KS_SHARED_MOCAP}")
 add_dependencies(desktop_screenshot_test kinesphere kinesphere-cli)
 

@@ -24,6 +24,7 @@
 #include <stb/stb_image.h>
 
 #include "render/skeleton_drawer.h"
+#include "tests/test_support.h"
 #include "ui/panel_layout.h"
 #include "ui/segment_colours.h"
 
@@ -78,9 +79,7 @@ size_t ksa_files(const fs::path& folder) {
   return n;
 }
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using ks::test::contains;
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path);

@@ -41,6 +41,20 @@ inline nlohmann::json validate_gltf(const std::string& path) {
   return nlohmann::json::parse(r.out);
 }
 
+/// Checks that the validator finds no error and no warning in a file, and logs what it says.
+inline void check_valid_gltf(const std::string& path) {
+  const nlohmann::json report = validate_gltf(path);
+  for (const nlohmann::json& m : report["messages"])
+    MESSAGE(m["severity"].get<std::string>()
+            << " " << m["code"].get<std::string>() << " " << m["pointer"].get<std::string>() << ": "
+            << m["message"].get<std::string>());
+  MESSAGE(path << ": glTF-Validator " << report["validator"].get<std::string>() << ": "
+               << report["errors"] << " errors, " << report["warnings"] << " warnings, "
+               << report["infos"] << " infos, " << report["hints"] << " hints");
+  CHECK(report["errors"] == 0);
+  CHECK(report["warnings"] == 0);
+}
+
 /// What three.js computes from a file at the given times (see sample_pose.mjs for the shape).
 inline nlohmann::json sample_with_three(const std::string& path, const std::vector<double>& times) {
   std::vector<std::string> argv = {"node", gltf_tools_dir() + "/sample_pose.mjs", path};

@@ -10,6 +10,7 @@
 #include "core/motion/clip_loader.h"
 #include "core/motion/forward_kinematics.h"
 #include "core/motion/resample.h"
+#include "tests/app/cli/cli_text.h"
 #include "tests/gltf/gltf_tools.h"
 #include "tests/test_support.h"
 
@@ -17,23 +18,10 @@ using namespace ks;
 
 namespace {
 
-std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("ks_convert_" + std::to_string(::getpid()) + "_" + name))
-      .string();
-}
+using ks::test::assimp_count;
 
+using ks::test::temp_path;
 // The number printed after "label:" at the start of a line of `assimp info` output, or -1.
-int assimp_count(const std::string& text, const std::string& label) {
-  std::stringstream lines(text);
-  for (std::string line; std::getline(lines, line);) {
-    if (line.rfind(label + ":", 0) != 0) continue;
-    const size_t digit = line.find_first_of("0123456789", label.size() + 1);
-    return digit == std::string::npos ? -1 : std::stoi(line.substr(digit));
-  }
-  return -1;
-}
-
 bool assimp_available() {
   return test::run_program({"assimp", "version"}).exit_code == 0;
 }

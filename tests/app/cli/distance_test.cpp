@@ -17,12 +17,7 @@ using namespace ks;
 
 namespace {
 
-std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("ks_distance_" + std::to_string(::getpid()) + "_" + name))
-      .string();
-}
-
+using ks::test::temp_path;
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
   std::stringstream ss(text);
@@ -37,7 +32,7 @@ std::vector<double> numbers(const std::string& line) {
   return out;
 }
 
-CanonicalMotion load(const std::string& path) {
+CanonicalMotion load_canonical(const std::string& path) {
   auto loaded = load_clip(path);
   REQUIRE(loaded.ok());
   return canonical_motion(loaded->clip, loaded->map);
@@ -96,8 +91,8 @@ TEST_CASE(
   const std::vector<std::string> lines = lines_of(test::read_text(out));
   std::filesystem::remove(out);
 
-  const CanonicalMotion a = load(a_path);
-  const CanonicalMotion b = load(b_path);
+  const CanonicalMotion a = load_canonical(a_path);
+  const CanonicalMotion b = load_canonical(b_path);
   // 2752 and 4511 frames at 120 fps are 688 and 1128 frames at 30 fps.
   CHECK(a.frame_count == 688);
   CHECK(b.frame_count == 1128);

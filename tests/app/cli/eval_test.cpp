@@ -14,9 +14,7 @@ using namespace ks;
 
 namespace {
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using ks::test::contains;
 
 void write(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);

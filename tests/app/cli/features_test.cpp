@@ -9,18 +9,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/app/cli/cli_text.h"
 #include "tests/test_support.h"
 
 using namespace ks;
 
 namespace {
 
-std::vector<std::string> split(const std::string& line, char sep) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  for (std::string cell; std::getline(ss, cell, sep);) out.push_back(cell);
-  return out;
-}
+using ks::test::split;
 
 std::vector<std::string> lines(const std::string& text) {
   return split(text, '\n');

@@ -21,35 +21,16 @@ namespace {
 const char* kBandaiA = "bandai1/data/dataset-1_bow_active_001.bvh";
 const char* kBandaiB = "bandai1/data/dataset-1_bow_angry_001.bvh";
 
-std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("ks_gltf_" + std::to_string(::getpid()) + "_" + name))
-      .string();
-}
-
+using ks::test::temp_path;
 Clip load(const std::string& path) {
   Result<LoadedClip> loaded = load_clip(path);
   REQUIRE(loaded.ok());
   return loaded->clip;
 }
 
-// Validates a file, printing every message, and requires no errors and no warnings.
-void check_valid(const std::string& path) {
-  const nlohmann::json report = test::validate_gltf(path);
-  for (const nlohmann::json& m : report["messages"])
-    MESSAGE(m["severity"].get<std::string>()
-            << " " << m["code"].get<std::string>() << " " << m["pointer"].get<std::string>() << ": "
-            << m["message"].get<std::string>());
-  MESSAGE(path << ": glTF-Validator " << report["validator"].get<std::string>() << ": "
-               << report["errors"] << " errors, " << report["warnings"] << " warnings, "
-               << report["infos"] << " infos, " << report["hints"] << " hints");
-  CHECK(report["errors"] == 0);
-  CHECK(report["warnings"] == 0);
-}
-
 // Validates a file and compares three.js's poses with forward kinematics of `expected`.
 void check_file(const std::string& path, const Clip& expected, bool mesh = true) {
-  check_valid(path);
+  test::check_valid_gltf(path);
   const nlohmann::json sampled = test::sample_with_three(path, test::sample_times(expected));
   CHECK(sampled["duration"].get<double>() ==
         doctest::Approx(static_cast<float>((expected.frame_count - 1) / expected.fps)));

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "core/base/atomic_file.h"
 #include "core/graph/motion_graph.h"
 #include "core/io/analysis_cache.h"
-#include "core/base/atomic_file.h"
 #include "tests/app/cli/synth_fixtures.h"
 #include "tests/test_support.h"
 

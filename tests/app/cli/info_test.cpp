@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/app/cli/cli_text.h"
 #include "tests/test_support.h"
 
 using namespace ks;
@@ -12,12 +13,7 @@ using nlohmann::json;
 
 namespace {
 
-std::vector<std::string> split(const std::string& line, char sep) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  for (std::string cell; std::getline(ss, cell, sep);) out.push_back(cell);
-  return out;
-}
+using ks::test::split;
 
 void check_all_roles_mapped(const json& file) {
   REQUIRE(file["mapping"].size() == 16);

@@ -15,6 +15,7 @@
 #include "core/io/project_file.h"
 #include "core/motion/bvh.h"
 #include "core/synthesis/transition_blend.h"
+#include "tests/app/cli/cli_text.h"
 #include "tests/app/cli/synth_fixtures.h"
 #include "tests/gltf/gltf_tools.h"
 #include "tests/gltf/pose_checks.h"
@@ -23,6 +24,8 @@
 using namespace ks;
 
 namespace {
+
+using ks::test::assimp_count;
 
 nlohmann::json synth_json(const std::vector<std::string>& args) {
   const std::string out = test::temp_path("synth_out.json");
@@ -74,17 +77,6 @@ void check_consistent(const nlohmann::json& j, const AnalysedLibrary& lib, int t
   }
 }
 
-// Validates a .glb, printing every message, and requires no errors and no warnings.
-void check_valid(const std::string& path) {
-  const nlohmann::json report = test::validate_gltf(path);
-  for (const nlohmann::json& m : report["messages"])
-    MESSAGE(m["severity"].get<std::string>()
-            << " " << m["code"].get<std::string>() << " " << m["pointer"].get<std::string>() << ": "
-            << m["message"].get<std::string>());
-  CHECK(report["errors"] == 0);
-  CHECK(report["warnings"] == 0);
-}
-
 // The baked clip of the composition stored in a project, on the library's motions.
 Clip baked_from_project(const std::string& project, const std::string& name) {
   Result<Project> p = load_project(project);
@@ -111,7 +103,7 @@ void check_glb_dance(const std::string& ksa, const std::string& tag) {
   Result<Project> p = load_project(project);
   REQUIRE(p.ok());
   CHECK(p->find(tag)->composition.transitions.size() == 10);
-  check_valid(glb);
+  test::check_valid_gltf(glb);
   const nlohmann::json sampled = test::sample_with_three(glb, test::sample_times(baked));
   CHECK(sampled["duration"].get<double>() ==
         doctest::Approx(static_cast<float>((baked.frame_count - 1) / baked.fps)));
@@ -120,16 +112,6 @@ void check_glb_dance(const std::string& ksa, const std::string& tag) {
               << " mm of the baked clip");
   std::filesystem::remove(glb);
   std::filesystem::remove(project);
-}
-
-int assimp_count(const std::string& text, const std::string& label) {
-  std::stringstream lines(text);
-  for (std::string line; std::getline(lines, line);) {
-    if (line.rfind(label + ":", 0) != 0) continue;
-    const size_t digit = line.find_first_of("0123456789", label.size() + 1);
-    return digit == std::string::npos ? -1 : std::stoi(line.substr(digit));
-  }
-  return -1;
 }
 
 }  // namespace

@@ -2,42 +2,15 @@
 
 #include <doctest/doctest.h>
 
-#include <cstdlib>
-#include <optional>
 #include <string>
 
 #include "app/desktop/analysis_cache_location.h"
+#include "tests/test_support.h"
 
 using ks::desktop::analysis_cache_file;
 using ks::desktop::analysis_cache_folder;
 
-namespace {
-
-// Sets an environment variable for one scope and puts the old value back.
-class ScopedEnv {
- public:
-  ScopedEnv(const char* name, const char* value) : name_(name) {
-    if (const char* old = std::getenv(name)) old_ = old;
-    if (value) {
-      setenv(name, value, 1);
-    } else {
-      unsetenv(name);
-    }
-  }
-  ~ScopedEnv() {
-    if (old_) {
-      setenv(name_, old_->c_str(), 1);
-    } else {
-      unsetenv(name_);
-    }
-  }
-
- private:
-  const char* name_;
-  std::optional<std::string> old_;
-};
-
-}  // namespace
+using ks::test::ScopedEnv;
 
 TEST_CASE("the cache folder follows XDG_CACHE_HOME, then HOME, else there is none") {
   {

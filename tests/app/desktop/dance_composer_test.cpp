@@ -14,12 +14,12 @@ namespace {
 
 using ks::desktop::DanceComposer;
 
-struct Fixture {
+struct ComposerFixture {
   std::shared_ptr<const ks::CachedAnalysis> analysis;
   std::vector<ks::LoadedClip> loaded;
   std::vector<std::string> paths;
 
-  Fixture() {
+  ComposerFixture() {
     // Loaded in the other order from the analysis, so matching by path is exercised.
     const std::vector<std::string> files{std::string(KS_CMU_BVH) + "/01_01.bvh",
                                          std::string(KS_CMU_BVH) + "/01_03.bvh"};
@@ -51,15 +51,15 @@ struct Fixture {
   }
 };
 
-const Fixture& fixture() {
-  static const Fixture f;
+const ComposerFixture& composer_fixture() {
+  static const ComposerFixture f;
   return f;
 }
 
 }  // namespace
 
 TEST_CASE("clips are matched to the analysis by path, a missing one is named") {
-  const Fixture& f = fixture();
+  const ComposerFixture& f = composer_fixture();
   auto clips = ks::desktop::clips_in_analysis_order(*f.analysis, f.loaded, f.paths);
   REQUIRE(clips.ok());
   REQUIRE(clips->size() == 2);
@@ -82,7 +82,7 @@ TEST_CASE("clips are matched to the analysis by path, a missing one is named") {
 }
 
 TEST_CASE("a rebuild builds the Motion Graph and the LMA graph and times it") {
-  const std::unique_ptr<DanceComposer> composer = fixture().ready();
+  const std::unique_ptr<DanceComposer> composer = composer_fixture().ready();
   DanceComposer& c = *composer;
   CHECK(c.has_graphs());
   CHECK(c.mg().params.method == ks::GraphMethod::mg);
@@ -107,7 +107,7 @@ TEST_CASE("a rebuild builds the Motion Graph and the LMA graph and times it") {
 }
 
 TEST_CASE("generate, regenerate from the playhead, take an alternative, undo and redo") {
-  const std::unique_ptr<DanceComposer> composer = fixture().ready();
+  const std::unique_ptr<DanceComposer> composer = composer_fixture().ready();
   DanceComposer& c = *composer;
   ks::PolicyOptions o;
   REQUIRE(c.generate(o, 6).ok());
@@ -202,7 +202,7 @@ TEST_CASE("clips of another skeleton: no cut joins them, so every dance can be b
 }
 
 TEST_CASE("preparing a composer off the UI thread: graphs and a first dance, or what failed") {
-  const Fixture& f = fixture();
+  const ComposerFixture& f = composer_fixture();
   ks::GraphParams p;
   p.t_mg = 0.7;
   p.t_lma = 0.5;

@@ -29,13 +29,13 @@ using namespace ks::desktop;
 
 namespace {
 
-struct Fixture {
+struct EvaluationFixture {
   std::shared_ptr<const CachedAnalysis> analysis;
   std::vector<LoadedClip> loaded;
   std::vector<std::string> paths;
   std::string labels_csv;
 
-  Fixture() {
+  EvaluationFixture() {
     const std::vector<std::string> files{test::cmu_bvh("01_01.bvh"), test::cmu_bvh("01_03.bvh"),
                                          test::cmu_bvh("Boxing_Toes.bvh")};
     Result<LibraryAnalysis> result = analyze_library(files);
@@ -70,14 +70,14 @@ struct Fixture {
   }
 };
 
-const Fixture& fixture() {
-  static const Fixture f;
+const EvaluationFixture& evaluation_fixture() {
+  static const EvaluationFixture f;
   return f;
 }
 
 // The label costs of the fixture's CSV, computed directly: labels of the analysed clips and the
 // 0/1 distances between them.
-LabelCosts direct_label_costs(const Fixture& f) {
+LabelCosts direct_label_costs(const EvaluationFixture& f) {
   std::vector<std::string> analysed_paths;
   for (const LibraryClip& c : f.analysis->clips) analysed_paths.push_back(c.path);
   Result<LabelRule> rule = parse_label_spec(f.labels_csv);
@@ -92,7 +92,7 @@ LabelCosts direct_label_costs(const Fixture& f) {
 }
 
 // The canonical motions of the loaded clips, in analysis order (matched by path).
-std::vector<CanonicalMotion> canonical_in_analysis_order(const Fixture& f) {
+std::vector<CanonicalMotion> canonical_in_analysis_order(const EvaluationFixture& f) {
   std::vector<CanonicalMotion> canonical;
   for (const LibraryClip& c : f.analysis->clips) {
     for (size_t i = 0; i < f.paths.size(); ++i) {
@@ -138,7 +138,7 @@ DirectRuns direct_runs(const EvaluationRequest& request, std::span<const MotionG
 
 TEST_CASE("invalid requests fail and say why") {
   KS_REQUIRE_CMU();
-  const Fixture& f = fixture();
+  const EvaluationFixture& f = evaluation_fixture();
   CHECK_FALSE(make_evaluation_request(nullptr, f.loaded, f.paths).ok());
   CHECK_FALSE(make_evaluation_request(f.analysis, {}, {}).ok());
   auto fails_with = [](const EvaluationRequest& r, const std::string& part) {
@@ -181,7 +181,7 @@ TEST_CASE("labels of the clips under a rule, in the given order") {
 
 TEST_CASE("the figures equal a direct computation with core/eval, for any thread count") {
   KS_REQUIRE_CMU();
-  const Fixture& f = fixture();
+  const EvaluationFixture& f = evaluation_fixture();
   EvaluationRequest request = f.request();
   ThreadPool one(1), two(2);
   request.pool = &one;
@@ -244,7 +244,7 @@ TEST_CASE("the figures equal a direct computation with core/eval, for any thread
 
 TEST_CASE("a cancelled evaluation says so, the job hands back the direct figures") {
   KS_REQUIRE_CMU();
-  const Fixture& f = fixture();
+  const EvaluationFixture& f = evaluation_fixture();
   CancelFlag cancel;
   cancel.request();
   Result<EvaluationResult> stopped = evaluate(f.request(), nullptr, &cancel);
@@ -309,7 +309,7 @@ bool sweep(float width, float height, Frame frame, Done done) {
 
 TEST_CASE("evaluation panel drawn headless: the dataset button fills the rule, Run asks to run") {
   KS_REQUIRE_CMU();
-  const Fixture& f = fixture();
+  const EvaluationFixture& f = evaluation_fixture();
   Result<EvaluationResult> figures = evaluate(f.request());
   REQUIRE(figures.ok());
   test::HeadlessImGui imgui(700.0f, 900.0f);
@@ -360,7 +360,7 @@ TEST_CASE("evaluation panel drawn headless: the dataset button fills the rule, R
 
 TEST_CASE("library panel drawn headless: labels column and the fix-it button of a failed file") {
   KS_REQUIRE_CMU();
-  const Fixture& f = fixture();
+  const EvaluationFixture& f = evaluation_fixture();
   test::HeadlessImGui imgui(700.0f, 900.0f);
   const std::vector<ui::FailedFile> failed = {
       {"/x/broken.bvh", "/x/broken.bvh:3: bad"},

@@ -77,27 +77,6 @@ std::unique_ptr<DanceComposer> cmu_composer(const std::vector<std::string>& file
   return c;
 }
 
-// Sets an environment variable for the rest of a test case.
-struct ScopedEnv {
-  std::string name;
-  std::string old;
-  bool had = false;
-  ScopedEnv(const char* n, const std::string& value) : name(n) {
-    if (const char* v = std::getenv(n)) {
-      old = v;
-      had = true;
-    }
-    ::setenv(n, value.c_str(), 1);
-  }
-  ~ScopedEnv() {
-    if (had) {
-      ::setenv(name.c_str(), old.c_str(), 1);
-    } else {
-      ::unsetenv(name.c_str());
-    }
-  }
-};
-
 }  // namespace
 
 TEST_CASE("a CMU dance with its undo and redo history survives state -> project -> state") {
@@ -239,7 +218,7 @@ TEST_CASE(
   CHECK_FALSE(save_recent_projects("", list).ok());
   fs::remove_all(fs::path(file).parent_path().parent_path());
 
-  const ScopedEnv xdg("XDG_CONFIG_HOME", "/tmp/xdg-config");
+  const ks::test::ScopedEnv xdg("XDG_CONFIG_HOME", "/tmp/xdg-config");
   CHECK(recent_projects_file() == "/tmp/xdg-config/kinesphere/recent.json");
 }
 
@@ -248,12 +227,12 @@ TEST_CASE("autosaves go beside the project, or to the cache folder while unsaved
   CHECK(autosave_path("/work/duet.v2.json") == "/work/duet.v2.autosave.json");
   CHECK(autosave_path("/work/duet") == "/work/duet.autosave.json");
   {
-    const ScopedEnv cache("XDG_CACHE_HOME", "/tmp/xdg-cache");
+    const ks::test::ScopedEnv cache("XDG_CACHE_HOME", "/tmp/xdg-cache");
     CHECK(autosave_path("") == "/tmp/xdg-cache/kinesphere/autosave.json");
   }
   {
-    const ScopedEnv cache("XDG_CACHE_HOME", "");
-    const ScopedEnv home("HOME", "/home/someone");
+    const ks::test::ScopedEnv cache("XDG_CACHE_HOME", "");
+    const ks::test::ScopedEnv home("HOME", "/home/someone");
     CHECK(autosave_path("") == "/home/someone/.cache/kinesphere/autosave.json");
   }
 

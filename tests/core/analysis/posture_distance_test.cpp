@@ -10,6 +10,7 @@
 #include <random>
 
 #include "tests/core/analysis/posture_test_motions.h"
+#include "tests/test_support.h"
 
 namespace {
 
@@ -43,9 +44,7 @@ double grid_minimum(const std::vector<Vec3>& a, const std::vector<Vec3>& b, int 
   return best;
 }
 
-double angle_difference(double a, double b) {
-  return std::abs(std::remainder(a - b, 2.0 * kPi));
-}
+using ks::test::angle_difference;
 
 }  // namespace
 

@@ -111,9 +111,7 @@ std::set<Key> keys(const ks::CandidateTable& t) {
   return out;
 }
 
-double angle_difference(double a, double b) {
-  return std::abs(std::remainder(a - b, 2.0 * std::numbers::pi));
-}
+using ks::test::angle_difference;
 
 ks::PostureAnalysis run(const std::vector<CanonicalMotion>& clips, ks::PostureOptions options) {
   auto r = ks::analyze_posture(clips, options);

@@ -11,9 +11,7 @@ using namespace ks;
 
 namespace {
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using ks::test::contains;
 
 std::string error_of(const std::string& text) {
   Result<LabelDistances> r = parse_label_distances(text, "d.csv");

@@ -13,9 +13,7 @@ using namespace ks;
 
 namespace {
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using ks::test::contains;
 
 }  // namespace
 

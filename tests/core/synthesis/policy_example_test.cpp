@@ -20,7 +20,7 @@ using namespace ks::test;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using ks::test::kDegree;
 
 // Four clips, every clip reachable from every other; transitions into clip 3 score highest, so
 // `highest` would keep going there whatever the example does.
@@ -30,9 +30,9 @@ PairLibrary four_clips(GraphMethod method) {
 }
 
 // Style angle of each clip (constant over the clip) and of the example (blocks of 300 frames).
-const double kClipAngle[4] = {0.0, 50.0 * kDeg, 130.0 * kDeg, 250.0 * kDeg};
+const double kClipAngle[4] = {0.0, 50.0 * kDegree, 130.0 * kDegree, 250.0 * kDegree};
 double example_angle(int frame) {
-  const double block[4] = {45.0 * kDeg, 140.0 * kDeg, 240.0 * kDeg, 10.0 * kDeg};
+  const double block[4] = {45.0 * kDegree, 140.0 * kDegree, 240.0 * kDegree, 10.0 * kDegree};
   return block[std::min(frame / 300, 3)];
 }
 

@@ -21,13 +21,13 @@ using namespace ks::test;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using ks::test::kDegree;
 
 // Clips S, T, X, Y, F at style angles 0°, 10°, 40°, 20°, 170°. S → T is the cheapest first step
 // (and scores highest for `highest`), but T's only exit is the far clip F; S → X → Y costs a
 // little more at first and stays close to S.
 enum Clip { S = 0, T = 1, X = 2, Y = 3, F = 4 };
-const double kAngle[5] = {0.0, 10.0 * kDeg, 40.0 * kDeg, 20.0 * kDeg, 170.0 * kDeg};
+const double kAngle[5] = {0.0, 10.0 * kDegree, 40.0 * kDegree, 20.0 * kDegree, 170.0 * kDegree};
 const std::vector<std::vector<int>> kExits = {{T, X}, {F}, {Y}, {S, T}, {S, X}};
 
 PairLibrary trap_library(GraphMethod method) {

@@ -15,9 +15,7 @@ using namespace ks;
 
 namespace {
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using ks::test::contains;
 
 // An analysis of three clips with no style statistics (so no guide can be made from it).
 CachedAnalysis three_clips() {
