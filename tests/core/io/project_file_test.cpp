@@ -299,11 +299,11 @@ static bool has_other_file(const fs::path& dir, const std::string& path) {
 TEST_CASE("kill -9 while saving a project, in a loop, leaves the old or the new project") {
   const fs::path dir = fresh_folder("kill");
   const std::string path = (dir / "proj.json").string();
-  // Projects of a few MB (long undo histories), so kills land inside saves.
+  // Projects of about a megabyte (long undo histories), so kills land inside saves.
   auto version = [&](int v) {
     Project p = sample_project(dir);
     p.policy.seed = static_cast<uint64_t>(v);
-    for (int k = 0; k < 300; ++k) p.compositions[0].history.push_back(dance(40, k + v));
+    for (int k = 0; k < 100; ++k) p.compositions[0].history.push_back(dance(40, k + v));
     return p;
   };
   REQUIRE(save_project(version(0), path).ok());
@@ -312,7 +312,7 @@ TEST_CASE("kill -9 while saving a project, in a loop, leaves the old or the new 
   const double save_us =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
   std::mt19937 rng(20261213);
-  std::uniform_real_distribution<double> delay(0.0, 4 * save_us + 2000);
+  std::uniform_real_distribution<double> delay(0.0, 2 * save_us + 2000);
 
   int torn = 0, mid_save = 0, replaced = 0;
   uint64_t before = 1;
