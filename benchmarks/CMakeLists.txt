@@ -8,3 +8,7 @@ target_compile_definitions(posture_benchmark PRIVATE KS_SHARED_MOCAP="${KS_BENCH
 add_executable(graph_benchmark graph_benchmark.cpp)
 target_link_libraries(graph_benchmark PRIVATE kinesphere_core)
 target_compile_definitions(graph_benchmark PRIVATE KS_SHARED_MOCAP="${KS_BENCH_MOCAP}")
+
+add_executable(heatmap_benchmark heatmap_benchmark.cpp)
+target_link_libraries(heatmap_benchmark PRIVATE kinesphere_core)
+target_compile_definitions(heatmap_benchmark PRIVATE KS_SHARED_MOCAP="${KS_BENCH_MOCAP}")

@@ -5,17 +5,15 @@
 
 #include <doctest/doctest.h>
 
-#include <chrono>
 #include <cmath>
 #include <set>
 
 #include "core/analysis/library_analysis.h"
 #include "core/analysis/pair_heatmap.h"
-#include "core/graph/heatmap_kept.h"
 #include "core/analysis/posture_distance.h"
 #include "core/analysis/style_library.h"
+#include "core/graph/heatmap_kept.h"
 #include "core/graph/motion_graph.h"
-#include "core/motion/clip_loader.h"
 #include "tests/core/analysis/posture_test_motions.h"
 #include "tests/test_support.h"
 
@@ -349,70 +347,4 @@ TEST_CASE("pair heatmap does not depend on the thread count and stops when cance
   CHECK(stopped->cancelled);
   CHECK(stopped->posture.empty());
   CHECK(stopped->candidates.empty());
-}
-
-TEST_CASE("timing: heatmap of two CMU clips, of long Bandai clips and of two 4-minute motions") {
-  KS_REQUIRE_CMU();
-  const CmuLibrary& lib = cmu_library();
-  {
-    PairHeatmapInput in = cmu_input(lib, 1, 2);
-    Result<PairHeatmap> h = compute_pair_heatmap(in);
-    REQUIRE(h.ok());
-    MESSAGE("CMU " << lib.analysis.clips[1].name << " (" << lib.analysis.clips[1].frames
-                   << " frames) x " << lib.analysis.clips[2].name << " ("
-                   << lib.analysis.clips[2].frames << " frames): " << h->rows() << "x" << h->cols()
-                   << " cells in " << h->seconds * 1e3 << " ms on "
-                   << shared_thread_pool().thread_count() << " threads");
-  }
-  {
-    // The brief's size: two 2000-frame clips (hand-made, no style) and two 4-minute ones.
-    for (int frames : {2000, 7200}) {
-      const CanonicalMotion a = test::synthetic_motion(11, frames, 0.002);
-      const CanonicalMotion b = test::synthetic_motion(12, frames, 0.002);
-      PairHeatmapInput in;
-      in.a = &a;
-      in.b = &b;
-      in.distance_max = 50.0;
-      Result<PairHeatmap> h = compute_pair_heatmap(in);
-      REQUIRE(h.ok());
-      MESSAGE("hand-made " << frames << " x " << frames << " frames (P only): " << h->rows() << "x"
-                           << h->cols() << " cells in " << h->seconds * 1e3 << " ms");
-      CHECK(h->seconds < 1.0);
-    }
-  }
-  // The longest Bandai clips (the folder holds one long dance; the next longest is a walk).
-  const std::string dir = test::shared_mocap("bandai1/data/");
-  const std::string fa = dir + "dataset-1_dance-short_normal_001.bvh";
-  const std::string fb = dir + "dataset-1_walk_not-confident_001.bvh";
-  if (!test::exists(fa) || !test::exists(fb)) {
-    MESSAGE("Bandai clips not found; Bandai timing skipped");
-    return;
-  }
-  std::vector<CanonicalMotion> clips;
-  for (const std::string& f : {fa, fb}) {
-    Result<LoadedClip> l = load_clip(f);
-    REQUIRE(l.ok());
-    clips.push_back(canonical_motion(l->clip, l->map));
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  Result<LibraryStyle> style = analyze_library_style(clips);
-  REQUIRE(style.ok());
-  const double style_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  MESSAGE("Bandai style vectors of both clips: " << style_ms << " ms");
-  for (int b : {0, 1}) {
-    PairHeatmapInput in;
-    in.a = &clips[0];
-    in.b = &clips[static_cast<size_t>(b)];
-    in.same_clip = b == 0;
-    in.style_a = &style->vectors[0];
-    in.style_b = &style->vectors[static_cast<size_t>(b)];
-    in.distance_max = 50.0;
-    Result<PairHeatmap> h = compute_pair_heatmap(in);
-    REQUIRE(h.ok());
-    MESSAGE("Bandai " << clips[0].frame_count << " x " << in.b->frame_count
-                      << " frames (P and S): " << h->rows() << "x" << h->cols() << " cells in "
-                      << h->seconds * 1e3 << " ms");
-    CHECK(h->seconds < 1.0);
-  }
 }
