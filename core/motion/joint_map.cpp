@@ -1,11 +1,11 @@
 #include "core/motion/joint_map.h"
 
 #include <algorithm>
-#include <cctype>
 
 #include <nlohmann/json.hpp>
 
 #include "core/base/read_file.h"
+#include "core/motion/joint_names.h"
 
 namespace ks {
 
@@ -16,33 +16,6 @@ constexpr const char* kRoleNames[kRoleCount] = {
     "l_hand", "r_hand", "l_hip", "r_hip", "l_knee",     "r_knee",     "l_foot",  "r_foot"};
 
 enum class Side { none, left, right };
-
-// Splits a joint name into lower-case words: "mixamorig:LeftUpLeg" -> mixamorig left up leg,
-// "Hand_L" -> hand l, "LHipJoint" -> l hip joint, "RightHandIndex1" -> right hand index.
-std::vector<std::string> words(const std::string& name) {
-  std::vector<std::string> out;
-  std::string cur;
-  auto flush = [&] {
-    if (!cur.empty()) out.push_back(cur);
-    cur.clear();
-  };
-  for (size_t i = 0; i < name.size(); ++i) {
-    const unsigned char c = static_cast<unsigned char>(name[i]);
-    if (!std::isalpha(c)) {
-      flush();
-      continue;
-    }
-    const bool upper = std::isupper(c);
-    const bool next_lower =
-        i + 1 < name.size() && std::islower(static_cast<unsigned char>(name[i + 1]));
-    const bool prev_lower = i > 0 && std::islower(static_cast<unsigned char>(name[i - 1]));
-    const bool prev_upper = i > 0 && std::isupper(static_cast<unsigned char>(name[i - 1]));
-    if (upper && (prev_lower || (prev_upper && next_lower))) flush();
-    cur += static_cast<char>(std::tolower(c));
-  }
-  flush();
-  return out;
-}
 
 bool has_word(const std::vector<std::string>& w, std::initializer_list<const char*> any) {
   for (const std::string& x : w)
@@ -67,7 +40,7 @@ struct Named {
   std::vector<std::vector<std::string>> w;
 
   explicit Named(const Skeleton& s) : skeleton(s) {
-    for (const Joint& j : s.joints) w.push_back(words(j.name));
+    for (const Joint& j : s.joints) w.push_back(lower_case_words(j.name));
   }
 
   // The shallowest joint on `side` whose name has one of `any` and is not a helper; with
