@@ -4,6 +4,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
@@ -37,11 +38,17 @@ Status read_min_posture(const ParsedArgs& parsed, double& out) {
   return Ok{};
 }
 
+// How many of the clips are mirrored copies.
+size_t mirrored_count(const LibraryAnalysis& a) {
+  return static_cast<size_t>(
+      std::count_if(a.clips.begin(), a.clips.end(), [](const LibraryClip& c) { return c.mirror; }));
+}
+
 // The report as one line of JSON.
 std::string analyze_json(const AnalyzeOptions& o, const AnalyzeReport& r) {
   const LibraryAnalysis& a = r.analysis;
   const PostureStats& ps = a.posture_stats;
-  const nlohmann::ordered_json j = {
+  nlohmann::ordered_json j = {
       {"clips", a.clips.size()},
       {"frames", a.frame_count()},
       {"candidates", a.candidates.size()},
@@ -59,6 +66,7 @@ std::string analyze_json(const AnalyzeOptions& o, const AnalyzeReport& r) {
        ps.gemm_thread_seconds > 0 ? ps.gemm_flops / ps.gemm_thread_seconds * 1e-9 : 0.0},
       {"skipped_or_warnings", a.warnings.size()},
       {"output", o.output}};
+  if (o.analysis.mirror) j["mirrored"] = mirrored_count(a);
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
@@ -67,7 +75,7 @@ std::string analyze_json(const AnalyzeOptions& o, const AnalyzeReport& r) {
 Outcome<AnalyzeOptions> parse_analyze_options(const Args& args) {
   std::set<std::string> valued = {"-o", "--threads", "--min-posture"};
   valued.insert(load_option_names().begin(), load_option_names().end());
-  Result<ParsedArgs> parsed = read_args(args, {"--json", "--no-style"}, valued);
+  Result<ParsedArgs> parsed = read_args(args, {"--json", "--no-style", "--mirror"}, valued);
   if (!parsed) return usage_failure(kAnalyzeName, parsed.error().message);
   const auto output = parsed->get("-o");
   if (parsed->positional.empty() || !output) return usage_line_failure(kAnalyzeName);
@@ -75,6 +83,7 @@ Outcome<AnalyzeOptions> parse_analyze_options(const Args& args) {
   o.inputs = parsed->positional;
   o.output = *output;
   o.analysis.style = !parsed->has("--no-style");
+  o.analysis.mirror = parsed->has("--mirror");
   o.json = parsed->has("--json");
   int64_t threads = 0;
   for (Status s : {read_whole_number(*parsed, "--threads", 1, 1024, threads),
@@ -118,7 +127,9 @@ void print_analyze(const AnalyzeOptions& o, const AnalyzeReport& r) {
     return;
   }
   const LibraryAnalysis& a = r.analysis;
-  std::printf("%zu clips, %lld frames, %zu candidates -> %s\n", a.clips.size(),
+  const std::string mirrored =
+      o.analysis.mirror ? " (" + std::to_string(mirrored_count(a)) + " mirrored)" : "";
+  std::printf("%zu clips%s, %lld frames, %zu candidates -> %s\n", a.clips.size(), mirrored.c_str(),
               static_cast<long long>(a.frame_count()), a.candidates.size(), o.output.c_str());
   std::printf("load %.2f s, posture %.2f s, lma %.2f s, total %.2f s, peak memory %.0f MB\n",
               a.seconds.load, a.seconds.posture, a.seconds.lma, a.seconds.total, r.peak_rss_mb);

@@ -27,10 +27,15 @@ int candidates_command(const Args& args) {
   std::string csv =
       "src_clip,src_frame,dst_clip,dst_frame,posture,s_body,s_effort,s_shape,s_space\n";
   csv.reserve(csv.size() + t.size() * 120);
+  // A clip is named by its file; a mirrored copy, which shares its file, says so.
+  auto clip_text = [&](int32_t c) {
+    const LibraryClip& clip = a->clips[c];
+    return clip.mirror ? clip.path + " (mirror)" : clip.path;
+  };
   for (size_t k = 0; k < t.size(); ++k) {
-    append_text(csv, a->clips[t.src_clip[k]].path);
+    append_text(csv, clip_text(t.src_clip[k]));
     csv += ',' + std::to_string(t.src_frame[k]) + ',';
-    append_text(csv, a->clips[t.dst_clip[k]].path);
+    append_text(csv, clip_text(t.dst_clip[k]));
     csv += ',' + std::to_string(t.dst_frame[k]);
     for (const auto* col : {&t.posture, &t.s_body, &t.s_effort, &t.s_shape, &t.s_space}) {
       csv += ',';

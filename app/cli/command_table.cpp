@@ -8,10 +8,10 @@ const Command kCommands[] = {
      "per file: joints, frames, fps, channels, metres per file unit, canonical joint map",
      info_command},
     {"analyze",
-     "analyze INPUT... -o LIB.ksa [--threads N] [--min-posture X] [--no-style] [--scale X] "
-     "[--up y|z] [--joint-map MAP.json] [--json]",
+     "analyze INPUT... -o LIB.ksa [--threads N] [--min-posture X] [--no-style] [--mirror] "
+     "[--scale X] [--up y|z] [--joint-map MAP.json] [--json]",
      "the whole analysis (posture candidates and LMA style similarities) into a cache file, with "
-     "stage timings",
+     "stage timings; --mirror adds a left/right mirrored copy of every clip",
      analyze_command},
     {"candidates", "candidates LIB.ksa -o OUT.csv", "the candidate transition table",
      candidates_command},

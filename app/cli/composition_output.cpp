@@ -47,6 +47,7 @@ Status store_in_project(const std::string& path, const AnalysedLibrary& library,
     project.library.push_back(fs::absolute(input).lexically_normal().string());
   project.analysis = fs::absolute(library.path).lexically_normal().string();
   project.joint_map = recipe.overrides;
+  project.mirror = recipe.mirror;
   project.graph = d.params;
   project.policy = d.policy;
   project.policy.guide = nullptr;  // the project keeps options, not the guide

@@ -65,8 +65,8 @@ Outcome<const ProjectComposition*> find_composition(const ExportOptions& o,
                       " (compositions: " + (names.empty() ? "none" : names) + ")");
 }
 
-// Warns when the analysis was made from other inputs than the project's library: a composition
-// indexes the clips of the analysis it was made with.
+// Warns when the analysis was made from other inputs, or with another mirror option, than the
+// project's library: a composition indexes the clips of the analysis it was made with.
 void warn_on_other_inputs(const ExportOptions& o, const std::string& analysis,
                           const Project& project, const AnalysedLibrary& library) {
   if (project.library.empty()) return;
@@ -78,6 +78,12 @@ void warn_on_other_inputs(const ExportOptions& o, const std::string& analysis,
                  "warning: %s was analysed from other inputs than %s's library; clip indices "
                  "may not match\n",
                  analysis.c_str(), o.project.c_str());
+  else if (library.analysis.recipe.mirror != project.mirror)
+    std::fprintf(stderr,
+                 "warning: %s was analysed %s mirrored copies, %s's library %s; clip indices may "
+                 "not match\n",
+                 analysis.c_str(), project.mirror ? "without" : "with", o.project.c_str(),
+                 project.mirror ? "with them" : "without");
 }
 
 }  // namespace

@@ -215,12 +215,14 @@ std::string graph_json(const GraphOptions& o, const GraphReport& r) {
 std::string synth_json(const SynthDescription& d) {
   const std::vector<LibraryClip>& clips = d.library.analysis.clips;
   ordered_json segments = ordered_json::array();
-  for (const CompositionSegment& s : d.composition.segments)
+  for (const CompositionSegment& s : d.composition.segments) {
     segments.push_back({{"clip", s.clip},
                         {"name", clips[s.clip].name},
                         {"path", clips[s.clip].path},
                         {"first", s.first},
                         {"last", s.last}});
+    if (clips[s.clip].mirror) segments.back()["mirror"] = true;  // the file's mirrored copy
+  }
   const GraphParams& p = d.params;
   const PolicyOptions& o = d.policy;
   const int64_t frames = d.composition.frame_count();

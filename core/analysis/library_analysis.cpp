@@ -4,6 +4,8 @@
 #include <exception>
 #include <optional>
 
+#include "core/motion/mirror.h"
+
 namespace ks {
 
 namespace {
@@ -27,7 +29,7 @@ namespace {
 // Load: one slot per file, filled in parallel, merged in file order; clips without a window
 // become warnings.
 Status load_library(const std::vector<std::string>& inputs, const LibraryAnalysisOptions& options,
-                    ThreadPool& pool, LibraryAnalysis& out) {
+                    ThreadPool& pool, LibraryAnalysis& out, std::vector<JointMap>& maps) {
   std::vector<std::string> paths = find_bvh_files(inputs, out.warnings);
   LoadOptions load = options.load;
   load.fps = 30.0;
@@ -67,6 +69,42 @@ Status load_library(const std::vector<std::string>& inputs, const LibraryAnalysi
     c.scale = r->clip.source_scale;
     out.clips.push_back(std::move(c));
     out.motions.push_back(std::move(r->clip));
+    out.canonical.push_back(std::move(canonical[i]));
+    maps.push_back(r->map);
+  }
+  return Ok{};
+}
+
+// Mirror: a mirrored copy of every clip, in the clips' order after them; a clip that cannot be
+// mirrored becomes a warning.
+Status add_mirrored_copies(const LibraryAnalysisOptions& options, ThreadPool& pool,
+                           const std::vector<JointMap>& maps, LibraryAnalysis& out) {
+  const size_t clips = out.clips.size();
+  std::vector<std::optional<Result<Clip>>> mirrored(clips);
+  std::vector<CanonicalMotion> canonical(clips);
+  const bool finished = pool.parallel_for(
+      static_cast<int64_t>(clips),
+      [&](int64_t i, int) {
+        try {
+          mirrored[i] = mirror_clip(out.motions[i], maps[i]);
+          if (mirrored[i]->ok()) canonical[i] = canonical_motion(**mirrored[i], maps[i]);
+        } catch (const std::exception& e) {
+          mirrored[i] = Result<Clip>(Error{out.clips[i].path + ": cannot mirror: " + e.what()});
+        }
+      },
+      options.cancel);
+  if (!finished) return Error{"analysis cancelled"};
+  for (size_t i = 0; i < clips; ++i) {
+    Result<Clip>& r = *mirrored[i];
+    if (!r) {
+      out.warnings.push_back(r.error().message + " (no mirrored copy)");
+      continue;
+    }
+    LibraryClip c = out.clips[i];
+    c.name = r->name;
+    c.mirror = true;
+    out.clips.push_back(std::move(c));
+    out.motions.push_back(std::move(*r));
     out.canonical.push_back(std::move(canonical[i]));
   }
   return Ok{};
@@ -121,7 +159,11 @@ Result<LibraryAnalysis> analyze_library(const std::vector<std::string>& inputs,
   const auto start = std::chrono::steady_clock::now();
   ThreadPool& pool = options.pool ? *options.pool : shared_thread_pool();
   LibraryAnalysis out;
-  if (Status s = load_library(inputs, options, pool, out); !s) return s.error();
+  std::vector<JointMap> maps;
+  if (Status s = load_library(inputs, options, pool, out, maps); !s) return s.error();
+  if (options.mirror && !out.clips.empty()) {
+    if (Status s = add_mirrored_copies(options, pool, maps, out); !s) return s.error();
+  }
   out.seconds.load = seconds_since(start);
   if (out.clips.empty()) {
     // Say why, file by file: that is what the user has to fix.

@@ -34,6 +34,8 @@ struct LibraryAnalysisOptions {
   double min_posture = 0.5;
   /// Whether to run the style (LMA) stage; without it the s_* columns stay NaN.
   bool style = true;
+  /// Whether to add, after the clips, a left/right mirrored copy of each (core/motion/mirror.h).
+  bool mirror = false;
   /// Pool for every stage; nullptr means shared_thread_pool().
   ThreadPool* pool = nullptr;
   /// Progress counters, or nullptr.
@@ -46,7 +48,7 @@ struct LibraryAnalysisOptions {
 struct LibraryClip {
   /// The file it was read from.
   std::string path;
-  /// Display name (file name without extension).
+  /// Display name (file name without extension; "NAME (mirror)" for a mirrored copy).
   std::string name;
   /// Frames at 30 fps.
   int frames = 0;
@@ -54,6 +56,8 @@ struct LibraryClip {
   double source_fps = 0.0;
   /// Metres per file unit used.
   double scale = 1.0;
+  /// True when this entry is the mirrored copy of the clip read from `path`.
+  bool mirror = false;
 };
 
 /// Wall-clock seconds per stage.
@@ -96,7 +100,8 @@ struct LibraryAnalysis {
 
 /// Analyses the BVH files and folders in `inputs`. Files that cannot be read, cannot be mapped
 /// or are shorter than one 35-frame window are skipped with a warning; fails only when no clip
-/// is left or the run was cancelled.
+/// is left or the run was cancelled. With `mirror`, the mirrored copies follow the clips in the
+/// clips' order (a clip that cannot be mirrored is a warning and has no copy).
 Result<LibraryAnalysis> analyze_library(const std::vector<std::string>& inputs,
                                         const LibraryAnalysisOptions& options = {});
 

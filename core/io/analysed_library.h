@@ -1,8 +1,9 @@
 #pragma once
 // An analysed library opened for graphs, synthesis, evaluation and export: a fresh analysis
 // cache (.ksa) plus, on request, its clips read again from their files with the recipe's load
-// options (the cache stores no motion). A clip whose file no longer gives the analysed frame
-// count makes the whole library stale, so graph indices always match the motion.
+// options (the cache stores no motion), a mirrored copy mirrored again from its file. A clip
+// whose file no longer gives the analysed frame count makes the whole library stale, so graph
+// indices always match the motion.
 
 #include <string>
 #include <vector>

@@ -25,6 +25,7 @@ AnalysisRecipe make_recipe(const std::vector<std::string>& inputs,
   r.scale = options.load.scale;
   r.up = options.load.up;
   r.overrides = options.load.overrides;
+  r.mirror = options.mirror;
   return r;
 }
 
@@ -35,6 +36,7 @@ LibraryAnalysisOptions recipe_options(const AnalysisRecipe& r) {
   o.load.scale = r.scale;
   o.load.up = r.up;
   o.load.overrides = r.overrides;
+  o.mirror = r.mirror;
   return o;
 }
 
@@ -53,7 +55,7 @@ uint64_t analysis_key(const AnalysisRecipe& recipe) {
   std::vector<std::string> missing;
   const std::vector<std::string> paths = find_bvh_files(recipe.inputs, missing);
   uint64_t h =
-      hash_piece("kinesphere analysis " + std::to_string(kAnalysisCacheVersion), hash64(""));
+      hash_piece("kinesphere analysis " + std::to_string(kAnalysisMathsVersion), hash64(""));
   for (const std::string& m : missing) h = hash_piece("missing " + m, h);
   for (const std::string& p : paths) {
     h = hash_piece(p, h);
@@ -66,6 +68,7 @@ uint64_t analysis_key(const AnalysisRecipe& recipe) {
          << " min_posture=" << recipe.min_posture << " style=" << recipe.style;
   for (const auto& [role, joint] : recipe.overrides.joints)
     params << ' ' << role_name(role) << '=' << joint;
+  if (recipe.mirror) params << " mirror";  // absent otherwise, so older keys stay as they were
   return hash_piece(params.str(), h);
 }
 
@@ -82,6 +85,7 @@ std::string encode_analysis(const LibraryAnalysis& a, const AnalysisRecipe& reci
     w.put<int32_t>(static_cast<int32_t>(role));
     w.put_string(joint);
   }
+  w.put<uint8_t>(recipe.mirror);
   w.put<uint64_t>(a.clips.size());
   for (const LibraryClip& c : a.clips) {
     w.put_string(c.path);
@@ -89,6 +93,7 @@ std::string encode_analysis(const LibraryAnalysis& a, const AnalysisRecipe& reci
     w.put<int32_t>(c.frames);
     w.put<double>(c.source_fps);
     w.put<double>(c.scale);
+    w.put<uint8_t>(c.mirror);
   }
   for_each_column(a.candidates, [&](const auto& col) { w.put_array(col); });
   w.put<int32_t>(static_cast<int32_t>(a.style_stats.scaling));
@@ -115,10 +120,11 @@ Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string
     return Error{name + ": not a Kinesphere analysis file"};
   ByteReader h(bytes.substr(sizeof(kMagic), kHeaderSize - sizeof(kMagic)));
   const uint32_t version = h.get<uint32_t>();
-  if (version != kAnalysisCacheVersion)
+  if (version < kOldestAnalysisCacheVersion || version > kAnalysisCacheVersion)
     return Error{name + ": analysis file version " + std::to_string(version) +
-                 ", this program needs " + std::to_string(kAnalysisCacheVersion) +
-                 " (re-run the analysis)"};
+                 ", this program reads " + std::to_string(kOldestAnalysisCacheVersion) + " to " +
+                 std::to_string(kAnalysisCacheVersion) + " (re-run the analysis)"};
+  const bool has_mirror = version >= 3;  // mirrored copies came with version 3
   CachedAnalysis out;
   out.key = h.get<uint64_t>();
   const uint64_t size = h.get<uint64_t>();
@@ -146,6 +152,7 @@ Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string
     out.recipe.overrides.joints[static_cast<Role>(role)] = std::move(joint);
   }
   if (up != 0 && up != 1) return Error{name + ": corrupt analysis file (up axis)"};
+  if (has_mirror) out.recipe.mirror = r.get<uint8_t>() != 0;
   const uint64_t clips = r.get<uint64_t>();
   if (clips > r.remaining()) return Error{name + ": corrupt analysis file (clip count)"};
   for (uint64_t i = 0; i < clips && r.ok(); ++i) {
@@ -155,6 +162,7 @@ Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string
     c.frames = r.get<int32_t>();
     c.source_fps = r.get<double>();
     c.scale = r.get<double>();
+    if (has_mirror) c.mirror = r.get<uint8_t>() != 0;
     out.clips.push_back(std::move(c));
   }
   for_each_column(out.candidates, [&](auto& col) {

@@ -26,6 +26,8 @@ struct AnalysisRecipe {
   UpAxis up = UpAxis::y;
   /// Joint map corrections.
   JointMapOverrides overrides;
+  /// Whether mirrored copies of the clips follow them.
+  bool mirror = false;
 };
 
 /// The recipe of analysing `inputs` with `options`.
@@ -40,7 +42,7 @@ struct CachedAnalysis {
   uint64_t key = 0;
   /// The inputs and parameters themselves, so freshness can be checked later.
   AnalysisRecipe recipe;
-  /// The analysed clips, in candidate index order.
+  /// The analysed clips, in candidate index order (a mirrored copy is rebuilt from its file).
   std::vector<LibraryClip> clips;
   /// The candidate table.
   CandidateTable candidates;
@@ -54,8 +56,14 @@ struct CachedAnalysis {
   std::vector<std::string> warnings;
 };
 
-/// Version of the file layout and of the analysis maths; bump it when either changes.
-inline constexpr uint32_t kAnalysisCacheVersion = 2;
+/// Version of the file layout written; bump it when the layout changes. Version 2 files (before
+/// mirrored copies) are still read.
+inline constexpr uint32_t kAnalysisCacheVersion = 3;
+/// The oldest layout still read.
+inline constexpr uint32_t kOldestAnalysisCacheVersion = 2;
+/// Version of the analysis maths, hashed into every key: bump it when the analysis computes
+/// something else, which makes every cache stale.
+inline constexpr uint32_t kAnalysisMathsVersion = 2;
 
 /// The key of an analysis: hashes the recipe's parameters and the contents of every file its
 /// inputs expand to, in order (a missing or unreadable input is hashed as such, so it changes the

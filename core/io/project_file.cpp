@@ -111,6 +111,12 @@ std::string read_string(const json& j, const std::string& ptr) {
   return j.get<std::string>();
 }
 
+bool read_bool(const json& j, const std::string& ptr) {
+  if (!j.is_boolean())
+    throw FieldError{ptr, std::string("expected true or false, got ") + type_name(j)};
+  return j.get<bool>();
+}
+
 std::string resolve(const std::string& stored, const fs::path& folder) {
   const fs::path p(stored);
   return (p.is_absolute() ? p : folder / p).lexically_normal().string();
@@ -261,8 +267,8 @@ PolicyOptions read_policy(const json& j, const std::string& ptr) {
 
 Project read_project(const json& root, const fs::path& folder) {
   require_object(root, "",
-                 {"format", "version", "library", "analysis", "joint_map", "label_rule", "graph",
-                  "policy", "blend", "compositions"});
+                 {"format", "version", "library", "analysis", "analysis_options", "joint_map",
+                  "label_rule", "graph", "policy", "blend", "compositions"});
   if (!root.contains("version")) throw FieldError{"/version", "missing (not a project file?)"};
   const json& v = root["version"];
   if (!v.is_number_integer() || v.get<int64_t>() < 1)
@@ -282,6 +288,11 @@ Project read_project(const json& root, const fs::path& folder) {
   }
   if (root.contains("analysis") && !root["analysis"].is_null())
     p.analysis = read_path(root["analysis"], "/analysis", folder);
+  if (root.contains("analysis_options")) {
+    const json& a = root["analysis_options"];
+    require_object(a, "/analysis_options", {"mirror"});
+    if (a.contains("mirror")) p.mirror = read_bool(a["mirror"], "/analysis_options/mirror");
+  }
   if (root.contains("joint_map")) {
     const json& m = root["joint_map"];
     if (!m.is_object())
@@ -391,6 +402,7 @@ ordered_json project_json(const Project& p, const fs::path& folder) {
           {"library", std::move(library)},
           {"analysis",
            p.analysis.empty() ? ordered_json(nullptr) : ordered_json(to_disk(p.analysis, folder))},
+          {"analysis_options", {{"mirror", p.mirror}}},
           {"joint_map", std::move(joint_map)},
           {"label_rule", label_rule},
           {"graph",

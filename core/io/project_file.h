@@ -28,8 +28,9 @@
 
 namespace ks {
 
-/// Format version written by this build; files with a higher version are refused.
-inline constexpr int kProjectFormatVersion = 1;
+/// Format version written by this build; files with a higher version are refused. Version 2
+/// added the analysis options; version 1 files are read as having none.
+inline constexpr int kProjectFormatVersion = 2;
 
 /// A named dance with its editing history.
 struct ProjectComposition {
@@ -51,6 +52,8 @@ struct Project {
   std::string analysis;
   /// Joint map corrections applied to every clip.
   JointMapOverrides joint_map;
+  /// Whether the analysis adds a left/right mirrored copy of every clip (clip indices count them).
+  bool mirror = false;
   /// How clips get style labels for evaluation, e.g. "regex:..." or "csv:labels.csv"; empty
   /// when none (the text is kept as given; its meaning belongs to core/eval).
   std::string label_rule;

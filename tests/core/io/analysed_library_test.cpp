@@ -9,6 +9,8 @@
 #include <fstream>
 
 #include "core/base/atomic_file.h"
+#include "core/motion/forward_kinematics.h"
+#include "core/motion/mirror.h"
 #include "tests/test_support.h"
 
 using namespace ks;
@@ -17,8 +19,10 @@ namespace fs = std::filesystem;
 namespace {
 
 // Analyses `inputs` and saves the cache at `path`, as `kinesphere-cli analyze` does.
-void analyse_to(const std::vector<std::string>& inputs, const std::string& path) {
+void analyse_to(const std::vector<std::string>& inputs, const std::string& path,
+                bool mirror = false) {
   LibraryAnalysisOptions options;
+  options.mirror = mirror;
   const AnalysisRecipe recipe = make_recipe(inputs, options);
   const uint64_t key = analysis_key(recipe);
   Result<LibraryAnalysis> analysis = analyze_library(inputs, options);
@@ -142,4 +146,37 @@ TEST_CASE("a cache of relative inputs opened from another folder says why it loo
   CHECK(r.error().message.find("data/clip.bvh is relative to the folder analyze ran in") !=
         std::string::npos);
   fs::remove_all(dir);
+}
+
+TEST_CASE("a mirrored copy opens mirrored again from its file, after the clips") {
+  KS_REQUIRE_CMU();
+  const std::string ksa = test::temp_path("analysed_mirror.ksa");
+  const std::vector<std::string> files = {test::cmu_bvh("01_01.bvh"), test::cmu_bvh("01_03.bvh")};
+  analyse_to(files, ksa, true);
+  Result<AnalysedLibrary> lib = open_analysed_library(ksa);
+  REQUIRE_MESSAGE(lib.ok(), (lib.ok() ? "" : lib.error().message));
+  REQUIRE(lib->motions.size() == 4);
+  REQUIRE(lib->canonical.size() == 4);
+  for (size_t i = 0; i < 2; ++i) {
+    CAPTURE(i);
+    const LibraryClip& copy = lib->analysis.clips[i + 2];
+    CHECK(copy.mirror);
+    CHECK(copy.path == files[i]);
+    CHECK(lib->frame_counts[i + 2] == lib->frame_counts[i]);
+    // The copy is the mirror of its file's clip, as the analysis made it.
+    Result<LoadedClip> read = load_clip(files[i]);
+    REQUIRE(read.ok());
+    Result<Clip> expected = mirror_clip(lib->motions[i], read->map);
+    REQUIRE(expected.ok());
+    const Clip& got = lib->motions[i + 2];
+    CHECK(got.name == lib->motions[i].name + " (mirror)");
+    REQUIRE(got.rotations.size() == expected->rotations.size());
+    CHECK(got.rotations == expected->rotations);
+    CHECK(got.translations == expected->translations);
+    // Its canonical joints are its own: the left hand where the right one was, reflected.
+    const Vec3 left = lib->canonical[i + 2].position(10, Role::l_hand);
+    const Vec3 right = lib->canonical[i].position(10, Role::r_hand);
+    CHECK((left - Vec3(-right.x(), right.y(), right.z())).norm() < 1e-9);
+  }
+  fs::remove(ksa);
 }

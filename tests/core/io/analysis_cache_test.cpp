@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "core/base/byte_stream.h"
 #include "core/io/analysis_cache.h"
 #include "tests/test_support.h"
 
@@ -132,6 +133,9 @@ TEST_CASE("the key follows the inputs' contents and every parameter, stale cache
   r.overrides.joints[Role::chest] = "Spine";
   CHECK(analysis_key(r) != k1);
   r = base;
+  r.mirror = true;
+  CHECK(analysis_key(r) != k1);
+  r = base;
   r.inputs.push_back((dir / "missing").string());  // a missing input changes the key too
   CHECK(analysis_key(r) != k1);
 
@@ -162,4 +166,79 @@ TEST_CASE("save and load through a file") {
   REQUIRE(r.ok());
   CHECK(r->candidates.size() == cmu_analysis().candidates.size());
   std::filesystem::remove(path);
+}
+
+TEST_CASE("a mirrored library's cache says which entries mirror which file") {
+  KS_REQUIRE_CMU();
+  LibraryAnalysisOptions options;
+  options.mirror = true;
+  const std::string file = test::cmu_bvh("01_01.bvh");
+  Result<LibraryAnalysis> a = analyze_library({file}, options);
+  REQUIRE_MESSAGE(a.ok(), (a.ok() ? "" : a.error().message));
+  REQUIRE(a->clips.size() == 2);
+  const AnalysisRecipe recipe = make_recipe({file}, options);
+  CHECK(recipe.mirror);
+  CHECK(recipe_options(recipe).mirror);
+  Result<CachedAnalysis> r = decode_analysis(encode_analysis(*a, recipe, 9), "mirror.ksa");
+  REQUIRE_MESSAGE(r.ok(), (r.ok() ? "" : r.error().message));
+  CHECK(r->recipe.mirror);
+  REQUIRE(r->clips.size() == 2);
+  CHECK_FALSE(r->clips[0].mirror);
+  CHECK(r->clips[1].mirror);
+  CHECK(r->clips[1].path == file);
+  CHECK(r->clips[1].name == "01_01 (mirror)");
+  CHECK(r->clips[1].frames == r->clips[0].frames);
+  CHECK(r->candidates.size() == a->candidates.size());
+}
+
+TEST_CASE("a version 2 cache, from before mirrored copies, is still read") {
+  // The version 2 layout, written out field by field: a recipe, one clip, an empty table.
+  ByteWriter w;
+  w.put<uint64_t>(1);
+  w.put_string("lib/a.bvh");
+  w.put<double>(0.5);  // posture floor
+  w.put<uint8_t>(1);   // style
+  w.put<double>(0.0);  // scale
+  w.put<int32_t>(0);   // up y
+  w.put<uint64_t>(0);  // joint map overrides
+  w.put<uint64_t>(1);  // clips
+  w.put_string("lib/a.bvh");
+  w.put_string("a");
+  w.put<int32_t>(40);    // frames
+  w.put<double>(120.0);  // source fps
+  w.put<double>(0.01);   // scale
+  for (int column = 0; column < 13; ++column) w.put<uint64_t>(0);
+  w.put<int32_t>(0);  // z-score scaling
+  w.put(ZScoreStats{}.mean);
+  w.put(ZScoreStats{}.stddev);
+  w.put<int64_t>(0);    // windows
+  w.put<double>(0.25);  // distance range
+  w.put<double>(4.0);
+  w.put<int64_t>(12);  // window pairs
+  w.put<uint64_t>(0);  // warnings
+  ByteWriter file;
+  file.put(std::array<char, 8>{'K', 'S', 'A', 'N', 'A', 'L', 'Y', 'Z'});
+  file.put<uint32_t>(2);
+  file.put<uint64_t>(77);
+  file.put<uint64_t>(w.bytes().size());
+  file.put<uint64_t>(hash64(w.bytes()));
+  Result<CachedAnalysis> r = decode_analysis(file.bytes() + w.bytes(), "old.ksa");
+  REQUIRE_MESSAGE(r.ok(), (r.ok() ? "" : r.error().message));
+  CHECK(r->key == 77);
+  CHECK_FALSE(r->recipe.mirror);
+  REQUIRE(r->clips.size() == 1);
+  CHECK(r->clips[0].name == "a");
+  CHECK(r->clips[0].frames == 40);
+  CHECK(r->clips[0].scale == 0.01);
+  CHECK_FALSE(r->clips[0].mirror);
+  CHECK(r->distance_max == 4.0);
+  CHECK(r->window_pairs == 12);
+  // Version 1 and a version from the future are refused.
+  for (uint32_t version : {1u, kAnalysisCacheVersion + 1}) {
+    std::string bytes = file.bytes() + w.bytes();
+    std::memcpy(bytes.data() + 8, &version, sizeof version);
+    Result<CachedAnalysis> refused = decode_analysis(bytes, "old.ksa");
+    REQUIRE_FALSE(refused.ok());
+    CHECK(test::contains(refused.error().message, "old.ksa: analysis file version"));
+  }
 }

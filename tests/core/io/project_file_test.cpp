@@ -63,6 +63,7 @@ Project sample_project(const fs::path& dir) {
   p.analysis = (dir / "lib.ksa").string();
   p.joint_map.joints[Role::l_hand] = "LeftWrist";
   p.joint_map.joints[Role::head] = "Head_end";
+  p.mirror = true;
   p.label_rule = "regex:^(?:.*_)?([a-z]+)_\\d+$";
   p.graph.t_mg = 0.85;
   p.graph.t_lma = 0.7;
@@ -137,6 +138,7 @@ TEST_CASE("every field of a project survives a save and a load") {
   CHECK(q.library == p.library);
   CHECK(q.analysis == p.analysis);
   CHECK(q.joint_map.joints == p.joint_map.joints);
+  CHECK(q.mirror);
   CHECK(q.label_rule == p.label_rule);
   CHECK(q.graph.t_mg == p.graph.t_mg);
   CHECK(q.graph.t_lma == p.graph.t_lma);
@@ -241,7 +243,9 @@ TEST_CASE("invalid fields are errors naming the file and the JSON pointer") {
   const std::string f = "/p/proj.json: ";
   CHECK(error_of("[]") == f + "/: expected an object, got array");
   CHECK(error_of("{}") == f + "/version: missing (not a project file?)");
-  CHECK(error_of(with("/version", 2)).find(f + "/version: format version 2 is newer") == 0);
+  const int newer = kProjectFormatVersion + 1;
+  CHECK(error_of(with("/version", newer))
+            .find(f + "/version: format version " + std::to_string(newer) + " is newer") == 0);
   CHECK(error_of(with("/version", "1")).find(f + "/version: expected a positive integer") == 0);
   CHECK(error_of(with("/format", "other")).find(f + "/format:") == 0);
   CHECK(error_of(with("/colour", "red")) == f + "/colour: unknown field");
@@ -249,6 +253,12 @@ TEST_CASE("invalid fields are errors naming the file and the JSON pointer") {
   CHECK(error_of(with("/library/0", "")).find(f + "/library/0: expected a path") == 0);
   CHECK(error_of(with("/analysis", true)).find(f + "/analysis: expected a string") == 0);
   CHECK(error_of(with("/joint_map/l_wing", "X")) == f + "/joint_map/l_wing: unknown joint role");
+  CHECK(error_of(with("/analysis_options/mirror", 1)) ==
+        f + "/analysis_options/mirror: expected true or false, got number");
+  CHECK(error_of(with("/analysis_options/style", true)) ==
+        f + "/analysis_options/style: unknown field");
+  CHECK(error_of(with("/analysis_options", "mirror")) ==
+        f + "/analysis_options: expected an object, got string");
   CHECK(error_of(with("/graph/t_mg", 2)).find(f + "/graph/t_mg: expected a number in [0, 1]") == 0);
   CHECK(error_of(with("/graph/t_lma", "high")).find(f + "/graph/t_lma: expected a number") == 0);
   CHECK(error_of(with("/graph/weights/space", -1)).find(f + "/graph/weights/space:") == 0);
@@ -285,6 +295,7 @@ TEST_CASE("invalid fields are errors naming the file and the JSON pointer") {
   REQUIRE(minimal.ok());
   CHECK(minimal->compositions.empty());
   CHECK(minimal->graph.t_mg == GraphParams{}.t_mg);
+  CHECK_FALSE(minimal->mirror);  // version 1 files had no analysis options
 }
 
 // Whether `dir` holds a file besides the project at `path`: a save's temporary file.
