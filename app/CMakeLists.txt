@@ -9,7 +9,7 @@ if(KS_BUILD_APP)
   # evaluation, joint fixing, project and files, telemetry). tests/app/desktop tests it; the
   # program links it.
   set(KS_DESKTOP_LOGIC_SOURCES
-      analysis_cache_location.cpp analysis_job.cpp analysis_view.cpp clip_library.cpp
+      analysed_clips.cpp analysis_cache_location.cpp analysis_job.cpp analysis_view.cpp clip_library.cpp
       dance_composer.cpp dance_controller.cpp desktop_options.cpp evaluation_controller.cpp
       evaluation_job.cpp file_paths.cpp heatmap_controller.cpp heatmap_job.cpp joint_fix_controller.cpp
       library_controller.cpp project_controller.cpp project_menu.cpp project_session.cpp

@@ -99,6 +99,17 @@ AnalysisAction buttons(const AnalysisView& view) {
   return action;
 }
 
+// The analysis options: whether mirrored copies join the library.
+AnalysisAction options(const AnalysisView& view) {
+  bool mirror = view.mirror;
+  const bool toggled = ImGui::Checkbox("Mirrored copies", &mirror);
+  hover_tip(
+      "Add a mirrored copy of every clip, danced to the other side (left and right swapped). "
+      "Choreographers perform phrases to both sides, and it doubles the material a dance is made "
+      "from. The library is studied again, or its saved study with this choice loaded.");
+  return toggled ? AnalysisAction::toggle_mirror : AnalysisAction::none;
+}
+
 // One progress bar per stage: while running from the live counters, once finished full, with
 // the time each stage took.
 void stage_bars(const AnalysisView& view, const std::array<StageTimer, 3>& timers, double now) {
@@ -141,9 +152,15 @@ void stage_bars(const AnalysisView& view, const std::array<StageTimer, 3>& timer
 
 void summary(const CachedAnalysis& result, const AnalysisTimings* timings) {
   int64_t frames = 0;
-  for (const LibraryClip& clip : result.clips) frames += clip.frames;
-  ImGui::TextWrapped("%d clip%s, %s frames (%s)", static_cast<int>(result.clips.size()),
-                     result.clips.size() == 1 ? "" : "s", grouped(frames).c_str(),
+  int mirrored = 0;
+  for (const LibraryClip& clip : result.clips) {
+    frames += clip.frames;
+    mirrored += clip.mirror;
+  }
+  const std::string copies =
+      mirrored > 0 ? ", " + std::to_string(mirrored) + " of them mirrored copies" : "";
+  ImGui::TextWrapped("%d clip%s%s, %s frames (%s)", static_cast<int>(result.clips.size()),
+                     result.clips.size() == 1 ? "" : "s", copies.c_str(), grouped(frames).c_str(),
                      duration_text(static_cast<double>(frames) / kFramesPerSecond).c_str());
   hover_tip("The clips the analysis used; a dance is made from these.");
   ImGui::Text("%s candidate transitions",
@@ -203,6 +220,7 @@ AnalysisAction AnalysisPanel::draw(const AnalysisView& view, const Rect& rect, b
   AnalysisAction action = AnalysisAction::none;
   if (ImGui::Begin("Analysis")) {
     action = buttons(view);
+    if (const AnalysisAction asked = options(view); asked != AnalysisAction::none) action = asked;
     if (is_running(view.status) || view.status == AnalysisStatus::finished) {
       stage_bars(view, timers_, now);
     }

@@ -1,8 +1,8 @@
 #pragma once
-// The analysis panel: run or cancel the library analysis, watch each stage's progress with its
-// elapsed and remaining time, and read the summary (clips, frames, candidate transitions, stage
-// timings) and the files that were left out. The panel only shows and asks; the program runs
-// the analysis.
+// The analysis panel: run or cancel the library analysis, choose whether mirrored copies join
+// the library, watch each stage's progress with its elapsed and remaining time, and read the
+// summary (clips, frames, candidate transitions, stage timings) and the files that were left out.
+// The panel only shows and asks; the program runs the analysis.
 
 #include <array>
 #include <string_view>
@@ -53,6 +53,8 @@ struct AnalysisView {
   std::string_view message;
   /// A problem with the saved analysis (rebuilt, or not saved), or empty.
   std::string_view cache_note;
+  /// Whether the analysis adds a left/right mirrored copy of every clip (the check box).
+  bool mirror = false;
 };
 
 /// What the user asked for in the panel this frame.
@@ -63,6 +65,8 @@ enum class AnalysisAction {
   run,
   /// Stop the running analysis.
   cancel,
+  /// Turn the mirrored copies on or off (the opposite of AnalysisView::mirror).
+  toggle_mirror,
 };
 
 /// The analysis panel, with the clocks that time each stage of the run it watches.

@@ -8,7 +8,6 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-#include "app/desktop/analysis_view.h"
 #include "app/desktop/desktop_app.h"
 #include "core/synthesis/style_guide.h"
 #include "ui/autosave_offer.h"
@@ -148,10 +147,14 @@ void DesktopApp::draw_panels() {
   draw_library();
   library_.poll();
   adopt_analysis();
-  const ui::AnalysisAction action = analysis_panel_.draw(
-      analysis_view(library_.job()), layout_.analysis, relayout_, glfwGetTime());
+  const ui::AnalysisAction action =
+      analysis_panel_.draw(library_.analysis_view(), layout_.analysis, relayout_, glfwGetTime());
   if (action == ui::AnalysisAction::run) library_.start_analysis(false);
   if (action == ui::AnalysisAction::cancel) library_.job().cancel();
+  if (action == ui::AnalysisAction::toggle_mirror) {
+    library_.set_mirror(!library_.mirror());
+    library_.start_analysis(true);
+  }
   dance_.after_graph_panel(
       ui::draw_graph_panel(dance_.settings(), dance_.graph_view(), layout_.graph, relayout_));
   const TimelineFrame timeline = dance_.timeline();

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
 
-#include "app/desktop/file_paths.h"
+#include "app/desktop/analysed_clips.h"
 #include "core/synthesis/skeleton_groups.h"
 #include "core/synthesis/transition_blend.h"
 #include "core/workflow/dance_duration.h"
@@ -15,24 +14,13 @@ namespace ks::desktop {
 Result<std::vector<Clip>> clips_in_analysis_order(const CachedAnalysis& analysis,
                                                   std::span<const LoadedClip> clips,
                                                   std::span<const std::string> paths) {
-  std::map<std::string, size_t> index_of;
-  for (size_t i = 0; i < clips.size() && i < paths.size(); ++i) {
-    index_of.emplace(same_file_key(paths[i]), i);
-  }
+  const AnalysedClipFinder finder(clips, paths);
   std::vector<Clip> ordered;
   ordered.reserve(analysis.clips.size());
   for (const LibraryClip& analysed : analysis.clips) {
-    const auto it = index_of.find(same_file_key(analysed.path));
-    if (it == index_of.end()) {
-      return Error{"the analysed clip " + analysed.path + " is not loaded"};
-    }
-    const Clip& clip = clips[it->second].clip;
-    if (clip.frame_count != analysed.frames) {
-      return Error{"the analysed clip " + analysed.path + " has " +
-                   std::to_string(analysed.frames) + " frames but was loaded with " +
-                   std::to_string(clip.frame_count) + "; analyse the library again"};
-    }
-    ordered.push_back(clip);
+    Result<LoadedClip> found = finder.find(analysed);
+    if (!found) return found.error();
+    ordered.push_back(std::move(found->clip));
   }
   return ordered;
 }

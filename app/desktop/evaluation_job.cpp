@@ -1,9 +1,8 @@
 #include "app/desktop/evaluation_job.h"
 
-#include <optional>
 #include <utility>
 
-#include "app/desktop/file_paths.h"
+#include "app/desktop/analysed_clips.h"
 #include "core/eval/style_labels.h"
 #include "core/motion/canonical_motion.h"
 #include "core/workflow/evaluation_setup.h"
@@ -14,27 +13,12 @@ Result<EvaluationRequest> make_evaluation_request(std::shared_ptr<const CachedAn
                                                   std::span<const LoadedClip> clips,
                                                   std::span<const std::string> paths) {
   if (!analysis) return Error{"there is no analysed library to evaluate yet"};
-  std::vector<std::string> keys;
-  for (size_t i = 0; i < clips.size() && i < paths.size(); ++i)
-    keys.push_back(same_file_key(paths[i]));
+  const AnalysedClipFinder finder(clips, paths);
   EvaluationRequest r;
   for (const LibraryClip& analysed : analysis->clips) {
-    const std::string key = same_file_key(analysed.path);
-    std::optional<size_t> found;
-    for (size_t i = 0; i < keys.size(); ++i) {
-      if (keys[i] == key) {
-        found = i;
-        break;
-      }
-    }
-    if (!found) return Error{"the analysed clip " + analysed.path + " is not loaded"};
-    const LoadedClip& loaded = clips[*found];
-    if (loaded.clip.frame_count != analysed.frames) {
-      return Error{"the analysed clip " + analysed.path + " has " +
-                   std::to_string(analysed.frames) + " frames but was loaded with " +
-                   std::to_string(loaded.clip.frame_count) + "; analyse the library again"};
-    }
-    r.clips.push_back(loaded);
+    Result<LoadedClip> found = finder.find(analysed);
+    if (!found) return found.error();
+    r.clips.push_back(std::move(*found));
   }
   r.analysis = std::move(analysis);
   return r;

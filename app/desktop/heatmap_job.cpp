@@ -2,30 +2,11 @@
 
 #include <utility>
 
-#include "app/desktop/file_paths.h"
+#include "app/desktop/analysed_clips.h"
 #include "core/analysis/lma_features.h"
 #include "core/motion/canonical_motion.h"
 
 namespace ks::desktop {
-
-namespace {
-
-Result<size_t> loaded_index(const LibraryClip& analysed, std::span<const LoadedClip> clips,
-                            std::span<const std::string> paths) {
-  const std::string key = same_file_key(analysed.path);
-  for (size_t i = 0; i < clips.size() && i < paths.size(); ++i) {
-    if (same_file_key(paths[i]) != key) continue;
-    if (clips[i].clip.frame_count != analysed.frames) {
-      return Error{"the analysed clip " + analysed.path + " has " +
-                   std::to_string(analysed.frames) + " frames but was loaded with " +
-                   std::to_string(clips[i].clip.frame_count) + "; analyse the library again"};
-    }
-    return i;
-  }
-  return Error{"the analysed clip " + analysed.path + " is not loaded"};
-}
-
-}  // namespace
 
 Result<HeatmapRequest> make_heatmap_request(const CachedAnalysis& analysis,
                                             const CandidateTable& table,
@@ -36,19 +17,20 @@ Result<HeatmapRequest> make_heatmap_request(const CachedAnalysis& analysis,
   if (clip_a < 0 || clip_a >= n || clip_b < 0 || clip_b >= n) {
     return Error{"pick two clips of the analysed library"};
   }
-  Result<size_t> ia = loaded_index(analysis.clips[static_cast<size_t>(clip_a)], clips, paths);
-  if (!ia) return ia.error();
-  Result<size_t> ib = loaded_index(analysis.clips[static_cast<size_t>(clip_b)], clips, paths);
-  if (!ib) return ib.error();
+  const AnalysedClipFinder finder(clips, paths);
+  Result<LoadedClip> a = finder.find(analysis.clips[static_cast<size_t>(clip_a)]);
+  if (!a) return a.error();
+  Result<LoadedClip> b = finder.find(analysis.clips[static_cast<size_t>(clip_b)]);
+  if (!b) return b.error();
   Result<std::vector<HeatmapCandidate>> candidates = pair_candidates(table, clip_a, clip_b);
   if (!candidates) return candidates.error();
   HeatmapRequest r;
   r.clip_a = clip_a;
   r.clip_b = clip_b;
-  r.motion_a = clips[*ia].clip;
-  r.map_a = clips[*ia].map;
-  r.motion_b = clips[*ib].clip;
-  r.map_b = clips[*ib].map;
+  r.motion_a = std::move(a->clip);
+  r.map_a = a->map;
+  r.motion_b = std::move(b->clip);
+  r.map_b = b->map;
   r.style_stats = analysis.style_stats;
   r.weights = weights;
   r.distance_min = analysis.distance_min;

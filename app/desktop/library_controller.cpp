@@ -45,7 +45,14 @@ void LibraryController::start_analysis(bool use_cache) {
   request.cache_folder = cache_folder_;
   request.use_cache = use_cache;
   request.options.load.overrides = joints_.analysis_overrides(library_.clips());
+  request.options.mirror = mirror_;
   job_.start(std::move(request));
+}
+
+ui::AnalysisView LibraryController::analysis_view() const {
+  ui::AnalysisView view = desktop::analysis_view(job_);
+  view.mirror = mirror_;
+  return view;
 }
 
 void LibraryController::stop_analysis() {

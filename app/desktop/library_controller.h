@@ -2,13 +2,14 @@
 // The library and its analysis in the desktop program, without any drawing: the clips loaded
 // so far (and the files that failed), every input given in order, the files waiting to join
 // (dropped on the window or added from the File menu), and the background analysis of the
-// inputs that exist, with one line on stderr when a run ends.
+// inputs that exist (with or without mirrored copies), with one line on stderr when a run ends.
 
 #include <string>
 #include <vector>
 
 #include "app/desktop/analysis_job.h"
 #include "app/desktop/clip_library.h"
+#include "ui/analysis_panel.h"
 
 namespace ks::desktop {
 
@@ -40,6 +41,12 @@ class LibraryController {
   /// Starts an analysis of every input given so far; without `use_cache` a saved analysis is
   /// not loaded but made again.
   void start_analysis(bool use_cache);
+  /// Whether the analysis adds a left/right mirrored copy of every clip (off at first).
+  bool mirror() const { return mirror_; }
+  /// Sets whether the analysis adds mirrored copies; the next start_analysis uses it.
+  void set_mirror(bool mirror) { mirror_ = mirror; }
+  /// What the analysis panel shows: the job (see analysis_view) and the mirror option.
+  ui::AnalysisView analysis_view() const;
   /// Stops a running analysis and waits for its threads (the window is closing).
   void stop_analysis();
   /// Prints one line on stderr when an analysis run ended that was not reported yet.
@@ -65,6 +72,7 @@ class LibraryController {
   std::vector<std::string> inputs_;
   std::vector<std::string> waiting_;
   AnalysisJob job_;
+  bool mirror_ = false;
   int reported_run_ = 0;
 };
 

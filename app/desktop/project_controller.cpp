@@ -45,6 +45,7 @@ SessionState ProjectController::session_state() const {
   SessionState s;
   s.library = library_.inputs();
   s.analysis = library_.job().cache_file();
+  s.mirror = library_.mirror();
   s.graph = dance_.settings();
   s.blend = project_.blend;
   const CompositionEditor* editor = dance_.composer().editor();
@@ -94,6 +95,7 @@ void ProjectController::new_project() {
   path_.clear();
   dance_name_ = kDefaultDanceName;
   dance_.settings() = ui::GraphSettings{};
+  library_.set_mirror(false);
   dance_.add_clips({kDefaultLibrary});
   settle_ = Settle::saved;
 }
@@ -123,6 +125,7 @@ void ProjectController::apply_project(const Project& project, const std::string&
   path_ = absolute_normal(path);
   dance_name_ = s.dance ? s.dance->name : kDefaultDanceName;
   dance_.set_pending(std::move(s.dance));
+  library_.set_mirror(s.mirror);  // before the clips join, which starts the analysis
   std::fprintf(stderr, "kinesphere: opened project %s (%zu library inputs%s)\n", path_.c_str(),
                s.library.size(), from_autosave ? ", from its autosave" : "");
   dance_.add_clips(s.library);
@@ -163,7 +166,8 @@ void ProjectController::autosave(double now) {
 
 std::optional<std::string> ProjectController::end_frame(double now) {
   // Unsaved changes: what the title shows and what the autosave writes.
-  tracker_.observe(&dance_.composer(), dance_.composer().dance_version(), dance_.settings());
+  tracker_.observe(&dance_.composer(), dance_.composer().dance_version(), dance_.settings(),
+                   library_.mirror());
   if (settle_ != Settle::none && !dance_.preparing() && dance_.pending() == std::nullopt) {
     if (settle_ == Settle::saved) tracker_.mark_saved();
     if (settle_ == Settle::changed) tracker_.mark_changed();

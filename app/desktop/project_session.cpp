@@ -17,7 +17,9 @@ Project project_from_session(const SessionState& state, const Project& base) {
   // The project's own analysis file is kept while it is of the same library (the program's
   // saved analysis lives in a cache folder that may be cleared); a changed library has only the
   // program's.
-  if (p.library != base.library || p.analysis.empty()) p.analysis = absolute_path(state.analysis);
+  if (p.library != base.library || p.mirror != state.mirror || p.analysis.empty())
+    p.analysis = absolute_path(state.analysis);
+  p.mirror = state.mirror;
   p.graph = state.graph.params;
   p.policy.kind = state.graph.policy;
   p.policy.seed = state.graph.seed;
@@ -37,6 +39,7 @@ SessionState session_from_project(const Project& project, const std::string& dan
   SessionState s;
   s.library = project.library;
   s.analysis = project.analysis;
+  s.mirror = project.mirror;
   s.graph.params = project.graph;
   s.graph.policy = project.policy.kind;
   s.graph.seed = project.policy.seed;
@@ -80,13 +83,14 @@ bool autosave_is_newer(const std::string& project_path) {
   return ec || autosaved > saved;
 }
 
-void ChangeTracker::observe(const void* composer, int dance_version,
-                            const ui::GraphSettings& graph) {
-  const bool changed =
-      seen_ && (composer != composer_ || dance_version != dance_version_ || graph != graph_);
+void ChangeTracker::observe(const void* composer, int dance_version, const ui::GraphSettings& graph,
+                            bool mirror) {
+  const bool changed = seen_ && (composer != composer_ || dance_version != dance_version_ ||
+                                 graph != graph_ || mirror != mirror_);
   composer_ = composer;
   dance_version_ = dance_version;
   graph_ = graph;
+  mirror_ = mirror;
   seen_ = true;
   if (changed) mark_changed();
 }

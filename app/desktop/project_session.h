@@ -28,6 +28,8 @@ struct SessionState {
   std::vector<std::string> library;
   /// The saved analysis of the library (.ksa), or empty.
   std::string analysis;
+  /// Whether the analysis adds a left/right mirrored copy of every clip.
+  bool mirror = false;
   /// The graph panel: sliders, method, policy, seed and the dance's number of cuts.
   ui::GraphSettings graph;
   /// Blend window of baked dances.
@@ -63,13 +65,14 @@ bool autosave_is_newer(const std::string& project_path);
 // --- change tracking --------------------------------------------------------------------------
 
 /// Whether the session changed since it was saved, and whether an autosave is due. The program
-/// reports what it shows every frame; a new composer, a new dance version or moved sliders is a
-/// change.
+/// reports what it shows every frame; a new composer, a new dance version, moved sliders or
+/// another analysis option is a change.
 class ChangeTracker {
  public:
-  /// Reports the state of this frame at time `now` (seconds): `composer` identifies the
-  /// composer (a new one is a new library), `dance_version` its dance.
-  void observe(const void* composer, int dance_version, const ui::GraphSettings& graph);
+  /// Reports the state of this frame: `composer` identifies the composer (a new one is a new
+  /// library), `dance_version` its dance, `mirror` the analysis's mirror option.
+  void observe(const void* composer, int dance_version, const ui::GraphSettings& graph,
+               bool mirror);
   /// The session as observed last is saved (or was just opened): nothing is unsaved.
   void mark_saved();
   /// Marks a change that observe() cannot see (e.g. clips added).
@@ -86,6 +89,7 @@ class ChangeTracker {
   const void* composer_ = nullptr;
   int dance_version_ = -1;
   ui::GraphSettings graph_;
+  bool mirror_ = false;
   bool seen_ = false;
   bool dirty_ = false;
   bool autosave_pending_ = false;

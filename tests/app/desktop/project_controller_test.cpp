@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "app/desktop/recent_projects.h"
@@ -127,5 +128,42 @@ TEST_CASE("the menu's file requests, clips added from the dialog, and exporting 
   project.ask_for_file(FilePurpose::export_bvh);
   CHECK_FALSE(project.chose_file((folder / "d.bvh").string()).export_dance);  // no dance
   CHECK_FALSE(project.export_dance({}).ok());
+  fs::remove_all(folder);
+}
+
+TEST_CASE("a project with mirrored copies opens with them, keeps them, and a new one has none") {
+  KS_REQUIRE_CMU();
+  const fs::path folder = fresh_folder("project_mirror");
+  ks::test::Controllers c((folder / "recent.json").string());
+  ks::Project p;
+  p.library = {ks::test::cmu_bvh("01_01.bvh")};
+  p.mirror = true;
+  const std::string path = (folder / "mirrored.json").string();
+  REQUIRE(ks::save_project(p, path).ok());
+  c.project.open_project(path);
+  CHECK(c.library.mirror());
+  CHECK(c.library.analysis_view().mirror);
+  REQUIRE(c.adopt());
+  REQUIRE(c.library.job().result() != nullptr);
+  CHECK(c.library.job().result()->clips.size() == 2);
+  const std::span<const std::string> names = c.dance.clip_names();
+  CHECK(std::vector<std::string>(names.begin(), names.end()) ==
+        std::vector<std::string>{"01_01", "01_01 (mirror)"});
+  c.project.end_frame(1.0);
+  CHECK_FALSE(c.project.dirty());
+
+  // The box turned off is a change, and the saved project says so.
+  c.library.set_mirror(false);
+  c.project.end_frame(2.0);
+  CHECK(c.project.dirty());
+  c.project.write_project(path);
+  ks::Result<ks::Project> saved = ks::load_project(path);
+  REQUIRE(saved.ok());
+  CHECK_FALSE(saved->mirror);
+
+  c.library.set_mirror(true);
+  c.project.new_project();
+  CHECK_FALSE(c.library.mirror());
+  c.library.stop_analysis();
   fs::remove_all(folder);
 }

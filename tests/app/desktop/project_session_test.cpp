@@ -157,7 +157,8 @@ TEST_CASE("a CMU dance with its undo and redo history survives state -> project 
   CHECK(same(reopened->composition(), composer->composition()));
 }
 
-TEST_CASE("a project keeps its own analysis file while its library is the same") {
+TEST_CASE(
+    "a project keeps its own analysis file while its library and mirror option are the same") {
   SessionState state;
   state.library = {"/data/a.bvh"};
   state.analysis = "/cache/kinesphere/0123.ksa";
@@ -168,6 +169,14 @@ TEST_CASE("a project keeps its own analysis file while its library is the same")
   state.library.push_back("/data/b.bvh");  // clips added: only the program's analysis fits
   CHECK(project_from_session(state, base).analysis == "/cache/kinesphere/0123.ksa");
   CHECK(project_from_session(state, {}).analysis == "/cache/kinesphere/0123.ksa");
+  // Mirrored copies change the clips as well: the project's own analysis no longer fits.
+  state.library.pop_back();
+  state.mirror = true;
+  const ks::Project mirrored = project_from_session(state, base);
+  CHECK(mirrored.mirror);
+  CHECK(mirrored.analysis == "/cache/kinesphere/0123.ksa");
+  CHECK(session_from_project(mirrored).mirror);
+  CHECK_FALSE(session_from_project(base).mirror);
 }
 
 TEST_CASE("a project without compositions gives a session without a dance") {
@@ -255,10 +264,10 @@ TEST_CASE("changes since the save: the title's star, and an autosave every so of
   ChangeTracker t;
   ks::ui::GraphSettings g;
   int composer = 0;
-  t.observe(&composer, 1, g);
+  t.observe(&composer, 1, g, false);
   CHECK_FALSE(t.dirty());
   CHECK_FALSE(t.autosave_due(1000.0));
-  t.observe(&composer, 2, g);  // an edit
+  t.observe(&composer, 2, g, false);  // an edit
   CHECK(t.dirty());
   CHECK(t.autosave_due(kAutosaveSeconds));
   CHECK_FALSE(t.autosave_due(kAutosaveSeconds - 1.0));
@@ -266,14 +275,17 @@ TEST_CASE("changes since the save: the title's star, and an autosave every so of
   CHECK(t.dirty());  // an autosave is no save
   CHECK_FALSE(t.autosave_due(1000.0));
   g.params.t_mg = g.params.t_mg + 0.05;  // a slider
-  t.observe(&composer, 2, g);
+  t.observe(&composer, 2, g, false);
   CHECK_FALSE(t.autosave_due(40.0 + kAutosaveSeconds - 1.0));
   CHECK(t.autosave_due(40.0 + kAutosaveSeconds));
   t.mark_saved();
   CHECK_FALSE(t.dirty());
   CHECK_FALSE(t.autosave_due(1000.0));
   int other = 0;
-  t.observe(&other, 2, g);  // a new library
+  t.observe(&other, 2, g, false);  // a new library
+  CHECK(t.dirty());
+  t.mark_saved();
+  t.observe(&other, 2, g, true);  // the mirrored copies turned on
   CHECK(t.dirty());
   t.mark_saved();
   t.mark_changed();  // clips added

@@ -132,6 +132,21 @@ void animate(Clip& c) {
 
 }  // namespace
 
+namespace {
+
+// Why the T-posed dancer, changed by `change`, cannot be mirrored.
+template <class Change>
+std::string refusal(Change change) {
+  std::vector<Bone> bones = t_pose();
+  change(bones);
+  const Clip c = clip_of(bones, 2);
+  Result<Clip> r = mirror_clip(c, map_of(c));
+  REQUIRE_FALSE(r.ok());
+  return r.error().message;
+}
+
+}  // namespace
+
 TEST_CASE("mirroring refuses what it cannot mirror, saying what") {
   // No sides at all.
   Clip chain = clip_of(
@@ -151,32 +166,23 @@ TEST_CASE("mirroring refuses what it cannot mirror, saying what") {
   CHECK(test::contains(r.error().message, "no left and right hips or shoulders"));
 
   // A thumb on the left hand only: nothing on the right mirrors it.
-  std::vector<Bone> bones = t_pose();
-  std::erase_if(bones, [](const Bone& b) { return b.name == "Thumb" && b.parent == "RightHand"; });
-  Clip one_thumb = clip_of(bones, 2);
-  r = mirror_clip(one_thumb, map_of(one_thumb));
-  REQUIRE_FALSE(r.ok());
-  CHECK(test::contains(r.error().message,
+  CHECK(test::contains(refusal([](std::vector<Bone>& bones) {
+                         std::erase_if(bones, [](const Bone& b) {
+                           return b.name == "Thumb" && b.parent == "RightHand";
+                         });
+                       }),
                        "asymmetric pairing: 'Thumb' has no partner under 'RightHand'"));
-
   // A right forearm that leaves the elbow 37 degrees off the left one's line, in the elbow's frame.
-  bones = t_pose();
-  for (Bone& b : bones)
-    if (b.name == "RightForeArm") b.offset = Vec3(-0.2, 0.15, 0);
-  Clip bent = clip_of(bones, 2);
-  r = mirror_clip(bent, map_of(bent));
-  REQUIRE_FALSE(r.ok());
-  CHECK(test::contains(r.error().message,
+  CHECK(test::contains(refusal([](std::vector<Bone>& bones) {
+                         for (Bone& b : bones)
+                           if (b.name == "RightForeArm") b.offset = Vec3(-0.2, 0.15, 0);
+                       }),
                        "the joint frames of 'LeftArm' and 'RightArm' are not mirror images"));
-
   // A left side joint whose partner sits under another parent.
-  bones = t_pose();
-  for (Bone& b : bones)
-    if (b.name == "RightShoulder") b.parent = "Spine";
-  Clip crooked = clip_of(bones, 2);
-  r = mirror_clip(crooked, map_of(crooked));
-  REQUIRE_FALSE(r.ok());
-  CHECK(test::contains(r.error().message,
+  CHECK(test::contains(refusal([](std::vector<Bone>& bones) {
+                         for (Bone& b : bones)
+                           if (b.name == "RightShoulder") b.parent = "Spine";
+                       }),
                        "'LeftShoulder' pairs with 'RightShoulder', but their parents 'Chest' and "
                        "'Spine' are not a left/right pair"));
 }
