@@ -14,7 +14,8 @@
 using namespace ks;
 namespace fs = std::filesystem;
 
-TEST_CASE("analyze --mirror gives four clips of two CMU files; synth and export use the copies") {
+TEST_CASE(
+    "analyze --mirror gives four clips of two CMU files, and synth and export use the copies") {
   KS_REQUIRE_CMU();
   const std::vector<std::string> files = {test::cmu_bvh("01_01.bvh"), test::cmu_bvh("01_03.bvh")};
   const std::string ksa = test::temp_path("mirror_cmu.ksa");
