@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "core/analysis/library_analysis.h"
 #include "tests/test_support.h"
@@ -98,4 +99,39 @@ TEST_CASE("a cancelled analysis says so and returns no result") {
   Result<LibraryAnalysis> r = analyze_library({KS_CMU_BVH}, o);
   REQUIRE_FALSE(r.ok());
   CHECK(r.error().message.find("cancelled") != std::string::npos);
+}
+
+TEST_CASE("mirrored copies follow the clips, and a clip that cannot be mirrored is a warning") {
+  KS_REQUIRE_CMU();
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(test::temp_path("library_mirror"));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy_file(test::cmu_bvh("01_01.bvh"), dir / "a.bvh");
+  // The right thumb renamed as a second left finger: two joints claim the right fingers.
+  std::string text = test::read_text(test::cmu_bvh("01_01.bvh"));
+  text.replace(text.find("JOINT RThumb"), 12, "JOINT LFingers");
+  std::ofstream((dir / "b.bvh").string(), std::ios::binary) << text;
+  LibraryAnalysisOptions options;
+  options.mirror = true;
+  Result<LibraryAnalysis> a = analyze_library({dir.string()}, options);
+  REQUIRE_MESSAGE(a.ok(), (a.ok() ? "" : a.error().message));
+  REQUIRE(a->clips.size() == 3);  // a, b, and a's copy
+  CHECK(a->clips[2].mirror);
+  CHECK(a->clips[2].name == "a (mirror)");
+  CHECK(a->clips[2].path == a->clips[0].path);
+  CHECK(a->motions[2].name == "a (mirror)");
+  REQUIRE(a->canonical.size() == 3);
+  CHECK(a->canonical[2].frame_count == a->canonical[0].frame_count);
+  bool warned = false;
+  for (const std::string& w : a->warnings)
+    warned |= w.find((dir / "b.bvh").string() + ": cannot mirror: asymmetric pairing") == 0 &&
+              test::contains(w, "(no mirrored copy)");
+  CHECK(warned);
+  // A candidate joins a clip and its copy: the same phrase danced to the other side.
+  bool joined = false;
+  for (size_t k = 0; k < a->candidates.size(); ++k)
+    joined |= a->candidates.src_clip[k] == 0 && a->candidates.dst_clip[k] == 2;
+  CHECK(joined);
+  fs::remove_all(dir);
 }
