@@ -10,6 +10,7 @@
 
 #include "core/base/atomic_file.h"
 #include "core/base/read_file.h"
+#include "core/io/json_fields.h"
 #include "core/io/transition_json.h"
 
 namespace ks {
@@ -34,81 +35,52 @@ namespace {
 
 constexpr const char* kFormatName = "kinesphere-project";
 
-// A field that failed validation: its JSON pointer and what is wrong. Thrown only inside this
-// file and turned into an Error by the entry points.
+// A field that failed validation, as "POINTER: what" (core/io/json_fields). Thrown only inside
+// this file and turned into an Error by the entry points.
 struct FieldError {
-  std::string pointer;
-  std::string what;
+  FieldError(const std::string& pointer, const std::string& what)
+      : message(field_error(pointer, what).message) {}
+  explicit FieldError(Error e) : message(std::move(e.message)) {}
+  std::string message;
 };
 
+// The value of a checked read, or the FieldError it failed with.
+template <class T>
+T checked(Result<T> r) {
+  if (!r) throw FieldError(r.error());
+  return std::move(*r);
+}
+
+// Short names for the pointer helpers.
 std::string child(const std::string& pointer, const std::string& key) {
-  std::string escaped;
-  for (char c : key) escaped += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
-  return pointer + "/" + escaped;
+  return json_child(pointer, key);
 }
 
 std::string child(const std::string& pointer, size_t index) {
-  return pointer + "/" + std::to_string(index);
-}
-
-const char* type_name(const json& j) {
-  return j.is_discarded() ? "nothing" : j.type_name();
-}
-
-// A number as the shortest text that reads back to it ("0", "1", "1e+09").
-std::string shortest(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  for (int digits = 1; digits < 17; ++digits) {
-    char t[32];
-    std::snprintf(t, sizeof t, "%.*g", digits, v);
-    if (std::strtod(t, nullptr) == v) return t;
-  }
-  return text;
+  return json_child(pointer, index);
 }
 
 // ---- Reading ----------------------------------------------------------------------------------
 
 void require_object(const json& j, const std::string& ptr, const std::set<std::string>& keys) {
-  if (!j.is_object()) throw FieldError{ptr, std::string("expected an object, got ") + type_name(j)};
-  for (const auto& [key, value] : j.items())
-    if (!keys.count(key)) throw FieldError{child(ptr, key), "unknown field"};
+  checked(check_json_object(j, ptr, keys));
 }
 
 const json& require_array(const json& j, const std::string& ptr) {
-  if (!j.is_array()) throw FieldError{ptr, std::string("expected an array, got ") + type_name(j)};
+  checked(check_json_array(j, ptr));
   return j;
 }
 
 double read_number(const json& j, const std::string& ptr, double lo, double hi) {
-  if (!j.is_number()) throw FieldError{ptr, std::string("expected a number, got ") + type_name(j)};
-  const double v = j.get<double>();
-  if (!std::isfinite(v) || v < lo || v > hi) {
-    const std::string range = hi == std::numeric_limits<double>::max()
-                                  ? "a number >= " + shortest(lo)
-                                  : "a number in [" + shortest(lo) + ", " + shortest(hi) + "]";
-    throw FieldError{ptr, "expected " + range + ", got " + j.dump()};
-  }
-  return v;
+  return checked(read_json_number(j, ptr, lo, hi));
 }
 
 int64_t read_integer(const json& j, const std::string& ptr, int64_t lo, int64_t hi) {
-  if (!j.is_number_integer())
-    throw FieldError{
-        ptr, std::string("expected an integer, got ") + (j.is_number() ? j.dump() : type_name(j))};
-  if (j.is_number_unsigned() && j.get<uint64_t>() > static_cast<uint64_t>(hi))
-    throw FieldError{ptr, "expected an integer in [" + std::to_string(lo) + ", " +
-                              std::to_string(hi) + "], got " + j.dump()};
-  const int64_t v = j.get<int64_t>();
-  if (v < lo || v > hi)
-    throw FieldError{ptr, "expected an integer in [" + std::to_string(lo) + ", " +
-                              std::to_string(hi) + "], got " + j.dump()};
-  return v;
+  return checked(read_json_integer(j, ptr, lo, hi));
 }
 
 std::string read_string(const json& j, const std::string& ptr) {
-  if (!j.is_string()) throw FieldError{ptr, std::string("expected a string, got ") + type_name(j)};
-  return j.get<std::string>();
+  return checked(read_json_string(j, ptr));
 }
 
 std::string resolve(const std::string& stored, const fs::path& folder) {
@@ -234,10 +206,7 @@ PolicyOptions read_policy(const json& j, const std::string& ptr) {
     o.kind = *k;
   }
   if (j.contains("seed")) {
-    const json& s = j["seed"];
-    if (!s.is_number_integer() || (!s.is_number_unsigned() && s.get<int64_t>() < 0))
-      throw FieldError{child(ptr, "seed"), "expected a non-negative integer, got " + s.dump()};
-    o.seed = s.get<uint64_t>();
+    o.seed = checked(read_json_unsigned(j["seed"], child(ptr, "seed")));
   }
   constexpr int64_t kMaxInt = std::numeric_limits<int>::max();
   auto integer = [&](const char* key, int64_t lo, auto& field) {
@@ -256,6 +225,28 @@ PolicyOptions read_policy(const json& j, const std::string& ptr) {
   PolicyOptions numbers = o;
   numbers.kind = PolicyKind::highest;
   if (Status s = validate_policy_options(numbers); !s) throw FieldError{ptr, s.error().message};
+  return o;
+}
+
+BlendOptions read_blend(const json& b) {
+  require_object(b, "/blend", {"window", "cuts"});
+  BlendOptions o;
+  if (b.contains("window"))
+    o.window = static_cast<int>(read_integer(b["window"], "/blend/window", 1, 60));
+  if (b.contains("cuts")) {
+    const json& a = require_array(b["cuts"], "/blend/cuts");
+    for (size_t k = 0; k < a.size(); ++k) {
+      const std::string p = child("/blend/cuts", k);
+      require_object(a[k], p, {"cut", "window"});
+      for (const char* key : {"cut", "window"})
+        if (!a[k].contains(key)) throw FieldError{child(p, key), "missing"};
+      constexpr int64_t kMaxCut = std::numeric_limits<int32_t>::max();
+      o.cuts.push_back(
+          {static_cast<int32_t>(read_integer(a[k]["cut"], child(p, "cut"), 0, kMaxCut)),
+           static_cast<int>(read_integer(a[k]["window"], child(p, "window"), 1, 60))});
+    }
+  }
+  if (Status s = validate_blend_options(o); !s) throw FieldError{"/blend", s.error().message};
   return o;
 }
 
@@ -285,7 +276,7 @@ Project read_project(const json& root, const fs::path& folder) {
   if (root.contains("joint_map")) {
     const json& m = root["joint_map"];
     if (!m.is_object())
-      throw FieldError{"/joint_map", std::string("expected an object, got ") + type_name(m)};
+      throw FieldError{"/joint_map", std::string("expected an object, got ") + json_type_name(m)};
     for (const auto& [key, value] : m.items()) {
       Role role;
       if (!parse_role(key, role)) throw FieldError{child("/joint_map", key), "unknown joint role"};
@@ -305,12 +296,7 @@ Project read_project(const json& root, const fs::path& folder) {
     const json& e = root["policy"].value("example", json());
     if (!e.is_null()) p.example = read_path(e, "/policy/example", folder);
   }
-  if (root.contains("blend")) {
-    const json& b = root["blend"];
-    require_object(b, "/blend", {"window"});
-    if (b.contains("window"))
-      p.blend.window = static_cast<int>(read_integer(b["window"], "/blend/window", 1, 60));
-  }
+  if (root.contains("blend")) p.blend = read_blend(root["blend"]);
   if (root.contains("compositions")) {
     const json& a = require_array(root["compositions"], "/compositions");
     for (size_t k = 0; k < a.size(); ++k) {
@@ -332,21 +318,6 @@ Project read_project(const json& root, const fs::path& folder) {
   return p;
 }
 
-// Line and column of a byte offset, for parse errors.
-std::string line_of(std::string_view text, size_t byte) {
-  byte = std::min(byte, text.size());
-  size_t line = 1, column = 1;
-  for (size_t i = 0; i < byte; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return std::to_string(line) + ":" + std::to_string(column);
-}
-
 fs::path folder_of(const std::string& path) {
   return fs::absolute(fs::path(path)).lexically_normal().parent_path();
 }
@@ -365,6 +336,12 @@ ordered_json composition_json(const Composition& c) {
   for (const CompositionSegment& s : c.segments)
     segments.push_back({{"clip", s.clip}, {"first", s.first}, {"last", s.last}});
   return {{"segments", std::move(segments)}, {"transitions", transitions_json(c)}};
+}
+
+ordered_json blend_json(const BlendOptions& b) {
+  ordered_json out = {{"window", b.window}};
+  for (const CutBlend& c : b.cuts) out["cuts"].push_back({{"cut", c.cut}, {"window", c.window}});
+  return out;
 }
 
 ordered_json project_json(const Project& p, const fs::path& folder) {
@@ -414,26 +391,19 @@ ordered_json project_json(const Project& p, const fs::path& folder) {
             {"start_frame", o.start_frame},
             {"example", p.example.empty() ? ordered_json(nullptr)
                                           : ordered_json(to_disk(p.example, folder))}}},
-          {"blend", {{"window", p.blend.window}}},
+          {"blend", blend_json(p.blend)},
           {"compositions", std::move(compositions)}};
 }
 
 }  // namespace
 
 Result<Project> parse_project(std::string_view text, const std::string& path) {
-  json root;
+  Result<json> root = parse_checked_json(text);
+  if (!root) return Error{path + ": " + root.error().message};
   try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    const std::string where = e.byte > text.size() || text.empty()
-                                  ? "end of file"
-                                  : "line " + line_of(text, e.byte == 0 ? 0 : e.byte - 1);
-    return Error{path + ": not valid JSON (truncated or corrupt?) at " + where};
-  }
-  try {
-    return read_project(root, folder_of(path));
+    return read_project(*root, folder_of(path));
   } catch (const FieldError& e) {
-    return Error{path + ": " + (e.pointer.empty() ? "/" : e.pointer) + ": " + e.what};
+    return Error{path + ": " + e.message};
   }
 }
 
