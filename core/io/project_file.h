@@ -60,7 +60,7 @@ struct Project {
   PolicyOptions policy;
   /// Example clip of the example and global policies, absolute in memory; empty when none.
   std::string example;
-  /// Blend window of baked dances.
+  /// Blend windows of baked dances (the dance's and single cuts').
   BlendOptions blend;
   /// The named dances.
   std::vector<ProjectComposition> compositions;

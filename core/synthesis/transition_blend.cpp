@@ -24,6 +24,15 @@ Vec3 place(const FloorTransform& t, const Vec3& p) {
 
 Status validate_blend_options(const BlendOptions& o) {
   if (o.window < 1 || o.window > 60) return Error{"blend: window must be 1 to 60 frames"};
+  for (size_t k = 0; k < o.cuts.size(); ++k) {
+    const CutBlend& c = o.cuts[k];
+    const std::string cut = "blend: cut " + std::to_string(c.cut);
+    if (c.cut < 0) return Error{cut + ": cuts are numbered from 0"};
+    if (c.window < 1 || c.window > 60) return Error{cut + ": window must be 1 to 60 frames"};
+    for (size_t i = 0; i < k; ++i) {
+      if (o.cuts[i].cut == c.cut) return Error{cut + " is given twice"};
+    }
+  }
   return Ok{};
 }
 
@@ -94,11 +103,12 @@ Result<Clip> bake_composition(const Composition& c, std::span<const Clip> clips,
     const CompositionSegment& s = c.segments[k];
     const Clip& clip = clips[s.clip];
     for (int f = s.first; f <= s.last; ++f) write(d + (f - s.first), clip, f, placement[k]);
-    if (k > 0 && options.window > 1) {
+    const int cut_window = k > 0 ? options.window_of(static_cast<int32_t>(k - 1)) : 1;
+    if (cut_window > 1) {
       // Blend the start of this segment with the previous clip's continuation.
       const CompositionTransition& t = c.transitions[k - 1];
       const Clip& a = clips[t.src_clip];
-      const int window = std::min({options.window, s.length(), a.frame_count - 1 - t.src_frame});
+      const int window = std::min({cut_window, s.length(), a.frame_count - 1 - t.src_frame});
       for (int p = 0; p < window; ++p) {
         const double alpha = blend_weight(p, window);
         if (alpha <= 0.0) continue;

@@ -12,7 +12,9 @@
 // B exactly, so the root never jumps or spins at a cut. The window shrinks where segment k + 1
 // or clip A is shorter, so blends never overlap.
 
+#include <cstdint>
 #include <span>
+#include <vector>
 
 #include "core/base/result.h"
 #include "core/motion/clip.h"
@@ -20,13 +22,33 @@
 
 namespace ks {
 
+/// The blend window of one cut, where it differs from the dance's.
+struct CutBlend {
+  /// The cut: index of its transition in the composition (0 is the first cut).
+  int32_t cut = 0;
+  /// Blend window of that cut in frames, in [1, 60].
+  int window = 10;
+  /// Whether both say the same.
+  bool operator==(const CutBlend&) const = default;
+};
+
 /// How cuts are blended.
 struct BlendOptions {
   /// Blend window k in frames, in [1, 60]; 1 means a plain cut (aligned, not blended).
   int window = 10;
+  /// Windows of single cuts that replace `window` there (each cut at most once; a cut the dance
+  /// does not have is unused).
+  std::vector<CutBlend> cuts = {};
+
+  /// The blend window of cut `cut`.
+  int window_of(int32_t cut) const {
+    for (const CutBlend& c : cuts)
+      if (c.cut == cut) return c.window;
+    return window;
+  }
 };
 
-/// Checks the options.
+/// Checks the options: windows in [1, 60], cuts ≥ 0 and each at most once.
 Status validate_blend_options(const BlendOptions& options);
 
 /// Kovar's weight of the source motion at blend frame p of a k-frame window (1 before the

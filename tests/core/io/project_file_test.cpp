@@ -78,6 +78,7 @@ Project sample_project(const fs::path& dir) {
   p.policy.start_frame = 40;
   p.example = (dir / "examples" / "walk.bvh").string();
   p.blend.window = 7;
+  p.blend.cuts = {{2, 1}, {0, 30}};
   ProjectComposition a{"first dance", dance(3), {Composition{}, dance(1)}, {dance(2, 5)}};
   ProjectComposition b{"second", dance(0), {}, {}};
   p.compositions = {a, b};
@@ -153,6 +154,7 @@ TEST_CASE("every field of a project survives a save and a load") {
   CHECK(q.policy.start_frame == p.policy.start_frame);
   CHECK(q.example == p.example);
   CHECK(q.blend.window == p.blend.window);
+  CHECK(q.blend.cuts == p.blend.cuts);
   REQUIRE(q.compositions.size() == 2);
   for (size_t i = 0; i < 2; ++i) {
     const ProjectComposition &a = p.compositions[i], &b = q.compositions[i];
@@ -263,6 +265,12 @@ TEST_CASE("invalid fields are errors naming the file and the JSON pointer") {
   CHECK(error_of(with("/blend/window", 61))
             .find(f + "/blend/window: expected an integer in "
                       "[1, 60]") == 0);
+  CHECK(error_of(with("/blend/cuts/1/window", 0)) ==
+        f + "/blend/cuts/1/window: expected an integer in [1, 60], got 0");
+  CHECK(error_of(with("/blend/cuts/0/cut", -1)) ==
+        f + "/blend/cuts/0/cut: expected an integer in [0, 2147483647], got -1");
+  CHECK(error_of(with("/blend/cuts/1/cut", 2)) == f + "/blend: blend: cut 2 is given twice");
+  CHECK(error_of(with("/blend/cuts/0/window", 0, true)) == f + "/blend/cuts/0/window: missing");
   CHECK(error_of(with("/compositions/1/name", "first dance")) ==
         f + "/compositions/1/name: duplicate name \"first dance\"");
   CHECK(error_of(with("/compositions/0/name", "")) == f + "/compositions/0/name: empty name");
@@ -285,6 +293,18 @@ TEST_CASE("invalid fields are errors naming the file and the JSON pointer") {
   REQUIRE(minimal.ok());
   CHECK(minimal->compositions.empty());
   CHECK(minimal->graph.t_mg == GraphParams{}.t_mg);
+}
+
+TEST_CASE("project-number-overflow: a number beyond a double's range is an error, not a crash") {
+  // nlohmann throws out_of_range (not parse_error) for 1e400, which used to escape parse_project.
+  const std::string f = "/p/proj.json: ";
+  CHECK(error_of(R"({"version": 1, "graph": {"t_mg": 1e400}})") ==
+        f + "/graph/t_mg: a number too large to read");
+  CHECK(error_of("{\"version\": 1, \"policy\": {\"seed\": " + std::string(400, '7') + "}}") ==
+        f + "/policy/seed: a number too large to read");
+  // Deep nesting is refused before nlohmann's recursive parser sees it.
+  CHECK(error_of("{\"library\": " + std::string(100000, '[')) ==
+        f + "nested deeper than 64 levels at line 1:76");
 }
 
 // Whether `dir` holds a file besides the project at `path`: a save's temporary file.

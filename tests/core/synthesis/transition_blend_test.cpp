@@ -184,3 +184,52 @@ TEST_CASE("root position and orientation stay continuous across blended cuts") {
   const ks::Vec3 placed = g * expect + ks::Vec3(c.transitions[0].x0, 0, c.transitions[0].z0);
   CHECK((blended->translation(at + 10, 0) - placed).norm() < 1e-9);
 }
+
+TEST_CASE("per-cut blend windows: checked, and each cut blended with its own window") {
+  ks::BlendOptions o;
+  o.cuts = {{2, 5}, {0, 1}};
+  CHECK(ks::validate_blend_options(o).ok());
+  CHECK(o.window_of(2) == 5);
+  CHECK(o.window_of(0) == 1);
+  CHECK(o.window_of(1) == 10);
+  o.cuts = {{-1, 5}};
+  CHECK(ks::validate_blend_options(o).error().message == "blend: cut -1: cuts are numbered from 0");
+  o.cuts = {{2, 0}};
+  CHECK(ks::validate_blend_options(o).error().message ==
+        "blend: cut 2: window must be 1 to 60 frames");
+  o.cuts = {{2, 61}};
+  CHECK_FALSE(ks::validate_blend_options(o).ok());
+  o.cuts = {{2, 5}, {3, 5}, {2, 6}};
+  CHECK(ks::validate_blend_options(o).error().message == "blend: cut 2 is given twice");
+  CHECK_FALSE(ks::bake_composition(ks::Composition{{{0, 0, 10}}, {}}, {}, o).ok());
+
+  // Two cuts that jump (clip 1 is offset 6 cm and tilted): with window 10 at cut 0 and a plain
+  // cut at cut 1, segment 1 is as in the all-blended dance and segment 2 as in the all-plain one.
+  const ks::Vec3 off(0.04, 0.0, -0.045);
+  const std::vector<ks::Clip> clips = {ks::test::dancer_clip(0, 200, 0, 0, 0),
+                                       ks::test::dancer_clip(150, 200, 0.7, -1.0, 2.0, 0.3, off)};
+  ks::Composition c;
+  c.segments = {{0, 17, 170}, {1, 21, 100}, {0, 121, 160}};
+  c.transitions = {undo_placement(0, 170, 1, 20, 0.7, -1.0, 2.0),
+                   undo_placement(1, 100, 0, 120, -0.7, 1.0, -2.0)};
+  const auto blended = ks::bake_composition(c, clips, {10});
+  const auto plain = ks::bake_composition(c, clips, {1});
+  ks::BlendOptions mixed{10};
+  mixed.cuts = {{1, 1}};
+  const auto both = ks::bake_composition(c, clips, mixed);
+  REQUIRE(blended.ok());
+  REQUIRE(plain.ok());
+  REQUIRE(both.ok());
+  const int second = 154 + 80;  // dance frame where segment 2 starts
+  int differ_first = 0, differ_second = 0;
+  for (int d = 0; d < both->frame_count; ++d) {
+    const ks::Clip& expect = d < second ? *blended : *plain;
+    CHECK(both->translation(d, 0) == expect.translation(d, 0));
+    CHECK(both->rotation(d, 1).coeffs() == expect.rotation(d, 1).coeffs());
+    // The two cuts really differ between blended and plain, so the check above can fail.
+    const bool differs = (blended->translation(d, 0) - plain->translation(d, 0)).norm() > 1e-6;
+    (d < second ? differ_first : differ_second) += differs ? 1 : 0;
+  }
+  CHECK(differ_first > 0);
+  CHECK(differ_second > 0);
+}
