@@ -319,6 +319,12 @@ Result<PlanSpec> read_plan_file(const std::string& path) {
   return parse_plan(*text, path);
 }
 
+Status validate_plan(const PlanSpec& plan) {
+  Result<std::string> text = encode_plan(plan);
+  if (!text) return text.error();
+  return Ok{};
+}
+
 Result<std::string> encode_plan(const PlanSpec& plan) {
   std::string text = plan_json(plan).dump(2) + "\n";
   // The same checks as reading, so a file this writes always reads back.

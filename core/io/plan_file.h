@@ -153,6 +153,10 @@ Result<PlanSpec> parse_plan(const std::string& text, const std::string& path);
 /// Reads and parses a plan file (at most 16 MiB).
 Result<PlanSpec> read_plan_file(const std::string& path);
 
+/// Checks a plan made in memory (e.g. by the Plan panel) as reading checks a file: the errors
+/// parse_plan would give its text.
+Status validate_plan(const PlanSpec& plan);
+
 // ---- Writing ----------------------------------------------------------------------------------
 
 /// The plan's JSON text (version first, then the keys that are set, in the order above). Fails

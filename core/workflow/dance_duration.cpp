@@ -33,6 +33,10 @@ Result<ComposedDance> compose_frames(const MotionGraph& graph, const CandidateTa
 
 }  // namespace
 
+int64_t dance_frames(double seconds) {
+  return std::max<int64_t>(1, std::llround(seconds * kFps));
+}
+
 void truncate_composition(Composition& c, int64_t frames) {
   int64_t played = 0;
   for (size_t k = 0; k < c.segments.size(); ++k) {
@@ -54,8 +58,7 @@ Result<ComposedDance> compose_for_duration(const MotionGraph& graph, const Candi
     if (!(seconds > 0) || seconds > kMaxDanceSeconds) {
       return Error{"dance duration: seconds must be positive (at most a day)"};
     }
-    const int64_t budget = std::max<int64_t>(1, std::llround(seconds * kFps));
-    return compose_frames(graph, table, options.policy, budget);
+    return compose_frames(graph, table, options.policy, dance_frames(seconds));
   }
   if (options.transitions < 0 || options.transitions > kMaxDanceTransitions) {
     return Error{"dance duration: transitions must be from 0 to " +

@@ -41,6 +41,9 @@ struct ComposedDance {
   PolicyStats stats;
 };
 
+/// The frames of a dance of `seconds` seconds at 30 fps: round(seconds × 30), at least one.
+int64_t dance_frames(double seconds);
+
 /// Keeps the first `frames` frames (≥ 1) of a dance: later segments and their cuts are dropped
 /// and the last one kept is shortened. A shorter dance is left as it is.
 void truncate_composition(Composition& composition, int64_t frames);

@@ -126,6 +126,11 @@ TEST_CASE("encode_plan: the text reads back to the same plan") {
   REQUIRE_FALSE(refused.ok());
   CHECK(refused.error().message ==
         "/plans/p.json: /transitions: give seconds or transitions, not both");
+  PlanSpec zero = PlanSpec{};
+  zero.schedule.push_back({PlanTargetKind::own, "", 0.0});
+  CHECK(validate_plan(zero).error().message ==
+        "plan: /schedule/0/seconds: expected a number > 0, got 0.0");
+  CHECK(validate_plan(p).ok());
   PlanSpec no_name = PlanSpec{};
   no_name.must.push_back({"", std::nullopt});
   REQUIRE_FALSE(encode_plan(no_name).ok());
