@@ -37,8 +37,10 @@ const Command kCommands[] = {
      "synth LIB.ksa [--method mg|lmamg|lmamg27] [--policy highest|random|example|global] "
      "[--example FILE.bvh] [--lookahead N] [--beam N] [--transitions N | --seconds S] [--seed S] "
      "[--tmg X] [--tlma X] [--weights b,e,s,p] [--blend K] [-o OUT.json|OUT.bvh|OUT.glb] "
-     "[--no-mesh] [--units-per-metre U] [--project PROJECT.json] [--name NAME]",
-     "compose a dance (at least one of -o and --project)", synth_command},
+     "[--no-mesh] [--units-per-metre U] [--project PROJECT.json] [--name NAME] [--plan PLAN.json]",
+     "compose a dance (at least one of -o and --project); a plan's seed, length, policy and blend "
+     "apply where the command line gives none (the command line wins)",
+     synth_command},
     {"export",
      "export PROJECT.json [--composition NAME] -o OUT.glb|OUT.bvh [--library LIB.ksa] "
      "[--no-mesh] [--fps X] [--units-per-metre U]",

@@ -252,6 +252,8 @@ std::string synth_json(const SynthDescription& d) {
                         {"graph_edges", d.graph.transitions_kept},
                         {"graph_scc_frames", d.graph.frames_kept},
                         {"graph_total_frames", d.graph.frames_total}}}};
+  for (const CutBlend& c : d.blend.cuts)
+    out["params"]["cut_blends"].push_back({{"cut", c.cut}, {"window", c.window}});
   if (!d.example.empty()) out["example"] = d.example;
   if (!d.stats.example_frames.empty()) out["stats"]["example_frames"] = d.stats.example_frames;
   if (!d.stats.guide_scores.empty()) out["stats"]["guide_scores"] = d.stats.guide_scores;

@@ -10,6 +10,7 @@
 
 #include "app/cli/args.h"
 #include "app/cli/graph_options.h"
+#include "app/cli/synth_plan.h"
 #include "core/base/atomic_file.h"
 #include "core/io/project_file.h"
 #include "core/synthesis/skeleton_groups.h"
@@ -173,7 +174,7 @@ Status write_dance(const SynthOptions& o, const AnalysedLibrary& lib, const Synt
 Outcome<SynthOptions> parse_synth_options(const Args& args) {
   std::set<std::string> valued = graph_option_names(true);
   valued.insert({"--policy", "--example", "--lookahead", "--beam", "--transitions", "--seconds",
-                 "--seed", "--blend", "-o", "--units-per-metre", "--project", "--name"});
+                 "--seed", "--blend", "-o", "--units-per-metre", "--project", "--name", "--plan"});
   Result<ParsedArgs> parsed = read_args(args, {"--no-mesh"}, valued);
   if (!parsed) return usage_failure(kSynthName, parsed.error().message);
   if (parsed->positional.size() != 1 || (!parsed->get("-o") && !parsed->get("--project"))) {
@@ -181,11 +182,15 @@ Outcome<SynthOptions> parse_synth_options(const Args& args) {
   }
   SynthOptions o;
   o.library = parsed->positional[0];
-  for (Status s :
-       {read_output(*parsed, o), read_graph_options(*parsed, o.params),
-        read_dance(*parsed, o.dance), read_details(*parsed, o), read_example(*parsed, o)}) {
+  for (Status s : {read_output(*parsed, o), read_graph_options(*parsed, o.params),
+                   read_dance(*parsed, o.dance), read_details(*parsed, o)}) {
     if (!s) return usage_failure(kSynthName, s.error().message);
   }
+  // The plan's settings, where the command line gives none, come before the example's checks.
+  if (auto plan = parsed->get("--plan")) {
+    if (Status s = read_synth_plan(*plan, *parsed, o); !s) return file_failure(s.error().message);
+  }
+  if (Status s = read_example(*parsed, o); !s) return usage_failure(kSynthName, s.error().message);
   return o;
 }
 
@@ -209,6 +214,14 @@ Outcome<SynthReport> run_synth(const SynthOptions& o) {
 
   DanceDurationOptions dance = o.dance;
   if (const auto& g = std::get<std::optional<StyleGuide>>(guide)) dance.policy.guide = &*g;
+  ComposePlan plan;
+  if (o.plan) {
+    Result<ComposePlan> resolved = resolve_synth_plan(o, lib, dance.policy);
+    if (!resolved) return file_failure(resolved.error().message);
+    plan = std::move(*resolved);
+    if (Status s = attach_plan(plan, *o.plan, dance.policy); !s)
+      return file_failure(s.error().message);
+  }
   const MotionGraph& walked = std::get<MotionGraph>(graph);
   Result<ComposedDance> composed = compose_for_duration(walked, lib.analysis.candidates, dance);
   if (!composed) return file_failure(lib.path + ": " + composed.error().message);

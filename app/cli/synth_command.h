@@ -10,6 +10,7 @@
 #include "app/cli/command_steps.h"
 #include "app/cli/composition_output.h"
 #include "core/graph/motion_graph.h"
+#include "core/io/plan_file.h"
 #include "core/synthesis/transition_blend.h"
 #include "core/workflow/dance_duration.h"
 
@@ -39,6 +40,8 @@ struct SynthOptions {
   bool mesh = true;
   /// For .bvh: file units per metre.
   double units_per_metre = 1.0;
+  /// The plan (--plan), with the command line's settings in place of its own.
+  std::optional<PlanSpec> plan;
 };
 
 /// The dance that was written.
