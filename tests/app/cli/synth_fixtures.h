@@ -1,7 +1,8 @@
 #pragma once
 // Shared by the graph, synth and export CLI tests: analysed libraries made once per test
 // process with `kinesphere-cli analyze` (two CMU clips of one skeleton; a few Bandai clips when
-// the shared mocap folder is there), and reading a synth JSON back into a Composition.
+// the shared mocap folder is there), running synth into JSON, and reading a synth JSON back into a
+// Composition.
 
 #include <doctest/doctest.h>
 
@@ -44,6 +45,20 @@ inline std::vector<std::string> bandai_clips() {
 /// Six Bandai "bow" clips in six styles (call only when they exist).
 inline std::string bandai_library() {
   return analysed("synth_bandai.ksa", bandai_clips());
+}
+
+/// The JSON that `kinesphere-cli synth ARGS... -o OUT.json` writes (the run must succeed).
+inline nlohmann::json synth_output(const std::vector<std::string>& args) {
+  const std::string out = temp_path("synth_out.json");
+  std::vector<std::string> all = {"synth"};
+  all.insert(all.end(), args.begin(), args.end());
+  all.insert(all.end(), {"-o", out});
+  const CommandResult r = run_cli(all);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(read_text(out));
+  std::filesystem::remove(out);
+  return j;
 }
 
 /// The composition a synth JSON describes.

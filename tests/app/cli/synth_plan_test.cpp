@@ -26,15 +26,9 @@ std::string plan_file(const std::string& name, const std::string& text) {
 
 // The JSON that `synth LIB --plan PLAN ARGS... -o OUT.json` writes.
 nlohmann::json synth_with_plan(const std::string& plan, const std::vector<std::string>& args) {
-  const std::string out = test::temp_path("synth_plan_out.json");
-  std::vector<std::string> all = {"synth", test::cmu_library(), "--plan", plan, "-o", out};
+  std::vector<std::string> all = {test::cmu_library(), "--plan", plan};
   all.insert(all.end(), args.begin(), args.end());
-  const test::CommandResult r = test::run_cli(all);
-  INFO(r.err);
-  REQUIRE(r.exit_code == 0);
-  const nlohmann::json j = nlohmann::json::parse(test::read_text(out));
-  std::filesystem::remove(out);
-  return j;
+  return test::synth_output(all);
 }
 
 // The one line that `synth LIB --plan PLAN ARGS...` prints on failing with exit code 1.

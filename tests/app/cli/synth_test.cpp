@@ -28,16 +28,7 @@ namespace {
 using ks::test::assimp_count;
 
 nlohmann::json synth_json(const std::vector<std::string>& args) {
-  const std::string out = test::temp_path("synth_out.json");
-  std::vector<std::string> all = {"synth"};
-  all.insert(all.end(), args.begin(), args.end());
-  all.insert(all.end(), {"-o", out});
-  const test::CommandResult r = test::run_cli(all);
-  INFO(r.err);
-  REQUIRE(r.exit_code == 0);
-  const nlohmann::json j = nlohmann::json::parse(test::read_text(out));
-  std::filesystem::remove(out);
-  return j;
+  return test::synth_output(args);
 }
 
 // Checks a synth JSON against the library it indexes: a valid composition whose cuts are the
