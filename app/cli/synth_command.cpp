@@ -214,15 +214,13 @@ Outcome<SynthReport> run_synth(const SynthOptions& o) {
 
   DanceDurationOptions dance = o.dance;
   if (const auto& g = std::get<std::optional<StyleGuide>>(guide)) dance.policy.guide = &*g;
-  ComposePlan plan;
-  if (o.plan) {
-    Result<ComposePlan> resolved = resolve_synth_plan(o, lib, dance.policy);
-    if (!resolved) return file_failure(resolved.error().message);
-    plan = std::move(*resolved);
-    if (Status s = attach_plan(plan, *o.plan, dance.policy); !s)
-      return file_failure(s.error().message);
-  }
   const MotionGraph& walked = std::get<MotionGraph>(graph);
+  ComposePlan plan;  // read by the policy through dance.policy, so it lives as long
+  if (o.plan) {
+    if (Status s = apply_synth_plan(*o.plan, lib, walked, plan, dance.policy); !s) {
+      return file_failure(s.error().message);
+    }
+  }
   Result<ComposedDance> composed = compose_for_duration(walked, lib.analysis.candidates, dance);
   if (!composed) return file_failure(lib.path + ": " + composed.error().message);
   const Composition& c = composed->composition;

@@ -32,13 +32,22 @@ Status read_synth_plan(const std::string& path, const ParsedArgs& parsed, SynthO
   return Ok{};
 }
 
-Result<ComposePlan> resolve_synth_plan(const SynthOptions& o, const AnalysedLibrary& library,
-                                       PolicyOptions& policy) {
-  Result<ResolvedPlan> resolved = resolve_plan(*o.plan, library_view(library));
+Status apply_synth_plan(const PlanSpec& spec, const AnalysedLibrary& library,
+                        const MotionGraph& graph, ComposePlan& plan, PolicyOptions& policy) {
+  Result<ResolvedPlan> resolved = resolve_plan(spec, library_view(library));
   if (!resolved) return resolved.error();
-  policy.start_clip = resolved->settings.dance.policy.start_clip;
-  policy.start_frame = resolved->settings.dance.policy.start_frame;
-  return std::move(resolved->plan);
+  const PolicyOptions& start = resolved->settings.dance.policy;
+  // The graph depends on the sliders, so only here can a start frame be checked against it.
+  if (start.start_frame >= 0 && !graph.kept(start.start_clip, start.start_frame)) {
+    return Error{plan_name(spec) + ": /start/frame: frame " + std::to_string(start.start_frame) +
+                 " of clip \"" + spec.start->clip + "\" is not in the " +
+                 graph_method_name(graph.params.method) +
+                 " graph at these thresholds (leave the frame out to let the policy choose one)"};
+  }
+  policy.start_clip = start.start_clip;
+  policy.start_frame = start.start_frame;
+  plan = std::move(resolved->plan);
+  return attach_plan(plan, spec, policy);
 }
 
 Status attach_plan(const ComposePlan& plan, const PlanSpec& spec, PolicyOptions& policy) {

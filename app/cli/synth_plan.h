@@ -6,6 +6,7 @@
 
 #include "app/cli/args.h"
 #include "app/cli/synth_command.h"
+#include "core/graph/motion_graph.h"
 #include "core/io/analysed_library.h"
 #include "core/synthesis/plan.h"
 
@@ -17,13 +18,13 @@ namespace ks::cli {
 /// have. Errors name the file and the field.
 Status read_synth_plan(const std::string& path, const ParsedArgs& parsed, SynthOptions& o);
 
-/// Resolves o.plan against `library`, sets the start clip and frame of `policy` from it, and
-/// returns what the composer reads. Errors name the file and the field, including a plan whose
-/// schedule, globs or must clips the policy would not follow.
-Result<ComposePlan> resolve_synth_plan(const SynthOptions& o, const AnalysedLibrary& library,
-                                       PolicyOptions& policy);
+/// Resolves `spec` against `library` into `plan`, sets the start clip and frame of `policy` from
+/// it (a start frame must be a frame of `graph`) and hands `plan` to the policy (attach_plan).
+/// Errors name the plan file and the field.
+Status apply_synth_plan(const PlanSpec& spec, const AnalysedLibrary& library,
+                        const MotionGraph& graph, ComposePlan& plan, PolicyOptions& policy);
 
-/// Hands `plan` to `policy` (which must outlive neither): refused, naming the plan's field, when
+/// Hands `plan` to `policy` (which must not outlive it): refused, naming the plan's field, when
 /// the plan asks for what the policy does not read.
 Status attach_plan(const ComposePlan& plan, const PlanSpec& spec, PolicyOptions& policy);
 

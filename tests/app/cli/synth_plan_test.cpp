@@ -106,6 +106,9 @@ TEST_CASE("synth --plan: bad plans exit 1 with one line naming the file and the 
       {R"({"start": {"clip": "nope"}})", "/start/clip: no clip named \"nope\" in the library"},
       {R"({"start": {"clip": "01_01", "frame": 688}})",
        "/start/frame: frame 688 is outside clip \"01_01\" (688 frames, 0 to 687)"},
+      {R"({"start": {"clip": "01_01", "frame": 0}})",  // no window is centred on frame 0
+       "/start/frame: frame 0 of clip \"01_01\" is not in the lmamg graph at these thresholds "
+       "(leave the frame out to let the policy choose one)"},
       {R"({"seconds": 5, "schedule": [{"own": true, "seconds": 5}, {"own": true, "seconds": 1}]})",
        "/schedule/1: starts at 5 s, when the 5 s dance is over (the schedule is longer than the "
        "dance)"},
