@@ -1,6 +1,7 @@
 // kinesphere-cli synth: walks the graph of a .ksa with a policy into a dance and writes it as
 // JSON (segments and transitions), or baked and blended as glTF 2.0 binary or BVH on the
-// library's skeleton; --project also stores the dance in a project file (see export).
+// library's skeleton; --project also stores the dance in a project file (see export); --plan
+// reads a plan file (synth_plan.h).
 
 #include "app/cli/synth_command.h"
 

@@ -62,10 +62,9 @@ Status read_duration(const json& root, PlanSpec& p) {
     return field_error("/transitions", "give seconds or transitions, not both");
   }
   if (root.contains("seconds")) {
-    if (Status s =
-            assign(read_json_positive(root["seconds"], "/seconds", kMaxPlanSeconds), p.seconds);
-        !s)
-      return s;
+    Result<double> seconds = read_json_positive(root["seconds"], "/seconds", kMaxPlanSeconds);
+    if (!seconds) return seconds.error();
+    p.seconds = *seconds;
   }
   if (root.contains("transitions")) {
     return assign(read_frame(root["transitions"], "/transitions", 0), p.transitions);
@@ -98,8 +97,8 @@ Result<PlanTargetSpec> read_target(const json& j, const std::string& ptr) {
   PlanTargetSpec t;
   if (j.contains("clip")) {
     t.kind = PlanTargetKind::clip;
-    if (Status s = assign(read_name(j["clip"], json_child(ptr, "clip"), "a clip name"), t.source);
-        !s) {
+    const std::string cp = json_child(ptr, "clip");
+    if (Status s = assign(read_name(j["clip"], cp, "a clip name"), t.source); !s) {
       return s.error();
     }
   } else if (j.contains("example")) {
