@@ -100,6 +100,19 @@ class ParsePointer {
   std::vector<Level> levels_;
 };
 
+// The pointer of the number that overflows in `text`, found by parsing it again with a
+// callback (about ten times slower than a plain parse, so only once a parse has failed).
+std::string overflow_pointer(std::string_view text) {
+  ParsePointer at;
+  auto track = [&at](int, json::parse_event_t e, json& parsed) { return at.event(e, parsed); };
+  try {
+    [[maybe_unused]] const json again = json::parse(text, track);
+  } catch (const json::exception&) {
+    // Expected: the same number overflows again, with `at` on it.
+  }
+  return at.pointer();
+}
+
 }  // namespace
 
 Result<json> parse_checked_json(std::string_view text) {
@@ -107,17 +120,15 @@ Result<json> parse_checked_json(std::string_view text) {
     return Error{"nested deeper than " + std::to_string(kMaxJsonDepth) + " levels at line " +
                  line_of(text, deep)};
   }
-  ParsePointer at;
-  auto track = [&at](int, json::parse_event_t e, json& parsed) { return at.event(e, parsed); };
   try {
-    return json::parse(text, track);
+    return json::parse(text);
   } catch (const json::parse_error& e) {
     const std::string where = e.byte > text.size() || text.empty()
                                   ? "end of file"
                                   : "line " + line_of(text, e.byte == 0 ? 0 : e.byte - 1);
     return Error{"not valid JSON (truncated or corrupt?) at " + where};
   } catch (const json::out_of_range&) {
-    return field_error(at.pointer(), "a number too large to read");
+    return field_error(overflow_pointer(text), "a number too large to read");
   }
 }
 
