@@ -1,0 +1,69 @@
+#include "app/cli/synth_plan.h"
+
+#include "core/io/plan_file.h"
+#include "core/workflow/library_view.h"
+#include "core/workflow/plan_setup.h"
+
+namespace ks::cli {
+
+Status read_synth_plan(const std::string& path, const ParsedArgs& parsed, SynthOptions& o) {
+  Result<PlanSpec> spec = read_plan_file(path);
+  if (!spec) return spec.error();
+  // The command line's values replace the plan's, so the plan is checked as it will be used.
+  DanceDurationOptions& dance = o.dance;
+  if (parsed.get("--policy")) spec->policy = dance.policy.kind;
+  if (parsed.get("--seed")) spec->seed = dance.policy.seed;
+  if (parsed.get("--seconds") || parsed.get("--transitions")) {
+    spec->seconds = dance.seconds;
+    spec->transitions.reset();
+    if (!dance.seconds) spec->transitions = dance.transitions;
+  } else if (!spec->seconds && !spec->transitions) {
+    spec->transitions = dance.transitions;  // synth's default length
+  }
+  if (parsed.get("--blend")) spec->blend = o.blend.window;
+  Result<PlanSettings> settings = plan_settings(*spec);
+  if (!settings) return settings.error();
+  if (spec->policy) dance.policy.kind = settings->dance.policy.kind;
+  if (spec->seed) dance.policy.seed = settings->dance.policy.seed;
+  dance.seconds = settings->dance.seconds;
+  dance.transitions = settings->dance.transitions;
+  o.blend = settings->blend;
+  o.plan = std::move(*spec);
+  return Ok{};
+}
+
+Status apply_synth_plan(const PlanSpec& spec, const AnalysedLibrary& library,
+                        const MotionGraph& graph, ComposePlan& plan, PolicyOptions& policy) {
+  Result<ResolvedPlan> resolved = resolve_plan(spec, library_view(library));
+  if (!resolved) return resolved.error();
+  const PolicyOptions& start = resolved->settings.dance.policy;
+  // The graph depends on the sliders, so only here can a start frame be checked against it.
+  if (start.start_frame >= 0 && !graph.kept(start.start_clip, start.start_frame)) {
+    return Error{plan_name(spec) + ": /start/frame: frame " + std::to_string(start.start_frame) +
+                 " of clip \"" + spec.start->clip + "\" is not in the " +
+                 graph_method_name(graph.params.method) +
+                 " graph at these thresholds (leave the frame out to let the policy choose one)"};
+  }
+  policy.start_clip = start.start_clip;
+  policy.start_frame = start.start_frame;
+  plan = std::move(resolved->plan);
+  return attach_plan(plan, spec, policy);
+}
+
+Status attach_plan(const ComposePlan& plan, const PlanSpec& spec, PolicyOptions& policy) {
+  // The seam for the composer (policy `compose`), the one policy that reads a ComposePlan: it
+  // becomes `if (policy.kind == PolicyKind::compose) { policy.plan = &plan; return Ok{}; }`.
+  // The paper's policies read none of it, so a plan that asks for more than its settings is
+  // refused rather than walked as if it asked for nothing.
+  const char* asked = !plan.schedule.empty()                                    ? "/schedule"
+                      : !spec.include.empty()                                   ? "/include"
+                      : !spec.exclude.empty()                                   ? "/exclude"
+                      : !plan.must_clips.empty() || !plan.must_passages.empty() ? "/must"
+                                                                                : nullptr;
+  if (asked == nullptr) return Ok{};
+  return Error{plan_name(spec) + ": " + asked + ": the " + policy_name(policy.kind) +
+               " policy does not follow a plan's schedule, clips or passages (only its seed, "
+               "length, start and blends)"};
+}
+
+}  // namespace ks::cli
