@@ -85,7 +85,7 @@ std::string read_string(const json& j, const std::string& ptr) {
 
 bool read_bool(const json& j, const std::string& ptr) {
   if (!j.is_boolean())
-    throw FieldError{ptr, std::string("expected true or false, got ") + type_name(j)};
+    throw FieldError{ptr, std::string("expected true or false, got ") + json_type_name(j)};
   return j.get<bool>();
 }
 

@@ -217,18 +217,17 @@ Result<StyleTarget> resolve_target(const PlanSpec& plan, size_t k, const Library
 
 // The schedule, cut at the dance's end when its length in frames is known.
 Status resolve_schedule(const PlanSpec& plan, const LibraryView& library, ComposePlan& out) {
-  const std::optional<int64_t> dance =
-      plan.seconds ? std::optional<int64_t>(dance_frames(*plan.seconds)) : std::nullopt;
+  const int64_t dance = plan.seconds ? dance_frames(*plan.seconds) : -1;  // -1: not known
   int64_t start = 0;
   for (size_t k = 0; k < plan.schedule.size(); ++k) {
     Result<StyleTarget> t = resolve_target(plan, k, library);
     if (!t) return t.error();
-    if (dance && start >= *dance) {
+    if (dance >= 0 && start >= dance) {
       return field_error(json_child("/schedule", k),
-                         "starts at " + as_seconds(start) + " s, when the " + as_seconds(*dance) +
+                         "starts at " + as_seconds(start) + " s, when the " + as_seconds(dance) +
                              " s dance is over (the schedule is longer than the dance)");
     }
-    if (dance) t->frames = std::min(t->frames, *dance - start);
+    if (dance >= 0) t->frames = std::min(t->frames, dance - start);
     start += t->frames;
     out.schedule.push_back(std::move(*t));
   }
