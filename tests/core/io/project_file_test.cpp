@@ -359,14 +359,23 @@ TEST_CASE("kill -9 while saving a project, in a loop, leaves the old or the new 
       for (unsigned k = 0;; ++k)  // until killed; a failed save exits, which the parent sees
         if (!save_project(k % 2 == 0 ? a : b, path)) ::_exit(3);
     }
-    if (i % 2 == 0) {
-      ::usleep(static_cast<useconds_t>(delay(rng)));
-    } else {
-      // Every other kill waits for a save's temporary file, so some kills surely land mid-write.
-      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-      while (!has_other_file(dir, path) && std::chrono::steady_clock::now() < deadline) {
+    // Every other kill waits for a save's temporary file, so some kills surely land mid-write;
+    // every fourth waits for that file to be renamed, so some surely land after a whole save
+    // however loaded the machine; the rest come at random moments.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    auto wait_while = [&](bool temporary_file) {
+      while (has_other_file(dir, path) == temporary_file &&
+             std::chrono::steady_clock::now() < deadline) {
         ::usleep(20);
       }
+    };
+    if (i % 2 == 1) {
+      wait_while(false);
+    } else if (i % 4 == 0) {
+      wait_while(false);
+      wait_while(true);
+    } else {
+      ::usleep(static_cast<useconds_t>(delay(rng)));
     }
     ::kill(child, SIGKILL);
     int status = 0;
