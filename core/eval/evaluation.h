@@ -5,9 +5,10 @@
 // analysis, the canonical motions, the style guide and the label costs.
 //
 // Every run r (0 … R − 1) of every method uses seed + r for the policy and starts from the same
-// frame, drawn with seed + r among the frames kept in all three graphs, so the methods are
-// compared from the same start. Runs are independent items on the pool, each writing its own
-// slot, so the figures do not depend on the thread count.
+// frame, drawn with seed + r among the frames of all three graphs where the policy's segments may
+// start (its minimum segment length), so the methods are compared from the same start. Runs are
+// independent items on the pool, each writing its own slot, so the figures do not depend on the
+// thread count.
 
 #include <array>
 #include <cstdint>

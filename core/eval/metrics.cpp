@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "core/synthesis/seeded_random.h"
+#include "core/synthesis/segment_rule.h"
 #include "core/synthesis/transition_blend.h"
 
 namespace ks {
@@ -170,7 +171,8 @@ int64_t transitions_along(const MotionGraph& graph, const Composition& compositi
   return n;
 }
 
-Result<StartFrame> common_start(std::span<const MotionGraph* const> graphs, uint64_t seed) {
+Result<StartFrame> common_start(std::span<const MotionGraph* const> graphs, uint64_t seed,
+                                const PolicyOptions* policy) {
   if (graphs.empty()) return Error{"eval: no graph to start in"};
   const MotionGraph& g0 = *graphs[0];
   for (const MotionGraph* g : graphs) {
@@ -178,9 +180,18 @@ Result<StartFrame> common_start(std::span<const MotionGraph* const> graphs, uint
       return Error{"eval: the graphs come from different libraries"};
     }
   }
-  auto kept_in_all = [&](int32_t v) {
+  std::vector<SegmentRule> rules;
+  if (policy) {
+    const std::vector<bool> none;
+    const std::vector<bool>& allowed = policy->plan ? policy->plan->allowed : none;
+    for (const MotionGraph* g : graphs) rules.emplace_back(*g, policy->min_segment, allowed);
+  }
+  auto start_in_all = [&](int32_t v) {
     for (const MotionGraph* g : graphs) {
       if (!g->node_kept[v]) return false;
+    }
+    for (const SegmentRule& r : rules) {
+      if (!r.can_start(v)) return false;
     }
     return true;
   };
@@ -188,18 +199,23 @@ Result<StartFrame> common_start(std::span<const MotionGraph* const> graphs, uint
   const GraphLibrary& lib = *g0.library;
   for (int32_t c = 0; c < g0.clip_count(); ++c) {
     for (int32_t v = lib.clip_node_begin[c]; v < lib.clip_node_begin[c + 1]; ++v) {
-      if (kept_in_all(v)) {
+      if (start_in_all(v)) {
         clips.push_back(c);
         break;
       }
     }
   }
-  if (clips.empty()) return Error{"eval: no frame is kept in every graph (no common start)"};
+  if (clips.empty()) {
+    return Error{policy ? "eval: no frame can start a segment of " +
+                              std::to_string(policy->min_segment) +
+                              " frames in every graph (no common start; lower min_segment)"
+                        : std::string("eval: no frame is kept in every graph (no common start)")};
+  }
   SeededRandom rng(seed);
   const int32_t clip = clips[rng.below(clips.size())];
   std::vector<int32_t> frames;
   for (int32_t v = lib.clip_node_begin[clip]; v < lib.clip_node_begin[clip + 1]; ++v) {
-    if (kept_in_all(v)) frames.push_back(g0.node_frame(v));
+    if (start_in_all(v)) frames.push_back(g0.node_frame(v));
   }
   return StartFrame{clip, frames[rng.below(frames.size())]};
 }

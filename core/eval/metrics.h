@@ -15,6 +15,7 @@
 #include "core/graph/motion_graph.h"
 #include "core/motion/math_types.h"
 #include "core/synthesis/composition.h"
+#include "core/synthesis/policy.h"
 #include "core/synthesis/style_guide.h"
 
 namespace ks {
@@ -173,9 +174,12 @@ struct StartFrame {
 };
 
 /// A seeded random frame that every graph of `graphs` kept: a uniformly drawn clip among those
-/// with such a frame, then a uniform frame of it. All graphs must come from one library. Fails
-/// when no frame is kept in all of them.
-Result<StartFrame> common_start(std::span<const MotionGraph* const> graphs, uint64_t seed);
+/// with such a frame, then a uniform frame of it. With `policy`, the frame must also be one where
+/// a segment of that policy may start in every graph (its minimum segment length and plan, see
+/// segment_rule.h). All graphs must come from one library. Fails when no frame qualifies in all
+/// of them.
+Result<StartFrame> common_start(std::span<const MotionGraph* const> graphs, uint64_t seed,
+                                const PolicyOptions* policy = nullptr);
 
 // ---- By-example divergence (LMA_SPEC §10.3) -----------------------------------------------------
 

@@ -90,6 +90,7 @@ Status validate_policy_options(const PolicyOptions& o) {
   }
   if (o.avoid_recent < 0) return Error{"policy: avoid_recent must be >= 0"};
   if (o.lookahead < 1) return Error{"policy: lookahead must be >= 1"};
+  if (o.min_segment < 1) return Error{"policy: min_segment must be >= 1 frame"};
   if (o.start_frame >= 0 && o.start_clip < 0) {
     return Error{"policy: a start frame needs a start clip"};
   }
@@ -107,12 +108,17 @@ Status extend_composition(const MotionGraph& graph, const CandidateTable& table,
   }
   if (Status s = validate_composition(composition, graph.library->frame_counts); !s) return s;
   if (Status s = check_guide(graph, options); !s) return s;
+  if (options.plan) {
+    if (Status s = validate_compose_plan(*options.plan, graph.library->frame_counts); !s) {
+      return Error{"policy: plan: " + s.error().message};
+    }
+  }
   Composition next = composition;
   policy_detail::Walker walker(graph, table, options, next);
   if (next.segments.empty()) {
     if (Status s = walker.start(); !s) return s;
-  } else if (!graph.kept(next.segments.back().clip, next.segments.back().first)) {
-    return Error{"policy: the composition does not end on a frame of the graph"};
+  } else if (Status s = walker.check_continuation(); !s) {
+    return s;
   }
   if (options.kind == PolicyKind::global) {
     if (Status s = policy_detail::run_global(walker, transitions); !s) return s;

@@ -38,6 +38,23 @@
 // segment start, dance frame and last avoid_recent clips) are merged, keeping the cheaper; ties are
 // broken by generation order, so the search is deterministic. The start is chosen as for example
 // when the guide has an example, else as for highest.
+//
+// Minimum segment length (every policy; min_segment frames, 30 = 1 s by default): no segment of a
+// dance is shorter, the first and the last included. A transition may leave a segment only from a
+// frame at least min_segment − 1 frames after the segment's first frame, and may land only where
+// a segment may start: on a frame whose kept run plays min_segment frames and then offers such a
+// transition again, and so on (segment_rule.h computes these frames once per walk, so a walk that
+// started on one never runs into a dead end). The schedule's forced frame, the look-ahead window
+// and every fallback above search only those frames and transitions; the last segment plays
+// max(interval, min_segment) frames, within its kept run. Starts are drawn among those frames
+// too; a start given that is not one, or a graph without any, is an error naming the clip and
+// frame or the length to lower. With min_segment 1 every kept frame qualifies and the walks are
+// exactly those without the rule.
+//
+// A plan (options.plan) with `allowed` flags restricts every policy: the dance never starts in or
+// transitions to a clip the plan excludes (the rule above counts only allowed clips). With
+// same_clip set, transitions inside the segment's own clip are candidates like any other (the
+// paper's protocol, [S17] §5.3); otherwise they are only the last fallback.
 
 #include <cstdint>
 #include <string>
@@ -47,6 +64,7 @@
 #include "core/base/result.h"
 #include "core/graph/motion_graph.h"
 #include "core/synthesis/composition.h"
+#include "core/synthesis/plan.h"
 #include "core/synthesis/seeded_random.h"
 #include "core/synthesis/style_guide.h"
 
@@ -93,10 +111,19 @@ struct PolicyOptions {
   int32_t start_clip = -1;
   /// Start frame (must be kept), or −1 for a random kept frame of the start clip.
   int32_t start_frame = -1;
+  /// Shortest segment of the dance, frames (≥ 1; 30 is one second): see the header comment.
+  int min_segment = 30;
+  /// Whether transitions inside the segment's own clip are candidates like any other (otherwise
+  /// only the last fallback).
+  bool same_clip = false;
+  /// The choreographer's plan (not owned; must outlive the call), or null for none; its `allowed`
+  /// flags restrict where every policy starts and which clips it enters.
+  const ComposePlan* plan = nullptr;
 };
 
-/// Checks the options (intervals, K, lookahead, beam width, a guide for the guided policies; the
-/// start and the guide's contents are checked against the graph later).
+/// Checks the options (intervals, K, lookahead, beam width, minimum segment length, a guide for
+/// the guided policies; the start, the plan and the guide's contents are checked against the
+/// graph later).
 Status validate_policy_options(const PolicyOptions& options);
 
 /// Counters of one policy run.
@@ -114,7 +141,7 @@ struct PolicyStats {
   /// Transitions inside the same clip because no other clip was reachable from the segment.
   int64_t same_clip_fallbacks = 0;
   /// For example, and global with an example: the example anchor frame each transition of this
-  /// run was matched with (the transition's dance frame, clamped to the example's anchors), one
+  /// run was matched with (StyleGuide::example_frame of the transition's dance frame), one
   /// per transition in order; empty otherwise.
   std::vector<int32_t> example_frames;
   /// For example and global: per transition of this run, the similarity it was chosen by (example:

@@ -168,12 +168,11 @@ class BeamSearch {
   // state without options dies; the others go on.
   Status expand(int32_t b, int length) {
     const BeamState& st = states_[b];
-    const StepFrames frames{st.clip, st.v0, walker_.run_end(st.v0), st.v0 + length - 1};
+    const StepFrames frames = walker_.step_frames(st.clip, st.v0, length);
     Source source;
     if (!gather(
-            walker_.graph(), frames, walker_.options().lookahead,
-            [&](int32_t c) { return recent(b, c); }, walker_.candidates, walker_.recent_candidates,
-            source)) {
+            walker_, frames, [&](int32_t c) { return recent(b, c); }, walker_.candidates,
+            walker_.recent_candidates, source)) {
       return Ok{};
     }
     collect_recent_clips(b);

@@ -12,16 +12,17 @@ namespace ks::policy_detail {
 
 namespace {
 
-// Highest: the best usable transition of the first frame at or after the forced one that has
-// one; counts a skip when a recent target scored better.
+// Highest: the best usable transition of the first frame at or after the forced one (and the
+// earliest one the segment may leave from) that has one; counts a skip when a recent target
+// scored better.
 Choice highest_choice(Walker& walker, const StepFrames& f) {
   const MotionGraph& graph = walker.graph();
   Choice take;
-  for (int32_t v = std::max(f.forced, f.first); v <= f.run_end && !take.valid(); ++v) {
+  for (int32_t v = std::max(f.forced, f.earliest); v <= f.run_end && !take.valid(); ++v) {
     Choice usable, other;
     graph.for_each_transition(v, [&](int32_t k) {
+      if (!walker.candidate(k, f.clip)) return;
       const int32_t clip = graph.library->dst_clip[k];
-      if (clip == f.clip) return;
       const float s = graph.score(k);
       keep_best(other, k, v, s);
       if (!walker.recent(clip)) keep_best(usable, k, v, s);
@@ -38,7 +39,7 @@ Choice highest_choice(Walker& walker, const StepFrames& f) {
 // 1 / (1 + times it was already taken); none when the window has no usable transition.
 Choice random_choice(Walker& walker, const StepFrames& f) {
   const MotionGraph& graph = walker.graph();
-  const int32_t from = std::max(f.forced, f.first);
+  const int32_t from = std::max(f.forced, f.earliest);
   const int32_t last = std::min<int64_t>(f.run_end, int64_t{from} + walker.options().lookahead - 1);
   std::vector<Choice>& options = walker.candidates;
   std::vector<double>& weights = walker.candidate_weights;
@@ -46,8 +47,7 @@ Choice random_choice(Walker& walker, const StepFrames& f) {
   weights.clear();
   for (int32_t v = from; v <= last; ++v) {
     graph.for_each_transition(v, [&](int32_t k) {
-      const int32_t clip = graph.library->dst_clip[k];
-      if (clip == f.clip || walker.recent(clip)) return;
+      if (!walker.candidate(k, f.clip) || walker.recent(graph.library->dst_clip[k])) return;
       options.push_back({k, v, graph.score(k)});
       weights.push_back(1.0 / (1.0 + walker.visits(graph.library->row[k])));
     });
@@ -62,20 +62,21 @@ Choice random_choice(Walker& walker, const StepFrames& f) {
 }
 
 // Fallbacks: play as long as the kept run allows, i.e. take the best transition of the latest
-// frame (searching back from the end of the run) that has a usable one; failing that, the
-// latest frame with any other-clip target; then any transition at all.
+// frame (searching back from the end of the run to the earliest frame the segment may leave
+// from) that has a usable one; failing that, the latest frame with any candidate (recent or
+// not); then any admissible transition at all.
 Status fallback_choice(Walker& walker, const StepFrames& f, Choice& take) {
   const MotionGraph& graph = walker.graph();
   Choice usable, other, any;
-  for (int32_t v = f.run_end; v >= f.first && !usable.valid(); --v) {
+  for (int32_t v = f.run_end; v >= f.earliest && !usable.valid(); --v) {
     Choice u, o, a;
     graph.for_each_transition(v, [&](int32_t k) {
-      const int32_t clip = graph.library->dst_clip[k];
+      if (!walker.admissible(k)) return;
       const float s = graph.score(k);
       keep_best(a, k, v, s);
-      if (clip == f.clip) return;
+      if (!walker.candidate(k, f.clip)) return;
       keep_best(o, k, v, s);
-      if (!walker.recent(clip)) keep_best(u, k, v, s);
+      if (!walker.recent(graph.library->dst_clip[k])) keep_best(u, k, v, s);
     });
     if (u.valid()) usable = u;
     if (!other.valid() && o.valid()) other = o;
@@ -114,8 +115,8 @@ Status step_example(Walker& walker) {
   const PolicyOptions& o = walker.options();
   Source source;
   if (!gather(
-          walker.graph(), f, o.lookahead, [&](int32_t c) { return walker.recent(c); },
-          walker.candidates, walker.recent_candidates, source)) {
+          walker, f, [&](int32_t c) { return walker.recent(c); }, walker.candidates,
+          walker.recent_candidates, source)) {
     return walker.dead_end(f.clip, f.run_end);
   }
   // Scores every option against the example window at its own dance frame.

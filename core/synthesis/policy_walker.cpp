@@ -31,7 +31,9 @@ Walker::Walker(const MotionGraph& graph, const CandidateTable& table, const Poli
       table_(table),
       options_(options),
       dance_(dance),
-      random_(stream_seed(options.seed, dance.segments.size())) {
+      random_(stream_seed(options.seed, dance.segments.size())),
+      rule_(graph, options.min_segment,
+            options.plan ? options.plan->allowed : std::vector<bool>()) {
   for (const CompositionTransition& tr : dance.transitions) ++visits_[tr.candidate_row];
   for (size_t k = 0; k + 1 < dance.segments.size(); ++k) {
     dance_start_ += dance.segments[k].length();
@@ -39,17 +41,28 @@ Walker::Walker(const MotionGraph& graph, const CandidateTable& table, const Poli
 }
 
 Result<int32_t> Walker::start_clip() {
+  const std::string m = std::to_string(options_.min_segment);
   int32_t clip = options_.start_clip;
   if (clip < 0) {
     std::vector<int32_t> clips;
     for (int32_t a = 0; a < graph_.clip_count(); ++a) {
-      if (first_kept(a) >= 0) clips.push_back(a);
+      if (first_start(a) >= 0) clips.push_back(a);
     }
-    if (clips.empty()) return Error{"policy: the graph has no kept frame"};
+    if (clips.empty()) {
+      return Error{"policy: no frame of the graph can start a segment of " + m +
+                   " frames that leads on (min_segment; fewer frames, or more clips allowed?)"};
+    }
     return clips[random_.below(clips.size())];
   }
   if (clip >= graph_.clip_count() || first_kept(clip) < 0) {
     return Error{"policy: start clip " + std::to_string(clip) + " has no kept frame"};
+  }
+  if (options_.plan && !options_.plan->allows(clip)) {
+    return Error{"policy: start clip " + std::to_string(clip) + " is excluded by the plan"};
+  }
+  if (options_.start_frame < 0 && first_start(clip) < 0) {
+    return Error{"policy: no frame of start clip " + std::to_string(clip) +
+                 " can start a segment of " + m + " frames that leads on (min_segment)"};
   }
   return clip;
 }
@@ -62,7 +75,7 @@ Status Walker::start_like_example(int32_t& clip, int32_t& frame) {
   const int32_t c1 = options_.start_clip < 0 ? graph_.clip_count() : options_.start_clip + 1;
   const GraphLibrary& lib = *graph_.library;
   for (int32_t v = lib.clip_node_begin[c0]; v < lib.clip_node_begin[c1]; ++v) {
-    if (!graph_.node_kept[v]) continue;
+    if (!rule_.can_start(v)) continue;
     Result<double> s = example_similarity(*options_.guide, graph_.params, ex, graph_.node_clip(v),
                                           graph_.node_frame(v));
     if (!s) return s.error();
@@ -89,15 +102,32 @@ Status Walker::start() {
     std::vector<int32_t> frames;
     const GraphLibrary& lib = *graph_.library;
     for (int32_t v = lib.clip_node_begin[clip]; v < lib.clip_node_begin[clip + 1]; ++v) {
-      if (graph_.node_kept[v]) frames.push_back(graph_.node_frame(v));
+      if (rule_.can_start(v)) frames.push_back(graph_.node_frame(v));
     }
     frame = frames[random_.below(frames.size())];
   } else if (!graph_.kept(clip, frame)) {
     return Error{"policy: start frame " + std::to_string(frame) + " of clip " +
                  std::to_string(clip) + " is not in the graph"};
+  } else if (!rule_.can_start(graph_.node(clip, frame))) {
+    return cannot_start(clip, frame);
   }
   dance_.segments.push_back({clip, frame, frame});
   dance_start_ = 0;
+  return Ok{};
+}
+
+Error Walker::cannot_start(int32_t clip, int32_t frame) const {
+  return Error{"policy: clip " + std::to_string(clip) + " frame " + std::to_string(frame) +
+               " cannot start a segment of " + std::to_string(options_.min_segment) +
+               " frames that leads on (min_segment)"};
+}
+
+Status Walker::check_continuation() const {
+  const CompositionSegment& seg = dance_.segments.back();
+  if (!graph_.kept(seg.clip, seg.first)) {
+    return Error{"policy: the composition does not end on a frame of the graph"};
+  }
+  if (!rule_.can_start(graph_.node(seg.clip, seg.first))) return cannot_start(seg.clip, seg.first);
   return Ok{};
 }
 
@@ -107,11 +137,16 @@ int Walker::draw_interval() {
 
 StepFrames Walker::begin_step() {
   const CompositionSegment& seg = dance_.segments.back();
+  return step_frames(seg.clip, graph_.node(seg.clip, seg.first), draw_interval());
+}
+
+StepFrames Walker::step_frames(int32_t clip, int32_t first, int interval) const {
   StepFrames f;
-  f.clip = seg.clip;
-  f.first = graph_.node(seg.clip, seg.first);
-  f.run_end = run_end(f.first);
-  f.forced = f.first + draw_interval() - 1;
+  f.clip = clip;
+  f.first = first;
+  f.earliest = rule_.earliest_exit(first);
+  f.run_end = run_end(first);
+  f.forced = first + interval - 1;
   return f;
 }
 
@@ -136,7 +171,7 @@ void Walker::finish() {
   CompositionSegment& seg = dance_.segments.back();
   const int32_t v0 = graph_.node(seg.clip, seg.first);
   const int32_t e = run_end(v0);
-  const int32_t length = draw_interval();
+  const int32_t length = std::max(draw_interval(), options_.min_segment);
   seg.last = graph_.node_frame(std::min(e, v0 + length - 1));
 }
 
@@ -144,6 +179,14 @@ int32_t Walker::first_kept(int32_t clip) const {
   const GraphLibrary& lib = *graph_.library;
   for (int32_t v = lib.clip_node_begin[clip]; v < lib.clip_node_begin[clip + 1]; ++v) {
     if (graph_.node_kept[v]) return v;
+  }
+  return -1;
+}
+
+int32_t Walker::first_start(int32_t clip) const {
+  const GraphLibrary& lib = *graph_.library;
+  for (int32_t v = lib.clip_node_begin[clip]; v < lib.clip_node_begin[clip + 1]; ++v) {
+    if (rule_.can_start(v)) return v;
   }
   return -1;
 }

@@ -198,6 +198,21 @@ TEST_CASE("the common start is kept in every graph, seeded and reproducible") {
     CHECK(again->frame == s->frame);
   }
   CHECK_FALSE(common_start(std::span<const MotionGraph* const>(), 1).ok());
+  // With a policy, only frames where its segments may start. In both graphs clip 0 is kept from
+  // 21 to its last exit, 80 (to itself, at 41), clips 1 and 2 from 21 to their last exits at 70.
+  // Segments of 30 frames may start at 21 … 51 (80 − 29) in clip 0 and 21 … 41 in clips 1 and
+  // 2; without the policy any kept frame up to 80 could be drawn.
+  PolicyOptions policy;
+  for (uint64_t seed = 0; seed < 20; ++seed) {
+    Result<StartFrame> s = common_start(both, seed, &policy);
+    REQUIRE(s.ok());
+    CHECK(s->frame >= 21);
+    CHECK(s->frame <= 51);
+  }
+  policy.min_segment = 61;  // the longest run, 21 … 80, is 60 frames
+  Result<StartFrame> none = common_start(both, 1, &policy);
+  REQUIRE_FALSE(none.ok());
+  CHECK(none.error().message.find("61 frames") != std::string::npos);
 }
 
 TEST_CASE("by-example divergence: expected label at each cut versus the destination's label") {
