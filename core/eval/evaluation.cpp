@@ -169,7 +169,7 @@ Status follow_example(const EvaluationInput& in, const PolicyOptions& policy, Th
         if (!c) return c.error().message;
         MethodEvaluation& me = ev.methods[m];
         me.divergence[r] =
-            example_divergence(*c, *in.costs, *in.schedule, &me.divergence_scored[r]);
+            example_divergence(*c, *in.costs, *in.schedule, *in.guide, &me.divergence_scored[r]);
         return {};
       });
 }

@@ -282,12 +282,12 @@ Result<LabelSchedule> parse_label_schedule(const std::string& text,
 }
 
 double example_divergence(const Composition& composition, const LabelCosts& costs,
-                          const LabelSchedule& schedule, int64_t* scored) {
+                          const LabelSchedule& schedule, const StyleGuide& guide, int64_t* scored) {
   const std::vector<int64_t> starts = segment_start_frames(composition);
   double sum = 0.0;
   int64_t n = 0;
   for (size_t k = 0; k < composition.transitions.size(); ++k) {
-    const int32_t expected = schedule.at(starts[k + 1]);
+    const int32_t expected = schedule.at(guide.example_frame(starts[k + 1] - 1));
     const int32_t got = costs.clip_label[composition.transitions[k].dst_clip];
     if (expected < 0 || got < 0) continue;
     sum += costs.cost(expected, got);

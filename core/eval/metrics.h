@@ -206,10 +206,13 @@ Result<LabelSchedule> parse_label_schedule(const std::string& text,
                                            const std::vector<std::string>& label_names);
 
 /// Mean over transitions of D(expected label at the cut, label of the destination clip); the
-/// cut's time is the dance frame the destination segment starts at. Transitions into unlabelled
-/// clips are skipped; `scored` (optional) receives how many were scored. 0 without any.
+/// cut's time is the example frame the `example` policy matched the cut with:
+/// guide.example_frame of the dance frame the transition leaves from (the last frame before the
+/// cut). Transitions into unlabelled clips are skipped; `scored` (optional) receives how many
+/// were scored. 0 without any.
 double example_divergence(const Composition& composition, const LabelCosts& costs,
-                          const LabelSchedule& schedule, int64_t* scored = nullptr);
+                          const LabelSchedule& schedule, const StyleGuide& guide,
+                          int64_t* scored = nullptr);
 
 // ---- Transition smoothness --------------------------------------------------------------------
 

@@ -18,7 +18,8 @@ int StyleGuide::example_frame(int64_t dance_frame) const {
   } else {
     return -1;
   }
-  return static_cast<int>(std::clamp<int64_t>(dance_frame, lo, hi));
+  // Dance frame 0 is the example's first window: frame t is t frames later in the example.
+  return static_cast<int>(std::clamp<int64_t>(dance_frame + lo, lo, hi));
 }
 
 Result<StyleGuide> make_style_guide(std::span<const CanonicalMotion> clips,

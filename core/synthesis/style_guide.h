@@ -5,9 +5,10 @@
 //
 // Sections: the guide, building it, similarities between a guide window and a library window.
 //
-// Example frames: dance frame t is matched with the example's window anchored at t, clamped to
-// the example's valid anchors (17 … N − 18 at 30 fps), so a dance longer than the example keeps
-// following its last window.
+// Example frames: dance frame t is matched with the example's window anchored at t + 17 (its
+// first anchor), clamped to the example's valid anchors (17 … N − 18 at 30 fps): dance frame 0 is
+// the example's first window and the dance keeps pace with the example from there, without a
+// lag; a dance longer than the example keeps following its last window.
 
 #include <optional>
 #include <span>
@@ -44,8 +45,9 @@ struct StyleGuide {
 
   /// True when an example clip is given (as style vectors, joints or both).
   bool has_example() const { return example.has_value() || example_motion.frame_count > 0; }
-  /// The example anchor matched with dance frame `dance_frame`, clamped to the example's valid
-  /// anchors (of its style vectors when present, else of its joints); −1 without an example.
+  /// The example anchor matched with dance frame `dance_frame`: the first anchor + dance_frame,
+  /// clamped to the example's valid anchors (of its style vectors when present, else of its
+  /// joints); −1 without an example.
   int example_frame(int64_t dance_frame) const;
 };
 

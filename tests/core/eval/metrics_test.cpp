@@ -230,18 +230,31 @@ TEST_CASE("by-example divergence: expected label at each cut versus the destinat
   CHECK(s.at(100) == 1);
   CHECK(s.at(5000) == 1);
   Composition comp;
-  // Segment lengths 90, 41, 60: cuts at dance frames 90 and 131.
+  // Segment lengths 90, 41, 60: the transitions leave from dance frames 89 and 130, which the
+  // example policy matches with example anchors 89 + 17 = 106 and 130 + 17 = 147 (an example of
+  // 200 frames has anchors 17 … 182).
   comp.segments = {{0, 20, 109}, {1, 30, 70}, {2, 20, 79}};
   comp.transitions = {cut(0, 109, 1, 29), cut(1, 70, 2, 19)};
-  // Cut at 90 expects 0, lands on clip 1 (label 1): 0.5. Cut at 131 expects 1, lands on clip 2
-  // (label 0): 0.5. Mean 0.5.
+  StyleGuide guide;
+  guide.example_motion = test::lifted_motion(200, [](int) { return 0.0; });
+  // Anchor 106 expects 1, lands on clip 1 (label 1): 0. Anchor 147 expects 1, lands on clip 2
+  // (label 0): 0.5. Mean 0.25.
   int64_t scored = 0;
-  CHECK(example_divergence(comp, c, s, &scored) == doctest::Approx(0.5));
+  CHECK(example_divergence(comp, c, s, guide, &scored) == doctest::Approx(0.25));
   CHECK(scored == 2);
-  s.start_frame = {0, 91};  // now the first cut (frame 90) still expects 0 … and the second 1
-  CHECK(example_divergence(comp, c, s) == doctest::Approx(0.5));
-  s.start_frame = {0, 200};  // both cuts expect 0: 0.5 (clip 1) and 0 (clip 2) → 0.25
-  CHECK(example_divergence(comp, c, s) == doctest::Approx(0.25));
+  s.start_frame = {0, 107};  // anchor 106 now expects 0 (0.5), 147 still 1 (0.5): 0.5
+  CHECK(example_divergence(comp, c, s, guide) == doctest::Approx(0.5));
+  s.start_frame = {0, 148};  // both expect 0: 0.5 (clip 1) and 0 (clip 2) → 0.25
+  CHECK(example_divergence(comp, c, s, guide) == doctest::Approx(0.25));
+  // Labels 0 from 0, 1 from 83 and 0 again from 120: anchors 106 and 147 expect 1 and 0, what
+  // the destinations have: 0. An example of 100 frames (anchors 17 … 82) matches both cuts with
+  // its last window, 82, which expects 0: 0.5 and 0 → 0.25.
+  LabelSchedule three;
+  three.start_frame = {0, 83, 120};
+  three.label = {0, 1, 0};
+  CHECK(example_divergence(comp, c, three, guide) == doctest::Approx(0.0));
+  guide.example_motion = test::lifted_motion(100, [](int) { return 0.0; });
+  CHECK(example_divergence(comp, c, three, guide) == doctest::Approx(0.25));
 
   LabelSchedule bad;
   CHECK_FALSE(validate_label_schedule(bad, 2).ok());

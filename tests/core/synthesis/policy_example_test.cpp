@@ -111,6 +111,30 @@ TEST_CASE("example: a missing or unusable guide is an error") {
   CHECK_FALSE(make_style_guide(clips, stats, 1.0, 1.0).ok());  // empty distance range
 }
 
+TEST_CASE("example time base: dance frame t follows example anchor 17 + t, without a lag") {
+  // An example of 100 frames has windows anchored at 17 … 82 (35 frames, half-width 17): dance
+  // frame 0 is the first window (17), frame 1 the next (18), frame 30 anchor 47, frame 65 the
+  // last (82), and later frames stay on it. The old base matched frame t with max(t, 17): frame 30
+  // with 30, 17 frames behind the pace set at frame 0.
+  StyleGuide g;
+  g.example = angle_vectors(100, [](int) { return 0.0; });
+  REQUIRE(g.example->anchors.front() == 17);
+  REQUIRE(g.example->anchors.back() == 82);
+  CHECK(g.example_frame(0) == 17);
+  CHECK(g.example_frame(1) == 18);
+  CHECK(g.example_frame(30) == 47);
+  CHECK(g.example_frame(65) == 82);
+  CHECK(g.example_frame(66) == 82);
+  CHECK(g.example_frame(5000) == 82);
+  // Joints only (60 frames: anchors 17 … 42): the same base.
+  StyleGuide joints;
+  joints.example_motion = lifted_motion(60, [](int) { return 0.0; });
+  CHECK(joints.example_frame(0) == 17);
+  CHECK(joints.example_frame(25) == 42);
+  CHECK(joints.example_frame(26) == 42);
+  CHECK(StyleGuide{}.example_frame(10) == -1);  // no example
+}
+
 TEST_CASE("example (LMA): every transition goes to the clip whose style is nearest the example") {
   const PairLibrary lib = four_clips(GraphMethod::lmamg);
   const StyleGuide guide = angle_guide(1200);
@@ -131,8 +155,9 @@ TEST_CASE("example (LMA): every transition goes to the clip whose style is neare
   const std::vector<int64_t> at = transition_dance_frames(*c);
   std::vector<int> seen_blocks;
   for (size_t k = 0; k < c->transitions.size(); ++k) {
-    // The example frame is the transition's dance frame, clamped to the example's last anchor.
-    CHECK(stats.example_frames[k] == std::min<int64_t>(at[k], 1200 - 18));
+    // The example anchor is the transition's dance frame + 17 (dance frame 0 is the example's
+    // first window, anchored at 17), clamped to the example's last anchor.
+    CHECK(stats.example_frames[k] == std::min<int64_t>(at[k] + 17, 1200 - 18));
     const double alpha = example_angle(stats.example_frames[k]);
     int expected = -1;
     for (int b = 0; b < 4; ++b) {
@@ -229,7 +254,7 @@ TEST_CASE("example: same seed, same dance, extension from a cut is reproducible"
   REQUIRE(stats.example_frames.size() == 4);
   const std::vector<int64_t> at = transition_dance_frames(head);
   for (size_t k = 0; k < 4; ++k) {
-    CHECK(stats.example_frames[k] == std::min<int64_t>(at[5 + k], 1200 - 18));
+    CHECK(stats.example_frames[k] == std::min<int64_t>(at[5 + k] + 17, 1200 - 18));
   }
 }
 
