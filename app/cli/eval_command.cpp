@@ -74,7 +74,8 @@ void derive_figures(const EvalOptions& o, const EvaluationSetup& setup, EvalRepo
   }
 }
 
-// One line per method: cost, same-label shares, edges, jumps at the cuts and drift.
+// One line per method: cost, same-label shares, edges, jumps at the cuts and drift; then one
+// with how much the dances repeat themselves.
 void print_method_table(const Evaluation& ev) {
   std::printf("%-8s %8s %8s %8s %8s %10s %10s %8s %8s %8s\n", "method", "cost", "cost_sd", "same",
               "edge_same", "edges", "cross", "jump_p50", "jump_p95", "drift");
@@ -86,6 +87,14 @@ void print_method_table(const Evaluation& ev) {
                 static_cast<long long>(e.graph.stats.transitions_kept),
                 static_cast<long long>(e.edges.cross_clip_edges), e.smoothness.median,
                 e.smoothness.p95, mean_and_sd(e.drift).first);
+  }
+  std::printf("\n%-8s %9s %9s %13s %10s %11s\n", "method", "distinct", "repeat", "longest_rep_s",
+              "short_seg", "clips");
+  for (int m = 0; m < ev.method_count; ++m) {
+    const RunSummary& s = ev.methods[m].summary;
+    std::printf("%-8s %9.3f %9.3f %13.1f %10.3f %11.1f\n", graph_method_name(kEvaluationMethods[m]),
+                s.distinct_transition_share, s.repeat_share, s.longest_repeat_s,
+                s.short_segment_share, s.distinct_clips);
   }
 }
 

@@ -75,6 +75,13 @@ ordered_json method_json(const MethodEvaluation& m, const ClipLabels& labels) {
   }
   ordered_json run_costs = ordered_json::array();
   for (const TransitionScore& s : m.scores) run_costs.push_back(s.cost());
+  ordered_json run_repeat = ordered_json::array(), run_longest = ordered_json::array(),
+               run_short = ordered_json::array();
+  for (const RepetitionScore& r : m.repetition) {
+    run_repeat.push_back(r.repeat_share());
+    run_longest.push_back(r.longest_repeat_s());
+    run_short.push_back(r.short_segment_share());
+  }
   const GraphStats& g = m.graph.stats;
   const auto [drift, drift_sd] = mean_and_sd(m.drift);
   return {
@@ -97,6 +104,12 @@ ordered_json method_json(const MethodEvaluation& m, const ClipLabels& labels) {
       {"transitions", m.summary.transitions},
       {"distinct_transition_share", m.summary.distinct_transition_share},
       {"distinct_clips", m.summary.distinct_clips},
+      {"repeat_share", m.summary.repeat_share},
+      {"longest_repeat_s", m.summary.longest_repeat_s},
+      {"short_segment_share", m.summary.short_segment_share},
+      {"run_repeat_shares", run_repeat},
+      {"run_longest_repeat_s", run_longest},
+      {"run_short_segment_shares", run_short},
       {"policy", policy_totals_json(m)},
       {"smoothness", smoothness_json(m.smoothness)},
       {"per_label", per_label},

@@ -25,6 +25,10 @@ MethodFigures figures(const MethodEvaluation& m, size_t label_count) {
   f.cost = m.summary.cost;
   f.cost_sd = m.summary.cost_sd;
   f.same_label_share = m.summary.same_label_share;
+  f.distinct_transition_share = m.summary.distinct_transition_share;
+  f.repeat_share = m.summary.repeat_share;
+  f.longest_repeat_s = m.summary.longest_repeat_s;
+  f.short_segment_share = m.summary.short_segment_share;
   f.edge_same_label_share = m.edges.same_label_share();
   f.edge_chance = m.edges.chance;
   f.edges = m.graph.stats.transitions_kept;
@@ -197,12 +201,13 @@ Status score_method(const EvaluationInput& in, const std::vector<std::vector<Vec
   std::vector<double> jumps;
   for (const Composition& c : m.runs) {
     m.scores.push_back(score_transitions(c, *in.costs));
+    m.repetition.push_back(score_repetition(c));
     const std::vector<Vec3> dance = dance_positions(c, positions, kRoleCount, in.blend);
     const std::vector<double> changes = velocity_changes(dance, kRoleCount, 30.0);
     const std::vector<double> j = transition_jumps(c, changes, in.blend);
     jumps.insert(jumps.end(), j.begin(), j.end());
   }
-  m.summary = summarize_runs(m.scores);
+  m.summary = summarize_runs(m.scores, m.repetition);
   const StyleWeights weights = guide_weights(m.graph.params);
   for (const Composition& c : m.runs) {
     Result<double> d = style_drift(c, *in.guide, weights);

@@ -96,6 +96,8 @@ struct MethodEvaluation {
   std::vector<PolicyStats> stats;
   /// Label scores of each run's transitions.
   std::vector<TransitionScore> scores;
+  /// Repetition figures of each run's dance.
+  std::vector<RepetitionScore> repetition;
   /// Mean and spread over the runs.
   RunSummary summary;
   /// Label figures of the graph's edges (policy-independent).
@@ -146,6 +148,14 @@ struct MethodFigures {
   int64_t edges = 0;
   /// Transition edges passing the thresholds, before the pruning.
   int64_t edges_passing = 0;
+  /// Share of the transitions taken that no earlier transition of the run took, mean over runs.
+  double distinct_transition_share = 0.0;
+  /// Share of dance frames replaying a clip frame of the previous minute, mean over runs.
+  double repeat_share = 0.0;
+  /// Longest run of such frames, seconds, mean over runs.
+  double longest_repeat_s = 0.0;
+  /// Share of segments after the first shorter than one second, mean over runs.
+  double short_segment_share = 0.0;
   /// Style drift (1 − S from the dance's first window), mean over runs.
   double drift = 0.0;
   /// Sample standard deviation of the runs' drift.

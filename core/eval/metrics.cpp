@@ -88,7 +88,8 @@ TransitionScore score_transitions(const Composition& composition, const LabelCos
   return s;
 }
 
-RunSummary summarize_runs(std::span<const TransitionScore> runs) {
+RunSummary summarize_runs(std::span<const TransitionScore> runs,
+                          std::span<const RepetitionScore> repetition) {
   RunSummary out;
   out.runs = static_cast<int>(runs.size());
   std::vector<double> cost, share, distinct, clips;
@@ -107,6 +108,15 @@ RunSummary summarize_runs(std::span<const TransitionScore> runs) {
   out.same_label_share_sd = sample_sd(share);
   out.distinct_transition_share = mean_of(distinct);
   out.distinct_clips = mean_of(clips);
+  std::vector<double> repeat, longest, short_share;
+  for (const RepetitionScore& r : repetition) {
+    repeat.push_back(r.repeat_share());
+    longest.push_back(r.longest_repeat_s());
+    short_share.push_back(r.short_segment_share());
+  }
+  out.repeat_share = mean_of(repeat);
+  out.longest_repeat_s = mean_of(longest);
+  out.short_segment_share = mean_of(short_share);
   return out;
 }
 

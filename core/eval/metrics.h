@@ -4,7 +4,8 @@
 // inputs (core/eval/style_labels.h, core/eval/label_distance.h) and call these.
 //
 // Sections: labels and costs, transitions taken by a policy, runs, the graph's edges, edge
-// reduction, the common start, by-example divergence, transition smoothness.
+// reduction, the common start, by-example divergence, transition smoothness. The repetition
+// figures of a dance are in repetition.h.
 
 #include <cstdint>
 #include <span>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "core/base/result.h"
+#include "core/eval/repetition.h"
 #include "core/graph/motion_graph.h"
 #include "core/motion/math_types.h"
 #include "core/synthesis/composition.h"
@@ -101,10 +103,19 @@ struct RunSummary {
   double distinct_transition_share = 0.0;
   /// Mean over runs of the distinct clips played.
   double distinct_clips = 0.0;
+  /// Mean over runs of the share of dance frames that replay a clip frame of the previous minute
+  /// (RepetitionScore::repeat_share).
+  double repeat_share = 0.0;
+  /// Mean over runs of the longest run of such frames, seconds.
+  double longest_repeat_s = 0.0;
+  /// Mean over runs of the share of segments after the first shorter than kShortSegmentFrames.
+  double short_segment_share = 0.0;
 };
 
-/// Summarises the runs of one method (an empty span gives zeros).
-RunSummary summarize_runs(std::span<const TransitionScore> runs);
+/// Summarises the runs of one method (an empty span gives zeros); the repetition figures are the
+/// means of `repetition` (zeros when it is empty).
+RunSummary summarize_runs(std::span<const TransitionScore> runs,
+                          std::span<const RepetitionScore> repetition = {});
 
 // ---- The graph's edges (LMA_SPEC §10.5, the paper's Fig. 6; independent of any policy) --------
 

@@ -6,6 +6,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "tests/core/synthesis/policy_fixtures.h"
@@ -141,6 +142,18 @@ TEST_CASE("run_evaluation on a three-clip cycle: figures worked out by hand") {
     CHECK(m->summary.same_label_share == doctest::Approx(1.0 / 3.0));
     CHECK(m->summary.distinct_transition_share == doctest::Approx(1.0));
     CHECK(m->summary.distinct_clips == doctest::Approx(3.0));
+    // Repetition: the segments after the first play 150, 150 and 80–100 frames (none short);
+    // the last one replays clip s's frames from the start frame f on (the first segment played
+    // f … 200, less than a minute before): max(0, last − f + 1) frames, in one run.
+    REQUIRE(m->repetition.size() == 2);
+    CHECK(m->summary.short_segment_share == 0.0);
+    for (size_t r = 0; r < 2; ++r) {
+      const Composition& c = m->runs[r];
+      REQUIRE(c.segments.size() == 4);
+      const int64_t replayed = std::max(0, c.segments[3].last - ev.starts[r].frame + 1);
+      CHECK(m->repetition[r].repeated_frames == replayed);
+      CHECK(m->repetition[r].longest_repeat == replayed);
+    }
     // One style everywhere: no drift. Still joints: no jump at any cut.
     REQUIRE(m->drift.size() == 2);
     CHECK(m->drift[0] == doctest::Approx(0.0));
