@@ -24,6 +24,7 @@ Result<ComposedDance> compose_frames(const MotionGraph& graph, const CandidateTa
     n = static_cast<int>(std::min<int64_t>({int64_t{2} * n, budget, kMaxDanceTransitions}));
   }
   truncate_composition(out.composition, budget);
+  end_without_sliver(out.composition, policy.min_segment, graph.library->frame_counts);
   // The per-transition counters follow the dance that is kept.
   const size_t kept = out.composition.transitions.size();
   if (out.stats.example_frames.size() > kept) out.stats.example_frames.resize(kept);
@@ -32,6 +33,15 @@ Result<ComposedDance> compose_frames(const MotionGraph& graph, const CandidateTa
 }
 
 }  // namespace
+
+void end_without_sliver(Composition& c, int min_segment, std::span<const int32_t> frame_counts) {
+  if (c.segments.size() < 2 || c.segments.back().length() >= min_segment) return;
+  const int32_t missing = c.segments.back().length();
+  c.segments.pop_back();
+  c.transitions.pop_back();
+  CompositionSegment& s = c.segments.back();
+  s.last = std::min(s.last + missing, frame_counts[static_cast<size_t>(s.clip)] - 1);
+}
 
 void truncate_composition(Composition& c, int64_t frames) {
   int64_t played = 0;

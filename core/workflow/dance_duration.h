@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 
 #include "core/analysis/candidates.h"
 #include "core/base/result.h"
@@ -29,7 +30,8 @@ struct DanceDurationOptions {
   /// is not set.
   int transitions = 10;
   /// The dance's length in seconds at 30 fps, > 0 and at most kMaxDanceSeconds; when set, the
-  /// dance is composed long enough, then cut to round(seconds × 30) frames (at least one).
+  /// dance is composed long enough, then cut to round(seconds × 30) frames (at least one; see
+  /// end_without_sliver for a cut that would leave a short last segment).
   std::optional<double> seconds;
 };
 
@@ -44,6 +46,14 @@ struct ComposedDance {
 /// Keeps the first `frames` frames (≥ 1) of a dance: later segments and their cuts are dropped
 /// and the last one kept is shortened. A shorter dance is left as it is.
 void truncate_composition(Composition& composition, int64_t frames);
+
+/// When the last segment of a dance of several is shorter than `min_segment` frames (as a cut to
+/// a number of frames may leave it), drops it and its cut and lets the segment before it play on
+/// through its clip for as many frames (nothing needs the graph after the last cut), as far as
+/// the clip goes: the dance then ends up to min_segment − 1 frames early. `frame_counts` are the
+/// library's.
+void end_without_sliver(Composition& composition, int min_segment,
+                        std::span<const int32_t> frame_counts);
 
 /// Walks `graph` (built from `table`) with the policy for the duration asked. Fails on a duration
 /// out of range (no transitions below 0 or above the maximum, no seconds ≤ 0 or above a day) and

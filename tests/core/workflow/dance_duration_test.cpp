@@ -65,6 +65,9 @@ TEST_CASE("compose_for_duration: a number of seconds at 30 fps") {
     REQUIRE_MESSAGE(d.ok(), (d.ok() ? "" : d.error().message));
     CHECK(d->composition.frame_count() == frames);
     CHECK(validate_composition(d->composition, library().frames).ok());
+    for (const CompositionSegment& s : d->composition.segments) {
+      if (d->composition.segments.size() > 1) CHECK(s.length() >= 30);  // 1 s, the default
+    }
   }
   // One frame is one segment without a cut.
   Result<ComposedDance> one = compose_with(10, 0.01);
@@ -96,4 +99,36 @@ TEST_CASE("truncate_composition keeps the first frames of a dance") {
   truncate_composition(cut, 100);  // longer than the dance: unchanged
   CHECK(cut.segments.size() == 3);
   CHECK(cut.segments[2].last == 9);
+}
+
+TEST_CASE("a cut to a number of frames never leaves a last segment shorter than min_segment") {
+  // Segments of 50, 50 and 100 frames cut to 110 frames leave 10 of the third: too short for
+  // 30, so the second plays on through its clip instead, frames 30 … 89 (50 + 60 = 110).
+  Composition c;
+  c.segments = {{0, 10, 59}, {1, 30, 79}, {2, 0, 99}};
+  c.transitions.resize(2);
+  const std::vector<int32_t> frames = {100, 100, 100};
+  Composition cut = c;
+  truncate_composition(cut, 110);
+  end_without_sliver(cut, 30, frames);
+  REQUIRE(cut.segments.size() == 2);
+  CHECK(cut.transitions.size() == 1);
+  CHECK(cut.segments[1] == CompositionSegment{1, 30, 89});
+  CHECK(cut.frame_count() == 110);
+  // When its clip ends first (85 frames: last frame 84) the dance ends 5 frames early.
+  cut = c;
+  truncate_composition(cut, 110);
+  end_without_sliver(cut, 30, std::vector<int32_t>{100, 85, 100});
+  CHECK(cut.segments[1] == CompositionSegment{1, 30, 84});
+  CHECK(cut.frame_count() == 105);
+  // 10 frames are enough for a minimum of 10; a single segment stays however short.
+  cut = c;
+  truncate_composition(cut, 110);
+  end_without_sliver(cut, 10, frames);
+  CHECK(cut.segments.size() == 3);
+  cut = c;
+  truncate_composition(cut, 20);
+  end_without_sliver(cut, 30, frames);
+  REQUIRE(cut.segments.size() == 1);
+  CHECK(cut.segments[0] == CompositionSegment{0, 10, 29});
 }
