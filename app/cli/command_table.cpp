@@ -26,7 +26,8 @@ const Command kCommands[] = {
     {"eval",
      "eval LIB.ksa --labels regex:PATTERN|LABELS.csv [--distances CSV] [--runs R] "
      "[--transitions N] [--seed S] [--policy highest|random|global|example] [--tmg X] [--tlma X] "
-     "[--weights b,e,s,p] [--blend K] [--beam N] [--threads N] "
+     "[--weights b,e,s,p] [--blend K] [--beam N] [--min-segment SECONDS] "
+     "[--protocol product|paper] [--threads N] "
      "[--example FILE.bvh [--example-labels SPEC|label@frame,...]] [--json]",
      "the paper's evaluation, MG vs LMA MG vs LMA MG*", eval_command},
     {"graph", "graph LIB.ksa [--tmg X] [--tlma X] [--weights b,e,s,p] [--json]",
@@ -35,7 +36,8 @@ const Command kCommands[] = {
      graph_command},
     {"synth",
      "synth LIB.ksa [--method mg|lmamg|lmamg27] [--policy highest|random|example|global] "
-     "[--example FILE.bvh] [--lookahead N] [--beam N] [--transitions N | --seconds S] [--seed S] "
+     "[--example FILE.bvh] [--lookahead N] [--beam N] [--min-segment SECONDS] "
+     "[--transitions N | --seconds S] [--seed S] "
      "[--tmg X] [--tlma X] [--weights b,e,s,p] [--blend K] [-o OUT.json|OUT.bvh|OUT.glb] "
      "[--no-mesh] [--units-per-metre U] [--project PROJECT.json] [--name NAME]",
      "compose a dance (at least one of -o and --project)", synth_command},

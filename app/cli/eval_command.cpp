@@ -45,6 +45,12 @@ Status read_policy(const ParsedArgs& parsed, EvalOptions& o) {
     if (!kind) return kind.error();
     o.policy.kind = *kind;
   }
+  if (auto p = parsed.get("--protocol")) {
+    Result<EvaluationProtocol> protocol = parse_protocol(*p);
+    if (!protocol) return Error{"--protocol: " + protocol.error().message};
+    o.protocol = *protocol;
+  }
+  if (Status s = read_min_segment(parsed, o.policy.min_segment); !s) return s;
   o.example.example_path = parsed.get("--example");
   o.example.example_labels = parsed.get("--example-labels");
   if (o.policy.kind == PolicyKind::example && !o.example.example_path) {
@@ -103,7 +109,8 @@ void print_method_table(const Evaluation& ev) {
 Outcome<EvalOptions> parse_eval_options(const Args& args) {
   std::set<std::string> valued = graph_option_names(false);
   valued.insert({"--labels", "--distances", "--runs", "--transitions", "--seed", "--policy",
-                 "--blend", "--beam", "--threads", "--example", "--example-labels"});
+                 "--blend", "--beam", "--threads", "--example", "--example-labels", "--protocol",
+                 "--min-segment"});
   Result<ParsedArgs> parsed = read_args(args, {"--json"}, valued);
   if (!parsed) return usage_failure(kEvalName, parsed.error().message);
   const auto label_spec = parsed->get("--labels");
@@ -144,6 +151,7 @@ Outcome<EvalReport> run_eval(const EvalOptions& o) {
   EvaluationInput input = setup->input(view);
   input.params = o.params;
   input.policy = o.policy;
+  input.protocol = o.protocol;
   input.runs = o.runs;
   input.transitions = o.transitions;
   input.seed = o.seed;
@@ -174,11 +182,12 @@ void print_eval(const EvalOptions& o, const EvalReport& r) {
               r.clip_names.size(), r.labels.names.size(), r.labels.unlabelled.size(),
               f.distances.c_str());
   std::printf(
-      "T_MG %.3g, T_LMA %.3g, weights %.3g,%.3g,%.3g,%.3g; policy %s, %lld runs x %lld "
-      "transitions, seed %lld\n\n",
+      "T_MG %.3g, T_LMA %.3g, weights %.3g,%.3g,%.3g,%.3g; policy %s, protocol %s, segments of "
+      "%d frames or more, %lld runs x %lld transitions, seed %lld\n\n",
       p.t_mg, p.t_lma, p.weights.w[0], p.weights.w[1], p.weights.w[2], p.weights.w[3],
-      policy_name(o.policy.kind), static_cast<long long>(o.runs),
-      static_cast<long long>(o.transitions), static_cast<long long>(o.seed));
+      policy_name(o.policy.kind), protocol_name(o.protocol), o.policy.min_segment,
+      static_cast<long long>(o.runs), static_cast<long long>(o.transitions),
+      static_cast<long long>(o.seed));
   print_method_table(r.evaluation);
   std::printf(
       "\nchance same-label share %.3f; edge reduction MG -> LMA MG %.1f %% (kept edges "

@@ -28,8 +28,10 @@ struct EvalOptions {
   EvaluationSetupOptions example;
   /// Thresholds and weights of the three graphs.
   GraphParams params;
-  /// The walking rule and its beam width.
+  /// The walking rule, its beam width and minimum segment length.
   PolicyOptions policy;
+  /// How the policy is walked: the product's rules or the paper's (§5.3 as written).
+  EvaluationProtocol protocol = EvaluationProtocol::product;
   /// Runs per method.
   int64_t runs = 3;
   /// Transitions per run.

@@ -47,6 +47,20 @@ Status read_graph_options(const ParsedArgs& parsed, GraphParams& params) {
   return validate_graph_params(params);
 }
 
+Status read_min_segment(const ParsedArgs& parsed, int& frames) {
+  const auto text = parsed.get("--min-segment");
+  if (!text) return Ok{};
+  Result<double> seconds = read_number("--min-segment", *text);
+  if (!seconds) return seconds.error();
+  const double f = std::round(*seconds * 30.0);
+  if (!(f >= 1.0) || f > 3600.0 * 30.0) {
+    return Error{"--min-segment must be at least one frame (1/30 s) and at most an hour, got '" +
+                 *text + "'"};
+  }
+  frames = static_cast<int>(f);
+  return Ok{};
+}
+
 Outcome<AnalysedLibrary> open_library_step(const std::string& path,
                                            const OpenLibraryOptions& options) {
   Result<AnalysedLibrary> library = open_analysed_library(path, options);

@@ -1,7 +1,7 @@
 #pragma once
 // Options shared by the commands that build graphs and walk them (graph, synth, eval): the
-// sliders --tmg, --tlma, --weights b,e,s,p and the graph --method, read into GraphParams; and
-// opening a .ksa as one of those commands' steps.
+// sliders --tmg, --tlma, --weights b,e,s,p and the graph --method, read into GraphParams; the
+// walk's --min-segment; and opening a .ksa as one of those commands' steps.
 
 #include <set>
 #include <string>
@@ -26,6 +26,10 @@ bool parse_weights(const std::string& text, GraphParams& params);
 /// `params` and validates the result. Errors are one line without the command's prefix (usage
 /// errors: exit 2).
 Status read_graph_options(const ParsedArgs& parsed, GraphParams& params);
+
+/// Reads --min-segment SECONDS (when given) into `frames`: round(seconds × 30), at least one
+/// frame and at most an hour. Errors are one line without the command's prefix.
+Status read_min_segment(const ParsedArgs& parsed, int& frames);
 
 /// Opens an analysed library (see open_analysed_library); the failure prints its error, which
 /// names the file (exit 1).

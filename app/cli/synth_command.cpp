@@ -78,7 +78,7 @@ Status read_dance(const ParsedArgs& parsed, DanceDurationOptions& d) {
   return Ok{};
 }
 
-// The blend window, units, name, look-ahead and beam width.
+// The blend window, units, name, minimum segment, look-ahead and beam width.
 Status read_details(const ParsedArgs& parsed, SynthOptions& o) {
   if (auto b = parsed.get("--blend")) {
     if (!parse_whole(*b, o.blend.window) || !validate_blend_options(o.blend).ok()) {
@@ -91,6 +91,7 @@ Status read_details(const ParsedArgs& parsed, SynthOptions& o) {
     if (!(*units > 0)) return Error{"--units-per-metre must be positive"};
     o.units_per_metre = *units;
   }
+  if (Status s = read_min_segment(parsed, o.dance.policy.min_segment); !s) return s;
   o.name = parsed.get("--name").value_or("dance");
   if (o.name.empty()) return Error{"--name must not be empty"};
   PolicyOptions& policy = o.dance.policy;
@@ -173,7 +174,8 @@ Status write_dance(const SynthOptions& o, const AnalysedLibrary& lib, const Synt
 Outcome<SynthOptions> parse_synth_options(const Args& args) {
   std::set<std::string> valued = graph_option_names(true);
   valued.insert({"--policy", "--example", "--lookahead", "--beam", "--transitions", "--seconds",
-                 "--seed", "--blend", "-o", "--units-per-metre", "--project", "--name"});
+                 "--seed", "--blend", "-o", "--units-per-metre", "--project", "--name",
+                 "--min-segment"});
   Result<ParsedArgs> parsed = read_args(args, {"--no-mesh"}, valued);
   if (!parsed) return usage_failure(kSynthName, parsed.error().message);
   if (parsed->positional.size() != 1 || (!parsed->get("-o") && !parsed->get("--project"))) {

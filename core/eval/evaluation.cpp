@@ -43,6 +43,25 @@ MethodFigures figures(const MethodEvaluation& m, size_t label_count) {
 
 }  // namespace
 
+const char* protocol_name(EvaluationProtocol protocol) {
+  return protocol == EvaluationProtocol::paper ? "paper" : "product";
+}
+
+Result<EvaluationProtocol> parse_protocol(const std::string& name) {
+  for (EvaluationProtocol p : {EvaluationProtocol::product, EvaluationProtocol::paper}) {
+    if (name == protocol_name(p)) return p;
+  }
+  return Error{"unknown protocol '" + name + "' (expected product or paper)"};
+}
+
+PolicyOptions protocol_policy(EvaluationProtocol protocol, PolicyOptions policy) {
+  if (protocol == EvaluationProtocol::paper) {
+    policy.same_clip = true;
+    policy.avoid_recent = 0;
+  }
+  return policy;
+}
+
 Result<LabelCosts> make_label_costs(const ClipLabels& labels, const LabelDistances& table,
                                     size_t clip_count) {
   Result<std::vector<double>> matrix = label_distance_matrix(table, labels.names);
@@ -224,7 +243,7 @@ Status score_method(const EvaluationInput& in, const std::vector<std::vector<Vec
 
 Result<Evaluation> run_evaluation(const EvaluationInput& in) {
   if (Status s = check_input(in); !s) return s.error();
-  PolicyOptions policy = in.policy;
+  PolicyOptions policy = protocol_policy(in.protocol, in.policy);
   policy.guide = in.guide;
   ThreadPool& pool = in.pool != nullptr ? *in.pool : shared_thread_pool();
   Evaluation ev;

@@ -38,6 +38,23 @@ inline constexpr std::array<GraphMethod, 3> kEvaluationMethods = {
 /// Dance frames of the C-45 stretch (LMA_SPEC §10.4).
 inline constexpr int64_t kEvaluationStretchFrames = 1000;
 
+/// How the paper's policies are walked in an evaluation.
+enum class EvaluationProtocol {
+  /// The product's walk: transitions inside a clip only as the last fallback, the anti-cycle
+  /// memory as configured.
+  product,
+  /// [S17] §5.3 as written: transitions inside a clip are candidates like any other (cost 0,
+  /// same label) and there is no anti-cycle memory (avoid_recent = 0).
+  paper,
+};
+
+/// The protocol's name as used on the command line ("product", "paper").
+const char* protocol_name(EvaluationProtocol protocol);
+/// Parses a protocol name; an Error lists the accepted names.
+Result<EvaluationProtocol> parse_protocol(const std::string& name);
+/// `policy` as `protocol` walks it (paper: same_clip on and avoid_recent 0; product: unchanged).
+PolicyOptions protocol_policy(EvaluationProtocol protocol, PolicyOptions policy);
+
 /// Builds the label costs of a library from its clip labels and a distance table (the 0/1
 /// table when `table` is null): label_distance_matrix, then validate_label_costs against
 /// `clip_count` clips. Errors name the table.
@@ -62,6 +79,8 @@ struct EvaluationInput {
   GraphParams params;
   /// The policy of the runs (its seed, start and guide are set per run).
   PolicyOptions policy;
+  /// How the policy is walked (protocol_policy is applied to `policy`).
+  EvaluationProtocol protocol = EvaluationProtocol::product;
   /// Runs per method, ≥ 1.
   int64_t runs = 3;
   /// Transitions per run, ≥ 1.

@@ -226,7 +226,7 @@ GraphParams read_graph(const json& j, const std::string& ptr) {
 PolicyOptions read_policy(const json& j, const std::string& ptr) {
   require_object(j, ptr,
                  {"kind", "seed", "min_interval", "max_interval", "avoid_recent", "lookahead",
-                  "beam_width", "start_clip", "start_frame", "example"});
+                  "beam_width", "start_clip", "start_frame", "min_segment", "example"});
   PolicyOptions o;
   if (j.contains("kind")) {
     Result<PolicyKind> k = parse_policy(read_string(j["kind"], child(ptr, "kind")));
@@ -252,6 +252,7 @@ PolicyOptions read_policy(const json& j, const std::string& ptr) {
   integer("beam_width", 1, o.beam_width);
   integer("start_clip", -1, o.start_clip);
   integer("start_frame", -1, o.start_frame);
+  integer("min_segment", 1, o.min_segment);  // absent in older projects: the default, 30
   // The guided policies need a guide, which is made when the policy runs, never stored.
   PolicyOptions numbers = o;
   numbers.kind = PolicyKind::highest;
@@ -412,6 +413,7 @@ ordered_json project_json(const Project& p, const fs::path& folder) {
             {"beam_width", o.beam_width},
             {"start_clip", o.start_clip},
             {"start_frame", o.start_frame},
+            {"min_segment", o.min_segment},
             {"example", p.example.empty() ? ordered_json(nullptr)
                                           : ordered_json(to_disk(p.example, folder))}}},
           {"blend", {{"window", p.blend.window}}},

@@ -47,6 +47,8 @@ TEST_CASE("eval: usage errors exit 2") {
            {"--tmg", "2"},
            {"--weights", "1,2"},
            {"--blend", "0"},
+           {"--min-segment", "0"},
+           {"--protocol", "kovar"},
            {"--bogus"},
        }) {
     std::vector<std::string> args = {"eval", "lib.ksa", "--labels", "regex:(x)"};
@@ -100,7 +102,17 @@ void check_cmu_json(const nlohmann::json& j) {
     CHECK(b["transitions"] == 60);
     CHECK(b["run_costs"].size() == 2);
     CHECK(b["smoothness"]["transitions"] == 60);
+    // Segments of at least one second: none is short. Repeats are shares of the dance.
+    CHECK(b["short_segment_share"] == 0.0);
+    CHECK(b["run_short_segment_shares"] == nlohmann::json::array({0.0, 0.0}));
+    CHECK(b["repeat_share"].get<double>() >= 0.0);
+    CHECK(b["repeat_share"].get<double>() < 1.0);
+    CHECK(b["longest_repeat_s"].get<double>() >= 0.0);
+    CHECK(b["run_repeat_shares"].size() == 2);
+    CHECK(b["run_longest_repeat_s"].size() == 2);
   }
+  CHECK(j["protocol"] == "product");
+  CHECK(j["min_segment"] == 30);
   CHECK(j["mg"]["edges"].get<int64_t>() >= j["lmamg"]["edges"].get<int64_t>());
   const double reduction = j["edge_reduction"];
   CHECK(reduction >= 0.0);
@@ -137,6 +149,27 @@ void check_cmu_by_example(const std::string& ksa, const std::string& labels,
                      "--example-labels", "walk@0,run@100"});
   CHECK(unknown.exit_code == 2);
   CHECK(contains(unknown.err, "'run' is not a label of the library"));
+}
+
+// The paper's protocol: named in the report, within-clip transitions taken (same clip counted as
+// same label), no anti-cycle memory and still no short segment; the text says which ran.
+void check_cmu_paper_protocol(const std::string& ksa, const std::string& labels) {
+  test::CommandResult r =
+      test::run_cli({"eval", ksa, "--labels", labels, "--runs", "1", "--transitions", "20",
+                     "--protocol", "paper", "--min-segment", "2", "--json"});
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  CHECK(j["protocol"] == "paper");
+  CHECK(j["min_segment"] == 60);
+  for (const char* m : {"mg", "lmamg", "lmamg27"}) {
+    CHECK(j[m]["short_segment_share"] == 0.0);
+    CHECK(j[m]["policy"]["recent_skips"] == 0);  // no memory, nothing skipped
+  }
+  test::CommandResult text = test::run_cli({"eval", ksa, "--labels", labels, "--runs", "1",
+                                            "--transitions", "5", "--protocol", "paper"});
+  REQUIRE_MESSAGE(text.exit_code == 0, text.err);
+  CHECK(contains(text.out, "protocol paper"));
+  CHECK(contains(text.out, "short_seg"));
 }
 
 // A label missing from the distance table (rewritten here) is an error naming the table; a rule
@@ -184,6 +217,7 @@ TEST_CASE("eval on the CMU files: JSON keys, determinism over thread counts, lab
   CHECK(contains(text.out, "label rows matching no clip: 1"));
 
   check_cmu_by_example(ksa, labels, table);
+  check_cmu_paper_protocol(ksa, labels);
 
   // SPACE-only weights leave LMA MG* (which drops SPACE) without a weight: it is left out.
   test::CommandResult space =

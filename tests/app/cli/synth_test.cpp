@@ -146,6 +146,9 @@ TEST_CASE("synth: usage errors exit 2 with one line") {
       {"a.ksa", "-o", out, "--policy", "example"},       // example needs one
       {"a.ksa", "-o", out, "--policy", "global", "--beam", "0"},
       {"a.ksa", "-o", out, "--name", ""},
+      {"a.ksa", "-o", out, "--min-segment", "0"},
+      {"a.ksa", "-o", out, "--min-segment", "0.01"},  // rounds to 0 frames
+      {"a.ksa", "-o", out, "--min-segment", "long"},
   };
   for (const std::vector<std::string>& args : bad) {
     std::vector<std::string> all = {"synth"};
@@ -263,6 +266,36 @@ TEST_CASE("synth --seconds cuts the dance to that many seconds at 30 fps") {
     CHECK(c.frame_count() == std::llround(seconds * 30));
     CHECK(j["stats"]["transitions"] == c.transitions.size());
   }
+}
+
+TEST_CASE("synth: no segment is shorter than --min-segment, one second by default") {
+  KS_REQUIRE_CMU();
+  const std::string ksa = test::cmu_library();
+  OpenLibraryOptions light;
+  light.load_motions = false;
+  Result<AnalysedLibrary> lib = open_analysed_library(ksa, light);
+  REQUIRE(lib.ok());
+  // 30 frames by default; 2.5 s = 75 frames; 1/30 s = 1 frame (no minimum).
+  for (auto [given, frames] : {std::pair{"", 30}, std::pair{"2.5", 75}, std::pair{"0.0333", 1}}) {
+    CAPTURE(given);
+    for (const char* policy : {"highest", "random", "global"}) {
+      CAPTURE(policy);
+      std::vector<std::string> args = {ksa,  "--policy", policy, "--transitions",
+                                       "12", "--seed",   "4"};
+      if (*given) args.insert(args.end(), {"--min-segment", given});
+      const nlohmann::json j = synth_json(args);
+      CHECK(j["params"]["min_segment"] == frames);
+      check_consistent(j, *lib, 12);
+      for (const nlohmann::json& s : j["segments"]) {
+        CHECK(s["last"].get<int>() - s["first"].get<int>() + 1 >= frames);
+      }
+    }
+  }
+  // A minimum no run of the library can hold is an error that says so.
+  const test::CommandResult r = test::run_cli(
+      {"synth", ksa, "--min-segment", "600", "-o", test::temp_path("synth_long.json")});
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("min_segment") != std::string::npos);
 }
 
 TEST_CASE("synth with the guided policies (example, global) is reproducible and valid") {

@@ -205,3 +205,38 @@ TEST_CASE("run_evaluation's figures do not depend on the thread count") {
     CHECK(ra->starts[0].frame == rb->starts[0].frame);
   }
 }
+
+TEST_CASE("evaluation protocols: the paper's walks within clips and forgets, the product's not") {
+  PolicyOptions o;
+  o.avoid_recent = 4;
+  o.min_segment = 45;
+  const PolicyOptions product = protocol_policy(EvaluationProtocol::product, o);
+  CHECK_FALSE(product.same_clip);
+  CHECK(product.avoid_recent == 4);
+  const PolicyOptions paper = protocol_policy(EvaluationProtocol::paper, o);
+  CHECK(paper.same_clip);
+  CHECK(paper.avoid_recent == 0);
+  CHECK(paper.min_segment == 45);  // the minimum segment length holds for the paper's walks too
+  CHECK(parse_protocol("paper").value() == EvaluationProtocol::paper);
+  CHECK(parse_protocol("product").value() == EvaluationProtocol::product);
+  CHECK(std::string(protocol_name(EvaluationProtocol::paper)) == "paper");
+  Result<EvaluationProtocol> bad = parse_protocol("kovar");
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.error().message.find("product or paper") != std::string::npos);
+
+  // On the cycle library with anti-cycle memory K = 3 the product's walk must still go round (the
+  // only way on is a recent clip: counted as recent fallbacks); the paper's has no memory.
+  const CycleLibrary lib;
+  EvaluationInput in = lib.input();
+  in.policy.avoid_recent = 3;
+  Result<Evaluation> a = run_evaluation(in);
+  in.protocol = EvaluationProtocol::paper;
+  Result<Evaluation> b = run_evaluation(in);
+  REQUIRE(a.ok());
+  REQUIRE(b.ok());
+  int64_t fallbacks_a = 0, fallbacks_b = 0;
+  for (const PolicyStats& s : a->methods[1].stats) fallbacks_a += s.recent_fallbacks;
+  for (const PolicyStats& s : b->methods[1].stats) fallbacks_b += s.recent_fallbacks;
+  CHECK(fallbacks_a == 2);  // the third transition of each run goes back to the start clip
+  CHECK(fallbacks_b == 0);
+}

@@ -76,6 +76,7 @@ Project sample_project(const fs::path& dir) {
   p.policy.lookahead = 12;
   p.policy.start_clip = 1;
   p.policy.start_frame = 40;
+  p.policy.min_segment = 45;
   p.example = (dir / "examples" / "walk.bvh").string();
   p.blend.window = 7;
   ProjectComposition a{"first dance", dance(3), {Composition{}, dance(1)}, {dance(2, 5)}};
@@ -151,6 +152,7 @@ TEST_CASE("every field of a project survives a save and a load") {
   CHECK(q.policy.beam_width == p.policy.beam_width);
   CHECK(q.policy.start_clip == p.policy.start_clip);
   CHECK(q.policy.start_frame == p.policy.start_frame);
+  CHECK(q.policy.min_segment == 45);
   CHECK(q.example == p.example);
   CHECK(q.blend.window == p.blend.window);
   REQUIRE(q.compositions.size() == 2);
@@ -260,6 +262,11 @@ TEST_CASE("invalid fields are errors naming the file and the JSON pointer") {
   CHECK(error_of(with("/policy/seed", -4)).find(f + "/policy/seed:") == 0);
   CHECK(error_of(with("/policy/min_interval", 1.5)).find(f + "/policy/min_interval:") == 0);
   CHECK(error_of(with("/policy/max_interval", 10)).find(f + "/policy: policy: intervals") == 0);
+  CHECK(error_of(with("/policy/min_segment", 0)).find(f + "/policy/min_segment:") == 0);
+  // A project saved before the minimum segment length: the default, 30 frames.
+  Result<Project> older = parse_project(with("/policy/min_segment", 0, true), "/p/proj.json");
+  REQUIRE(older.ok());
+  CHECK(older->policy.min_segment == 30);
   CHECK(error_of(with("/blend/window", 61))
             .find(f + "/blend/window: expected an integer in "
                       "[1, 60]") == 0);
