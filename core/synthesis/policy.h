@@ -25,8 +25,9 @@
 // candidates are the usable transitions of the `lookahead` frames from the forced frame (with
 // lookahead 1, exactly highest's frames: the first frame at or after the forced one that has a
 // usable transition), then, when there are none, highest's fallbacks; the one taken is the one
-// whose destination window is most similar to the example's window at that dance frame: S with
-// the graph's weights for the LMA methods, P for mg.
+// whose destination window is most similar to the example's window matched with that dance frame
+// (StyleGuide::example_frame: dance frame t is example anchor 17 + t): S with the graph's weights
+// for the LMA methods, P for mg.
 //
 // global: a beam search over whole dances with the same schedule (the interval draws are shared
 // by every beam state), candidates and anti-cycle rule as example, minimising the accumulated

@@ -77,6 +77,15 @@ void check_consistent(const nlohmann::json& j, const AnalysedLibrary& lib, int t
   }
 }
 
+// The analysis of the library at `ksa` without its motions (what the JSON checks read).
+AnalysedLibrary cmu_analysis(const std::string& ksa) {
+  OpenLibraryOptions light;
+  light.load_motions = false;
+  Result<AnalysedLibrary> lib = open_analysed_library(ksa, light);
+  REQUIRE(lib.ok());
+  return std::move(*lib);
+}
+
 // The baked clip of the composition stored in a project, on the library's motions.
 Clip baked_from_project(const std::string& project, const std::string& name) {
   Result<Project> p = load_project(project);
@@ -225,10 +234,7 @@ TEST_CASE("synth: the same seed gives the same JSON, another seed another dance"
 TEST_CASE("synth JSON is a valid composition of the library's candidate transitions") {
   KS_REQUIRE_CMU();
   const std::string ksa = test::cmu_library();
-  OpenLibraryOptions light;
-  light.load_motions = false;
-  Result<AnalysedLibrary> lib = open_analysed_library(ksa, light);
-  REQUIRE(lib.ok());
+  const AnalysedLibrary lib = cmu_analysis(ksa);
   for (const char* method : {"mg", "lmamg"}) {
     CAPTURE(method);
     const nlohmann::json j =
@@ -240,29 +246,26 @@ TEST_CASE("synth JSON is a valid composition of the library's candidate transiti
     CHECK(j["params"]["tmg"] == 0.9);
     CHECK(j["params"]["blend"] == 10);
     CHECK(j["stats"]["graph_scc_frames"].get<int>() > 0);
-    check_consistent(j, *lib, 10);
+    check_consistent(j, lib, 10);
   }
   const nlohmann::json loose = synth_json({ksa, "--tmg", "0.8", "--tlma", "0.6", "--weights",
                                            "2,1,1,0", "--transitions", "4", "--policy", "random"});
   CHECK(loose["params"]["weights"][0] == 2.0);
-  check_consistent(loose, *lib, 4);
+  check_consistent(loose, lib, 4);
   const nlohmann::json none = synth_json({ksa, "--transitions", "0"});
-  check_consistent(none, *lib, 0);
+  check_consistent(none, lib, 0);
 }
 
 TEST_CASE("synth --seconds cuts the dance to that many seconds at 30 fps") {
   KS_REQUIRE_CMU();
   const std::string ksa = test::cmu_library();
-  OpenLibraryOptions light;
-  light.load_motions = false;
-  Result<AnalysedLibrary> lib = open_analysed_library(ksa, light);
-  REQUIRE(lib.ok());
+  const AnalysedLibrary lib = cmu_analysis(ksa);
   for (double seconds : {0.5, 20.0, 61.3}) {
     CAPTURE(seconds);
     const nlohmann::json j = synth_json({ksa, "--seconds", std::to_string(seconds)});
     CHECK(j["frames"] == std::llround(seconds * 30));
     const Composition c = test::composition_from_json(j);
-    CHECK(validate_composition(c, lib->frame_counts).ok());
+    CHECK(validate_composition(c, lib.frame_counts).ok());
     CHECK(c.frame_count() == std::llround(seconds * 30));
     CHECK(j["stats"]["transitions"] == c.transitions.size());
   }
@@ -271,10 +274,7 @@ TEST_CASE("synth --seconds cuts the dance to that many seconds at 30 fps") {
 TEST_CASE("synth: no segment is shorter than --min-segment, one second by default") {
   KS_REQUIRE_CMU();
   const std::string ksa = test::cmu_library();
-  OpenLibraryOptions light;
-  light.load_motions = false;
-  Result<AnalysedLibrary> lib = open_analysed_library(ksa, light);
-  REQUIRE(lib.ok());
+  const AnalysedLibrary lib = cmu_analysis(ksa);
   // 30 frames by default; 2.5 s = 75 frames; 1/30 s = 1 frame (no minimum).
   for (auto [given, frames] : {std::pair{"", 30}, std::pair{"2.5", 75}, std::pair{"0.0333", 1}}) {
     CAPTURE(given);
@@ -285,7 +285,7 @@ TEST_CASE("synth: no segment is shorter than --min-segment, one second by defaul
       if (*given) args.insert(args.end(), {"--min-segment", given});
       const nlohmann::json j = synth_json(args);
       CHECK(j["params"]["min_segment"] == frames);
-      check_consistent(j, *lib, 12);
+      check_consistent(j, lib, 12);
       for (const nlohmann::json& s : j["segments"]) {
         CHECK(s["last"].get<int>() - s["first"].get<int>() + 1 >= frames);
       }
@@ -301,10 +301,7 @@ TEST_CASE("synth: no segment is shorter than --min-segment, one second by defaul
 TEST_CASE("synth with the guided policies (example, global) is reproducible and valid") {
   KS_REQUIRE_CMU();
   const std::string ksa = test::cmu_library();
-  OpenLibraryOptions light;
-  light.load_motions = false;
-  Result<AnalysedLibrary> lib = open_analysed_library(ksa, light);
-  REQUIRE(lib.ok());
+  const AnalysedLibrary lib = cmu_analysis(ksa);
   const std::string example = test::cmu_bvh("01_03.bvh");
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{ksa, "--policy", "example", "--example", example},
@@ -314,7 +311,7 @@ TEST_CASE("synth with the guided policies (example, global) is reproducible and 
     CAPTURE(args[2]);
     const nlohmann::json a = synth_json(args), b = synth_json(args);
     CHECK(a.dump() == b.dump());
-    check_consistent(a, *lib, 10);
+    check_consistent(a, lib, 10);
     CHECK(a["stats"]["guide_scores"].size() == 10);
   }
 }
