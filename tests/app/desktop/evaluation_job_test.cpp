@@ -105,7 +105,8 @@ std::vector<CanonicalMotion> canonical_in_analysis_order(const EvaluationFixture
 }
 
 // The transition scores and style drift of the request's runs on `graph`, composed directly:
-// run r starts at the common start of the three graphs drawn with seed + r.
+// run r starts at the common start of the three graphs drawn with seed + r among the frames where
+// the policy's segments (of the default minimum length) may start.
 struct DirectRuns {
   std::vector<TransitionScore> scores;
   std::vector<double> drift;
@@ -116,9 +117,9 @@ DirectRuns direct_runs(const EvaluationRequest& request, std::span<const MotionG
                        const StyleGuide& guide, const LabelCosts& costs) {
   DirectRuns runs;
   for (int r = 0; r < request.runs; ++r) {
-    Result<StartFrame> start = common_start(all, static_cast<uint64_t>(request.seed + r));
-    REQUIRE(start.ok());
     PolicyOptions o;
+    Result<StartFrame> start = common_start(all, static_cast<uint64_t>(request.seed + r), &o);
+    REQUIRE(start.ok());
     o.kind = request.policy;
     o.guide = &guide;
     o.seed = static_cast<uint64_t>(request.seed + r);
