@@ -142,18 +142,6 @@ TEST_CASE("run_evaluation on a three-clip cycle: figures worked out by hand") {
     CHECK(m->summary.same_label_share == doctest::Approx(1.0 / 3.0));
     CHECK(m->summary.distinct_transition_share == doctest::Approx(1.0));
     CHECK(m->summary.distinct_clips == doctest::Approx(3.0));
-    // Repetition: the segments after the first play 150, 150 and 80–100 frames (none short);
-    // the last one replays clip s's frames from the start frame f on (the first segment played
-    // f … 200, less than a minute before): max(0, last − f + 1) frames, in one run.
-    REQUIRE(m->repetition.size() == 2);
-    CHECK(m->summary.short_segment_share == 0.0);
-    for (size_t r = 0; r < 2; ++r) {
-      const Composition& c = m->runs[r];
-      REQUIRE(c.segments.size() == 4);
-      const int64_t replayed = std::max(0, c.segments[3].last - ev.starts[r].frame + 1);
-      CHECK(m->repetition[r].repeated_frames == replayed);
-      CHECK(m->repetition[r].longest_repeat == replayed);
-    }
     // One style everywhere: no drift. Still joints: no jump at any cut.
     REQUIRE(m->drift.size() == 2);
     CHECK(m->drift[0] == doctest::Approx(0.0));
@@ -189,6 +177,30 @@ TEST_CASE("run_evaluation on a three-clip cycle: figures worked out by hand") {
   CHECK(lma.stretch_edges == 3);
   // The chance level of the transitions taken: labels a, a, b → 2 of 6 ordered pairs.
   CHECK(same_label_chance(lib.costs) == doctest::Approx(1.0 / 3.0));
+}
+
+TEST_CASE("run_evaluation on a three-clip cycle: repetition figures by hand") {
+  const CycleLibrary lib;
+  Result<Evaluation> made = run_evaluation(lib.input());
+  REQUIRE_MESSAGE(made.ok(), (made.ok() ? "" : made.error().message));
+  const Evaluation& ev = *made;
+  for (int m = 0; m < ev.method_count; ++m) {
+    // Each run plays its start clip s from the start frame f to 200, then 1 and 2 (mod 3) from 51
+    // to 200 and s again from 51 for 80–100 frames. The segments after the first play 150, 150
+    // and 80–100 frames (none short); the last one replays clip s's frames from f on (the first
+    // segment played f … 200, less than a minute before): max(0, last − f + 1) frames, in one run.
+    const MethodEvaluation& e = ev.methods[m];
+    REQUIRE(e.repetition.size() == 2);
+    CHECK(e.summary.short_segment_share == 0.0);
+    for (size_t r = 0; r < 2; ++r) {
+      const Composition& c = e.runs[r];
+      REQUIRE(c.segments.size() == 4);
+      const int64_t replayed = std::max(0, c.segments[3].last - ev.starts[r].frame + 1);
+      CHECK(e.repetition[r].repeated_frames == replayed);
+      CHECK(e.repetition[r].longest_repeat == replayed);
+      CHECK(e.repetition[r].frames == c.frame_count());
+    }
+  }
 }
 
 TEST_CASE("run_evaluation's figures do not depend on the thread count") {
