@@ -2,9 +2,10 @@
 // analysed library, with style labels from file names or a CSV.
 //
 // Every run r (0 … R − 1) of every method uses seed + r for the policy and starts from the same
-// frame, drawn with seed + r among the frames kept in all three graphs, so the methods are
-// compared from the same start. Runs are independent items on the shared pool, each writing its
-// own slot, so the figures do not depend on the thread count.
+// frame, drawn with seed + r among the frames of all three graphs where the policy's segments may
+// start (its minimum segment length), so the methods are compared from the same start. Runs are
+// independent items on the shared pool, each writing its own slot, so the figures do not depend on
+// the thread count.
 
 #include "app/cli/eval_command.h"
 
@@ -44,6 +45,12 @@ Status read_policy(const ParsedArgs& parsed, EvalOptions& o) {
     if (!kind) return kind.error();
     o.policy.kind = *kind;
   }
+  if (auto p = parsed.get("--protocol")) {
+    Result<EvaluationProtocol> protocol = parse_protocol(*p);
+    if (!protocol) return Error{"--protocol: " + protocol.error().message};
+    o.protocol = *protocol;
+  }
+  if (Status s = read_min_segment(parsed, o.policy.min_segment); !s) return s;
   o.example.example_path = parsed.get("--example");
   o.example.example_labels = parsed.get("--example-labels");
   if (o.policy.kind == PolicyKind::example && !o.example.example_path) {
@@ -73,7 +80,8 @@ void derive_figures(const EvalOptions& o, const EvaluationSetup& setup, EvalRepo
   }
 }
 
-// One line per method: cost, same-label shares, edges, jumps at the cuts and drift.
+// One line per method: cost, same-label shares, edges, jumps at the cuts and drift; then one
+// with how much the dances repeat themselves.
 void print_method_table(const Evaluation& ev) {
   std::printf("%-8s %8s %8s %8s %8s %10s %10s %8s %8s %8s\n", "method", "cost", "cost_sd", "same",
               "edge_same", "edges", "cross", "jump_p50", "jump_p95", "drift");
@@ -86,6 +94,14 @@ void print_method_table(const Evaluation& ev) {
                 static_cast<long long>(e.edges.cross_clip_edges), e.smoothness.median,
                 e.smoothness.p95, mean_and_sd(e.drift).first);
   }
+  std::printf("\n%-8s %9s %9s %13s %10s %11s\n", "method", "distinct", "repeat", "longest_rep_s",
+              "short_seg", "clips");
+  for (int m = 0; m < ev.method_count; ++m) {
+    const RunSummary& s = ev.methods[m].summary;
+    std::printf("%-8s %9.3f %9.3f %13.1f %10.3f %11.1f\n", graph_method_name(kEvaluationMethods[m]),
+                s.distinct_transition_share, s.repeat_share, s.longest_repeat_s,
+                s.short_segment_share, s.distinct_clips);
+  }
 }
 
 }  // namespace
@@ -93,7 +109,8 @@ void print_method_table(const Evaluation& ev) {
 Outcome<EvalOptions> parse_eval_options(const Args& args) {
   std::set<std::string> valued = graph_option_names(false);
   valued.insert({"--labels", "--distances", "--runs", "--transitions", "--seed", "--policy",
-                 "--blend", "--beam", "--threads", "--example", "--example-labels"});
+                 "--blend", "--beam", "--threads", "--example", "--example-labels", "--protocol",
+                 "--min-segment"});
   Result<ParsedArgs> parsed = read_args(args, {"--json"}, valued);
   if (!parsed) return usage_failure(kEvalName, parsed.error().message);
   const auto label_spec = parsed->get("--labels");
@@ -134,6 +151,7 @@ Outcome<EvalReport> run_eval(const EvalOptions& o) {
   EvaluationInput input = setup->input(view);
   input.params = o.params;
   input.policy = o.policy;
+  input.protocol = o.protocol;
   input.runs = o.runs;
   input.transitions = o.transitions;
   input.seed = o.seed;
@@ -164,11 +182,12 @@ void print_eval(const EvalOptions& o, const EvalReport& r) {
               r.clip_names.size(), r.labels.names.size(), r.labels.unlabelled.size(),
               f.distances.c_str());
   std::printf(
-      "T_MG %.3g, T_LMA %.3g, weights %.3g,%.3g,%.3g,%.3g; policy %s, %lld runs x %lld "
-      "transitions, seed %lld\n\n",
+      "T_MG %.3g, T_LMA %.3g, weights %.3g,%.3g,%.3g,%.3g; policy %s, protocol %s, segments of "
+      "%d frames or more, %lld runs x %lld transitions, seed %lld\n\n",
       p.t_mg, p.t_lma, p.weights.w[0], p.weights.w[1], p.weights.w[2], p.weights.w[3],
-      policy_name(o.policy.kind), static_cast<long long>(o.runs),
-      static_cast<long long>(o.transitions), static_cast<long long>(o.seed));
+      policy_name(o.policy.kind), protocol_name(o.protocol), o.policy.min_segment,
+      static_cast<long long>(o.runs), static_cast<long long>(o.transitions),
+      static_cast<long long>(o.seed));
   print_method_table(r.evaluation);
   std::printf(
       "\nchance same-label share %.3f; edge reduction MG -> LMA MG %.1f %% (kept edges "

@@ -25,6 +25,10 @@ MethodFigures figures(const MethodEvaluation& m, size_t label_count) {
   f.cost = m.summary.cost;
   f.cost_sd = m.summary.cost_sd;
   f.same_label_share = m.summary.same_label_share;
+  f.distinct_transition_share = m.summary.distinct_transition_share;
+  f.repeat_share = m.summary.repeat_share;
+  f.longest_repeat_s = m.summary.longest_repeat_s;
+  f.short_segment_share = m.summary.short_segment_share;
   f.edge_same_label_share = m.edges.same_label_share();
   f.edge_chance = m.edges.chance;
   f.edges = m.graph.stats.transitions_kept;
@@ -38,6 +42,25 @@ MethodFigures figures(const MethodEvaluation& m, size_t label_count) {
 }
 
 }  // namespace
+
+const char* protocol_name(EvaluationProtocol protocol) {
+  return protocol == EvaluationProtocol::paper ? "paper" : "product";
+}
+
+Result<EvaluationProtocol> parse_protocol(const std::string& name) {
+  for (EvaluationProtocol p : {EvaluationProtocol::product, EvaluationProtocol::paper}) {
+    if (name == protocol_name(p)) return p;
+  }
+  return Error{"unknown protocol '" + name + "' (expected product or paper)"};
+}
+
+PolicyOptions protocol_policy(EvaluationProtocol protocol, PolicyOptions policy) {
+  if (protocol == EvaluationProtocol::paper) {
+    policy.same_clip = true;
+    policy.avoid_recent = 0;
+  }
+  return policy;
+}
 
 Result<LabelCosts> make_label_costs(const ClipLabels& labels, const LabelDistances& table,
                                     size_t clip_count) {
@@ -103,7 +126,7 @@ Status build_graphs(const EvaluationInput& in, ThreadPool& pool, Evaluation& ev)
   const std::span<const MotionGraph* const> graphs(all_graphs, ev.method_count);
   ev.starts.resize(in.runs);
   for (int64_t r = 0; r < in.runs; ++r) {
-    Result<StartFrame> s = common_start(graphs, static_cast<uint64_t>(in.seed + r));
+    Result<StartFrame> s = common_start(graphs, static_cast<uint64_t>(in.seed + r), &in.policy);
     if (!s) return Error{named(in.library_name, s.error().message)};
     ev.starts[r] = *s;
   }
@@ -169,7 +192,7 @@ Status follow_example(const EvaluationInput& in, const PolicyOptions& policy, Th
         if (!c) return c.error().message;
         MethodEvaluation& me = ev.methods[m];
         me.divergence[r] =
-            example_divergence(*c, *in.costs, *in.schedule, &me.divergence_scored[r]);
+            example_divergence(*c, *in.costs, *in.schedule, *in.guide, &me.divergence_scored[r]);
         return {};
       });
 }
@@ -197,12 +220,13 @@ Status score_method(const EvaluationInput& in, const std::vector<std::vector<Vec
   std::vector<double> jumps;
   for (const Composition& c : m.runs) {
     m.scores.push_back(score_transitions(c, *in.costs));
+    m.repetition.push_back(score_repetition(c));
     const std::vector<Vec3> dance = dance_positions(c, positions, kRoleCount, in.blend);
     const std::vector<double> changes = velocity_changes(dance, kRoleCount, 30.0);
     const std::vector<double> j = transition_jumps(c, changes, in.blend);
     jumps.insert(jumps.end(), j.begin(), j.end());
   }
-  m.summary = summarize_runs(m.scores);
+  m.summary = summarize_runs(m.scores, m.repetition);
   const StyleWeights weights = guide_weights(m.graph.params);
   for (const Composition& c : m.runs) {
     Result<double> d = style_drift(c, *in.guide, weights);
@@ -219,7 +243,7 @@ Status score_method(const EvaluationInput& in, const std::vector<std::vector<Vec
 
 Result<Evaluation> run_evaluation(const EvaluationInput& in) {
   if (Status s = check_input(in); !s) return s.error();
-  PolicyOptions policy = in.policy;
+  PolicyOptions policy = protocol_policy(in.protocol, in.policy);
   policy.guide = in.guide;
   ThreadPool& pool = in.pool != nullptr ? *in.pool : shared_thread_pool();
   Evaluation ev;

@@ -5,9 +5,10 @@
 // analysis, the canonical motions, the style guide and the label costs.
 //
 // Every run r (0 … R − 1) of every method uses seed + r for the policy and starts from the same
-// frame, drawn with seed + r among the frames kept in all three graphs, so the methods are
-// compared from the same start. Runs are independent items on the pool, each writing its own
-// slot, so the figures do not depend on the thread count.
+// frame, drawn with seed + r among the frames of all three graphs where the policy's segments may
+// start (its minimum segment length), so the methods are compared from the same start. Runs are
+// independent items on the pool, each writing its own slot, so the figures do not depend on the
+// thread count.
 
 #include <array>
 #include <cstdint>
@@ -37,6 +38,23 @@ inline constexpr std::array<GraphMethod, 3> kEvaluationMethods = {
 /// Dance frames of the C-45 stretch (LMA_SPEC §10.4).
 inline constexpr int64_t kEvaluationStretchFrames = 1000;
 
+/// How the paper's policies are walked in an evaluation.
+enum class EvaluationProtocol {
+  /// The product's walk: transitions inside a clip only as the last fallback, the anti-cycle
+  /// memory as configured.
+  product,
+  /// [S17] §5.3 as written: transitions inside a clip are candidates like any other (cost 0,
+  /// same label) and there is no anti-cycle memory (avoid_recent = 0).
+  paper,
+};
+
+/// The protocol's name as used on the command line ("product", "paper").
+const char* protocol_name(EvaluationProtocol protocol);
+/// Parses a protocol name; an Error lists the accepted names.
+Result<EvaluationProtocol> parse_protocol(const std::string& name);
+/// `policy` as `protocol` walks it (paper: same_clip on and avoid_recent 0; product: unchanged).
+PolicyOptions protocol_policy(EvaluationProtocol protocol, PolicyOptions policy);
+
 /// Builds the label costs of a library from its clip labels and a distance table (the 0/1
 /// table when `table` is null): label_distance_matrix, then validate_label_costs against
 /// `clip_count` clips. Errors name the table.
@@ -61,6 +79,8 @@ struct EvaluationInput {
   GraphParams params;
   /// The policy of the runs (its seed, start and guide are set per run).
   PolicyOptions policy;
+  /// How the policy is walked (protocol_policy is applied to `policy`).
+  EvaluationProtocol protocol = EvaluationProtocol::product;
   /// Runs per method, ≥ 1.
   int64_t runs = 3;
   /// Transitions per run, ≥ 1.
@@ -95,6 +115,8 @@ struct MethodEvaluation {
   std::vector<PolicyStats> stats;
   /// Label scores of each run's transitions.
   std::vector<TransitionScore> scores;
+  /// Repetition figures of each run's dance.
+  std::vector<RepetitionScore> repetition;
   /// Mean and spread over the runs.
   RunSummary summary;
   /// Label figures of the graph's edges (policy-independent).
@@ -145,6 +167,14 @@ struct MethodFigures {
   int64_t edges = 0;
   /// Transition edges passing the thresholds, before the pruning.
   int64_t edges_passing = 0;
+  /// Share of the transitions taken that no earlier transition of the run took, mean over runs.
+  double distinct_transition_share = 0.0;
+  /// Share of dance frames replaying a clip frame of the previous minute, mean over runs.
+  double repeat_share = 0.0;
+  /// Longest run of such frames, seconds, mean over runs.
+  double longest_repeat_s = 0.0;
+  /// Share of segments after the first shorter than one second, mean over runs.
+  double short_segment_share = 0.0;
   /// Style drift (1 − S from the dance's first window), mean over runs.
   double drift = 0.0;
   /// Sample standard deviation of the runs' drift.

@@ -4,7 +4,8 @@
 // inputs (core/eval/style_labels.h, core/eval/label_distance.h) and call these.
 //
 // Sections: labels and costs, transitions taken by a policy, runs, the graph's edges, edge
-// reduction, the common start, by-example divergence, transition smoothness.
+// reduction, the common start, by-example divergence, transition smoothness. The repetition
+// figures of a dance are in repetition.h.
 
 #include <cstdint>
 #include <span>
@@ -12,9 +13,11 @@
 #include <vector>
 
 #include "core/base/result.h"
+#include "core/eval/repetition.h"
 #include "core/graph/motion_graph.h"
 #include "core/motion/math_types.h"
 #include "core/synthesis/composition.h"
+#include "core/synthesis/policy.h"
 #include "core/synthesis/style_guide.h"
 
 namespace ks {
@@ -100,10 +103,19 @@ struct RunSummary {
   double distinct_transition_share = 0.0;
   /// Mean over runs of the distinct clips played.
   double distinct_clips = 0.0;
+  /// Mean over runs of the share of dance frames that replay a clip frame of the previous minute
+  /// (RepetitionScore::repeat_share).
+  double repeat_share = 0.0;
+  /// Mean over runs of the longest run of such frames, seconds.
+  double longest_repeat_s = 0.0;
+  /// Mean over runs of the share of segments after the first shorter than kShortSegmentFrames.
+  double short_segment_share = 0.0;
 };
 
-/// Summarises the runs of one method (an empty span gives zeros).
-RunSummary summarize_runs(std::span<const TransitionScore> runs);
+/// Summarises the runs of one method (an empty span gives zeros); the repetition figures are the
+/// means of `repetition` (zeros when it is empty).
+RunSummary summarize_runs(std::span<const TransitionScore> runs,
+                          std::span<const RepetitionScore> repetition = {});
 
 // ---- The graph's edges (LMA_SPEC §10.5, the paper's Fig. 6; independent of any policy) --------
 
@@ -173,9 +185,12 @@ struct StartFrame {
 };
 
 /// A seeded random frame that every graph of `graphs` kept: a uniformly drawn clip among those
-/// with such a frame, then a uniform frame of it. All graphs must come from one library. Fails
-/// when no frame is kept in all of them.
-Result<StartFrame> common_start(std::span<const MotionGraph* const> graphs, uint64_t seed);
+/// with such a frame, then a uniform frame of it. With `policy`, the frame must also be one where
+/// a segment of that policy may start in every graph (its minimum segment length and plan, see
+/// segment_rule.h). All graphs must come from one library. Fails when no frame qualifies in all
+/// of them.
+Result<StartFrame> common_start(std::span<const MotionGraph* const> graphs, uint64_t seed,
+                                const PolicyOptions* policy = nullptr);
 
 // ---- By-example divergence (LMA_SPEC §10.3) -----------------------------------------------------
 
@@ -202,10 +217,13 @@ Result<LabelSchedule> parse_label_schedule(const std::string& text,
                                            const std::vector<std::string>& label_names);
 
 /// Mean over transitions of D(expected label at the cut, label of the destination clip); the
-/// cut's time is the dance frame the destination segment starts at. Transitions into unlabelled
-/// clips are skipped; `scored` (optional) receives how many were scored. 0 without any.
+/// cut's time is the example frame the `example` policy matched the cut with:
+/// guide.example_frame of the dance frame the transition leaves from (the last frame before the
+/// cut). Transitions into unlabelled clips are skipped; `scored` (optional) receives how many
+/// were scored. 0 without any.
 double example_divergence(const Composition& composition, const LabelCosts& costs,
-                          const LabelSchedule& schedule, int64_t* scored = nullptr);
+                          const LabelSchedule& schedule, const StyleGuide& guide,
+                          int64_t* scored = nullptr);
 
 // ---- Transition smoothness --------------------------------------------------------------------
 

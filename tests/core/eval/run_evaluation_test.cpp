@@ -6,6 +6,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "tests/core/synthesis/policy_fixtures.h"
@@ -178,6 +179,30 @@ TEST_CASE("run_evaluation on a three-clip cycle: figures worked out by hand") {
   CHECK(same_label_chance(lib.costs) == doctest::Approx(1.0 / 3.0));
 }
 
+TEST_CASE("run_evaluation on a three-clip cycle: repetition figures by hand") {
+  const CycleLibrary lib;
+  Result<Evaluation> made = run_evaluation(lib.input());
+  REQUIRE_MESSAGE(made.ok(), (made.ok() ? "" : made.error().message));
+  const Evaluation& ev = *made;
+  for (int m = 0; m < ev.method_count; ++m) {
+    // Each run plays its start clip s from the start frame f to 200, then 1 and 2 (mod 3) from 51
+    // to 200 and s again from 51 for 80–100 frames. The segments after the first play 150, 150
+    // and 80–100 frames (none short); the last one replays clip s's frames from f on (the first
+    // segment played f … 200, less than a minute before): max(0, last − f + 1) frames, in one run.
+    const MethodEvaluation& e = ev.methods[m];
+    REQUIRE(e.repetition.size() == 2);
+    CHECK(e.summary.short_segment_share == 0.0);
+    for (size_t r = 0; r < 2; ++r) {
+      const Composition& c = e.runs[r];
+      REQUIRE(c.segments.size() == 4);
+      const int64_t replayed = std::max(0, c.segments[3].last - ev.starts[r].frame + 1);
+      CHECK(e.repetition[r].repeated_frames == replayed);
+      CHECK(e.repetition[r].longest_repeat == replayed);
+      CHECK(e.repetition[r].frames == c.frame_count());
+    }
+  }
+}
+
 TEST_CASE("run_evaluation's figures do not depend on the thread count") {
   const CycleLibrary lib;
   ThreadPool one(1), three(3);
@@ -191,4 +216,39 @@ TEST_CASE("run_evaluation's figures do not depend on the thread count") {
     CHECK(ra->methods[m].summary.cost == rb->methods[m].summary.cost);
     CHECK(ra->starts[0].frame == rb->starts[0].frame);
   }
+}
+
+TEST_CASE("evaluation protocols: the paper's walks within clips and forgets, the product's not") {
+  PolicyOptions o;
+  o.avoid_recent = 4;
+  o.min_segment = 45;
+  const PolicyOptions product = protocol_policy(EvaluationProtocol::product, o);
+  CHECK_FALSE(product.same_clip);
+  CHECK(product.avoid_recent == 4);
+  const PolicyOptions paper = protocol_policy(EvaluationProtocol::paper, o);
+  CHECK(paper.same_clip);
+  CHECK(paper.avoid_recent == 0);
+  CHECK(paper.min_segment == 45);  // the minimum segment length holds for the paper's walks too
+  CHECK(parse_protocol("paper").value() == EvaluationProtocol::paper);
+  CHECK(parse_protocol("product").value() == EvaluationProtocol::product);
+  CHECK(std::string(protocol_name(EvaluationProtocol::paper)) == "paper");
+  Result<EvaluationProtocol> bad = parse_protocol("kovar");
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.error().message.find("product or paper") != std::string::npos);
+
+  // On the cycle library with anti-cycle memory K = 3 the product's walk must still go round (the
+  // only way on is a recent clip: counted as recent fallbacks); the paper's has no memory.
+  const CycleLibrary lib;
+  EvaluationInput in = lib.input();
+  in.policy.avoid_recent = 3;
+  Result<Evaluation> a = run_evaluation(in);
+  in.protocol = EvaluationProtocol::paper;
+  Result<Evaluation> b = run_evaluation(in);
+  REQUIRE(a.ok());
+  REQUIRE(b.ok());
+  int64_t fallbacks_a = 0, fallbacks_b = 0;
+  for (const PolicyStats& s : a->methods[1].stats) fallbacks_a += s.recent_fallbacks;
+  for (const PolicyStats& s : b->methods[1].stats) fallbacks_b += s.recent_fallbacks;
+  CHECK(fallbacks_a == 2);  // the third transition of each run goes back to the start clip
+  CHECK(fallbacks_b == 0);
 }
