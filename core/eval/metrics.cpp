@@ -28,12 +28,6 @@ double sample_sd(const std::vector<double>& v) {
   return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
-Vec3 place(const FloorTransform& t, const Vec3& p) {
-  const double c = std::cos(t.theta), s = std::sin(t.theta);
-  // Rotation about +y by θ (as Eigen's AngleAxis about UnitY), then the floor translation.
-  return Vec3(c * p.x() + s * p.z() + t.x, p.y(), -s * p.x() + c * p.z() + t.z);
-}
-
 }  // namespace
 
 Status validate_label_costs(const LabelCosts& costs, size_t clip_count) {
@@ -170,7 +164,8 @@ int64_t transitions_along(const MotionGraph& graph, const Composition& compositi
   return n;
 }
 
-Result<StartFrame> common_start(std::span<const MotionGraph* const> graphs, uint64_t seed) {
+Result<StartFrame> common_start(std::span<const MotionGraph* const> graphs, uint64_t seed,
+                                int min_run) {
   if (graphs.empty()) return Error{"eval: no graph to start in"};
   const MotionGraph& g0 = *graphs[0];
   for (const MotionGraph* g : graphs) {
@@ -178,14 +173,18 @@ Result<StartFrame> common_start(std::span<const MotionGraph* const> graphs, uint
       return Error{"eval: the graphs come from different libraries"};
     }
   }
+  const GraphLibrary& lib = *g0.library;
   auto kept_in_all = [&](int32_t v) {
+    const int32_t end = lib.clip_node_begin[lib.node_clip[v] + 1];
+    if (v + min_run > end) return false;
     for (const MotionGraph* g : graphs) {
-      if (!g->node_kept[v]) return false;
+      for (int32_t u = v; u < v + min_run; ++u) {
+        if (!g->node_kept[u]) return false;
+      }
     }
     return true;
   };
   std::vector<int32_t> clips;
-  const GraphLibrary& lib = *g0.library;
   for (int32_t c = 0; c < g0.clip_count(); ++c) {
     for (int32_t v = lib.clip_node_begin[c]; v < lib.clip_node_begin[c + 1]; ++v) {
       if (kept_in_all(v)) {
@@ -194,7 +193,10 @@ Result<StartFrame> common_start(std::span<const MotionGraph* const> graphs, uint
       }
     }
   }
-  if (clips.empty()) return Error{"eval: no frame is kept in every graph (no common start)"};
+  if (clips.empty()) {
+    return Error{"eval: no run of " + std::to_string(min_run) +
+                 " frames is kept in every graph (no common start)"};
+  }
   SeededRandom rng(seed);
   const int32_t clip = clips[rng.below(clips.size())];
   std::vector<int32_t> frames;
@@ -279,30 +281,6 @@ double example_divergence(const Composition& composition, const LabelCosts& cost
   }
   if (scored) *scored = n;
   return n > 0 ? sum / static_cast<double>(n) : 0.0;
-}
-
-std::vector<double> velocity_changes(std::span<const Vec3> positions, int joints, double fps) {
-  const int64_t frames = joints > 0 ? static_cast<int64_t>(positions.size()) / joints : 0;
-  std::vector<double> out(static_cast<size_t>(frames), 0.0);
-  for (int64_t t = 1; t + 1 < frames; ++t) {
-    double m = 0.0;
-    for (int j = 0; j < joints; ++j) {
-      const Vec3 d2 = positions[(t + 1) * joints + j] - 2.0 * positions[t * joints + j] +
-                      positions[(t - 1) * joints + j];
-      m = std::max(m, d2.norm());
-    }
-    out[t] = m * fps;
-  }
-  return out;
-}
-
-double quantile(std::vector<double> values, double q) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const double pos = std::clamp(q, 0.0, 1.0) * static_cast<double>(values.size() - 1);
-  const size_t lo = static_cast<size_t>(std::floor(pos));
-  const size_t hi = std::min(lo + 1, values.size() - 1);
-  return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
 }
 
 std::vector<Vec3> dance_positions(const Composition& c,

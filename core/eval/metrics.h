@@ -11,9 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "core/base/quantile.h"
 #include "core/base/result.h"
 #include "core/graph/motion_graph.h"
 #include "core/motion/math_types.h"
+#include "core/motion/velocity_change.h"
 #include "core/synthesis/composition.h"
 #include "core/synthesis/style_guide.h"
 
@@ -172,10 +174,12 @@ struct StartFrame {
   int32_t frame = -1;
 };
 
-/// A seeded random frame that every graph of `graphs` kept: a uniformly drawn clip among those
-/// with such a frame, then a uniform frame of it. All graphs must come from one library. Fails
-/// when no frame is kept in all of them.
-Result<StartFrame> common_start(std::span<const MotionGraph* const> graphs, uint64_t seed);
+/// A seeded random frame that every graph of `graphs` kept together with the `min_run` − 1
+/// frames after it (so a first segment of min_run frames fits): a uniformly drawn clip among
+/// those with such a frame, then a uniform frame of it. All graphs must come from one library.
+/// Fails when no frame qualifies.
+Result<StartFrame> common_start(std::span<const MotionGraph* const> graphs, uint64_t seed,
+                                int min_run = 1);
 
 // ---- By-example divergence (LMA_SPEC §10.3) -----------------------------------------------------
 
@@ -208,16 +212,6 @@ double example_divergence(const Composition& composition, const LabelCosts& cost
                           const LabelSchedule& schedule, int64_t* scored = nullptr);
 
 // ---- Transition smoothness --------------------------------------------------------------------
-
-/// Velocity change ("jump") of frame t of a motion: max over joints of
-/// |p(t+1) − 2 p(t) + p(t−1)| · fps, in m/s (the change between the frame-to-frame velocities
-/// before and after t). `positions` are frame-major, `joints` per frame; the result has one
-/// value per frame, 0 for the first and last frame.
-std::vector<double> velocity_changes(std::span<const Vec3> positions, int joints, double fps);
-
-/// The q-quantile (q in [0, 1]) with linear interpolation between order statistics (0 for an
-/// empty input).
-double quantile(std::vector<double> values, double q);
 
 /// World positions of a composition's dance: each segment's frames placed by
 /// segment_placements, and the first `blend_window` frames after each cut lerped from the

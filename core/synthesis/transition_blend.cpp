@@ -16,11 +16,13 @@ Quat yaw(double theta) {
   return Quat(Eigen::AngleAxisd(theta, Vec3::UnitY()));
 }
 
-Vec3 place(const FloorTransform& t, const Vec3& p) {
-  return yaw(t.theta) * p + Vec3(t.x, 0.0, t.z);
-}
-
 }  // namespace
+
+Vec3 place(const FloorTransform& t, const Vec3& p) {
+  const double c = std::cos(t.theta), s = std::sin(t.theta);
+  // Rotation about +y by θ (as Eigen's AngleAxis about UnitY), then the floor translation.
+  return Vec3(c * p.x() + s * p.z() + t.x, p.y(), -s * p.x() + c * p.z() + t.z);
+}
 
 Status validate_blend_options(const BlendOptions& o) {
   if (o.window < 1 || o.window > 60) return Error{"blend: window must be 1 to 60 frames"};

@@ -43,6 +43,9 @@ struct FloorTransform {
   double z = 0.0;
 };
 
+/// `p` moved by `t`: rotated about +y by θ, then translated along the floor.
+Vec3 place(const FloorTransform& t, const Vec3& p);
+
 /// The transform that places each segment: identity for the first, then the previous one
 /// composed with each transition's alignment (θ, x0, z0).
 std::vector<FloorTransform> segment_placements(const Composition& composition);
