@@ -25,8 +25,10 @@ const Command kCommands[] = {
      "one clip as glTF 2.0 binary or BVH", convert_command},
     {"eval",
      "eval LIB.ksa --labels regex:PATTERN|LABELS.csv [--distances CSV] [--runs R] "
-     "[--transitions N] [--seed S] [--policy highest|random|global|example] [--tmg X] [--tlma X] "
+     "[--transitions N] [--seed S] [--policy compose|highest|random|global|example] [--tmg X] "
+     "[--tlma X] "
      "[--weights b,e,s,p] [--blend K] [--beam N] [--threads N] "
+     "[--novelty W] [--style-weight W] [--style-aware] [--horizon N] "
      "[--example FILE.bvh [--example-labels SPEC|label@frame,...]] [--json]",
      "the paper's evaluation, MG vs LMA MG vs LMA MG*", eval_command},
     {"graph", "graph LIB.ksa [--tmg X] [--tlma X] [--weights b,e,s,p] [--json]",
@@ -34,8 +36,9 @@ const Command kCommands[] = {
      "connected component), SCC frames, open and rebuild times",
      graph_command},
     {"synth",
-     "synth LIB.ksa [--method mg|lmamg|lmamg27] [--policy highest|random|example|global] "
+     "synth LIB.ksa [--method mg|lmamg|lmamg27] [--policy compose|highest|random|example|global] "
      "[--example FILE.bvh] [--lookahead N] [--beam N] [--transitions N | --seconds S] [--seed S] "
+     "[--novelty W] [--style-weight W] [--style-aware] [--horizon N] "
      "[--tmg X] [--tlma X] [--weights b,e,s,p] [--blend K] [-o OUT.json|OUT.bvh|OUT.glb] "
      "[--no-mesh] [--units-per-metre U] [--project PROJECT.json] [--name NAME]",
      "compose a dance (at least one of -o and --project)", synth_command},

@@ -11,6 +11,7 @@
 #include <cstdio>
 
 #include "app/cli/args.h"
+#include "app/cli/compose_flags.h"
 #include "app/cli/graph_options.h"
 #include "core/eval/metrics.h"
 #include "core/jobs/thread_pool.h"
@@ -94,7 +95,10 @@ Outcome<EvalOptions> parse_eval_options(const Args& args) {
   std::set<std::string> valued = graph_option_names(false);
   valued.insert({"--labels", "--distances", "--runs", "--transitions", "--seed", "--policy",
                  "--blend", "--beam", "--threads", "--example", "--example-labels"});
-  Result<ParsedArgs> parsed = read_args(args, {"--json"}, valued);
+  valued.merge(compose_valued_names());
+  std::set<std::string> flags = compose_flag_names();
+  flags.insert("--json");
+  Result<ParsedArgs> parsed = read_args(args, flags, valued);
   if (!parsed) return usage_failure(kEvalName, parsed.error().message);
   const auto label_spec = parsed->get("--labels");
   if (parsed->positional.size() != 1 || !label_spec) return usage_line_failure(kEvalName);
@@ -108,6 +112,9 @@ Outcome<EvalOptions> parse_eval_options(const Args& args) {
     if (!s) return usage_failure(kEvalName, s.error().message);
   }
   if (Status s = read_policy(*parsed, o); !s) return usage_failure(kEvalName, s.error().message);
+  if (Status s = read_compose_flags(*parsed, o.policy.compose); !s) {
+    return usage_failure(kEvalName, s.error().message);
+  }
   return o;
 }
 

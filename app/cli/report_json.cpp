@@ -256,6 +256,28 @@ std::string synth_json(const SynthDescription& d) {
   if (!d.stats.example_frames.empty()) out["stats"]["example_frames"] = d.stats.example_frames;
   if (!d.stats.guide_scores.empty()) out["stats"]["guide_scores"] = d.stats.guide_scores;
   if (o.kind == PolicyKind::global) out["stats"]["total_drift"] = d.stats.total_drift;
+  if (o.kind == PolicyKind::compose) {
+    nlohmann::json terms = nlohmann::json::array();
+    for (const ComposeCutTerms& t : d.stats.cut_terms) {
+      terms.push_back({{"style", t.style},
+                       {"replay", t.replay},
+                       {"reuse", t.reuse},
+                       {"cut", t.cut},
+                       {"velocity", t.velocity},
+                       {"length", t.length},
+                       {"total", t.total}});
+    }
+    out["stats"]["cut_terms"] = std::move(terms);
+    nlohmann::json targets = nlohmann::json::array();
+    for (const TargetReach& t : d.stats.targets) {
+      targets.push_back({{"name", t.name},
+                         {"begin_frame", t.begin},
+                         {"frames", t.frames},
+                         {"reached_frame", t.reached},
+                         {"on_time", t.on_time()}});
+    }
+    out["stats"]["targets"] = std::move(targets);
+  }
   return out.dump(2);
 }
 

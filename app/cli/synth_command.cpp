@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "app/cli/args.h"
+#include "app/cli/compose_flags.h"
 #include "app/cli/graph_options.h"
 #include "core/base/atomic_file.h"
 #include "core/io/project_file.h"
@@ -50,6 +51,7 @@ Status read_output(const ParsedArgs& parsed, SynthOptions& o) {
 
 // The policy, its seed and the dance's length.
 Status read_dance(const ParsedArgs& parsed, DanceDurationOptions& d) {
+  d.policy.kind = PolicyKind::compose;  // the default of synth
   if (auto name = parsed.get("--policy")) {
     Result<PolicyKind> kind = parse_policy(*name);
     if (!kind) return Error{"--policy: " + kind.error().message};
@@ -104,15 +106,21 @@ Status read_details(const ParsedArgs& parsed, SynthOptions& o) {
   return Ok{};
 }
 
-bool guided(const PolicyOptions& policy) {
+// Whether the policy follows an example clip when one is given.
+bool follows_example(const PolicyOptions& policy) {
   return policy.kind == PolicyKind::example || policy.kind == PolicyKind::global;
+}
+
+// Whether the policy reads a style guide (the library's style vectors and motions).
+bool guided(const PolicyOptions& policy) {
+  return follows_example(policy) || policy.kind == PolicyKind::compose;
 }
 
 // The example (when one is followed) and its check against the policy.
 Status read_example(const ParsedArgs& parsed, SynthOptions& o) {
   o.example = parsed.get("--example");
   const PolicyOptions& policy = o.dance.policy;
-  if (o.example && !guided(policy)) {
+  if (o.example && !follows_example(policy)) {
     return Error{std::string("--example: the ") + policy_name(policy.kind) +
                  " policy follows no example"};
   }
@@ -174,16 +182,19 @@ Outcome<SynthOptions> parse_synth_options(const Args& args) {
   std::set<std::string> valued = graph_option_names(true);
   valued.insert({"--policy", "--example", "--lookahead", "--beam", "--transitions", "--seconds",
                  "--seed", "--blend", "-o", "--units-per-metre", "--project", "--name"});
-  Result<ParsedArgs> parsed = read_args(args, {"--no-mesh"}, valued);
+  valued.merge(compose_valued_names());
+  std::set<std::string> flags = compose_flag_names();
+  flags.insert("--no-mesh");
+  Result<ParsedArgs> parsed = read_args(args, flags, valued);
   if (!parsed) return usage_failure(kSynthName, parsed.error().message);
   if (parsed->positional.size() != 1 || (!parsed->get("-o") && !parsed->get("--project"))) {
     return usage_line_failure(kSynthName);
   }
   SynthOptions o;
   o.library = parsed->positional[0];
-  for (Status s :
-       {read_output(*parsed, o), read_graph_options(*parsed, o.params),
-        read_dance(*parsed, o.dance), read_details(*parsed, o), read_example(*parsed, o)}) {
+  for (Status s : {read_output(*parsed, o), read_graph_options(*parsed, o.params),
+                   read_dance(*parsed, o.dance), read_details(*parsed, o), read_example(*parsed, o),
+                   read_compose_flags(*parsed, o.dance.policy.compose)}) {
     if (!s) return usage_failure(kSynthName, s.error().message);
   }
   return o;

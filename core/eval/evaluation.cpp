@@ -103,7 +103,8 @@ Status build_graphs(const EvaluationInput& in, ThreadPool& pool, Evaluation& ev)
   const std::span<const MotionGraph* const> graphs(all_graphs, ev.method_count);
   ev.starts.resize(in.runs);
   for (int64_t r = 0; r < in.runs; ++r) {
-    Result<StartFrame> s = common_start(graphs, static_cast<uint64_t>(in.seed + r));
+    Result<StartFrame> s =
+        common_start(graphs, static_cast<uint64_t>(in.seed + r), in.policy.min_segment);
     if (!s) return Error{named(in.library_name, s.error().message)};
     ev.starts[r] = *s;
   }

@@ -10,7 +10,7 @@ Status check_clip(int32_t clip, size_t clip_count, const std::string& field) {
     return Error{field + ": clip " + std::to_string(clip) + " is not in the library (" +
                  std::to_string(clip_count) + " clips)"};
   }
-  return {};
+  return Ok{};
 }
 
 Status check_schedule(const ComposePlan& plan, size_t clip_count) {
@@ -25,7 +25,7 @@ Status check_schedule(const ComposePlan& plan, size_t clip_count) {
       if (Status s = check_clip(t.clip, clip_count, field); !s) return s;
     }
   }
-  return {};
+  return Ok{};
 }
 
 }  // namespace
@@ -58,7 +58,7 @@ Status validate_compose_plan(const ComposePlan& plan, std::span<const int32_t> f
                    std::to_string(frame_counts[static_cast<size_t>(p.clip)]) + " frames)"};
     }
   }
-  return {};
+  return Ok{};
 }
 
 Result<StyleVectors> mean_style(const StyleVectors& clip) {

@@ -3,6 +3,7 @@
 
 #include "core/synthesis/policy.h"
 
+#include <cmath>
 #include <string>
 
 #include "core/synthesis/policy_walker.h"
@@ -11,8 +12,27 @@ namespace ks {
 
 namespace {
 
+// The composer reads the library's motions (cut velocity) and, when it weighs style, its style
+// vectors.
+Status check_compose_guide(const MotionGraph& graph, const PolicyOptions& o) {
+  if (!o.guide) return Error{"policy compose: needs a style guide (library style vectors)"};
+  const size_t clips = static_cast<size_t>(graph.clip_count());
+  if (o.guide->library_motions.size() != clips) {
+    return Error{"policy compose: the guide has motions for " +
+                 std::to_string(o.guide->library_motions.size()) + " clips, the graph has " +
+                 std::to_string(clips)};
+  }
+  if (o.plan) {
+    if (Status s = validate_compose_plan(*o.plan, graph.library->frame_counts); !s) {
+      return Error{"policy compose: plan: " + s.error().message};
+    }
+  }
+  return Ok{};
+}
+
 // Checks that the guide has what the policy and the graph's method read.
 Status check_guide(const MotionGraph& graph, const PolicyOptions& o) {
+  if (o.kind == PolicyKind::compose) return check_compose_guide(graph, o);
   if (o.kind != PolicyKind::example && o.kind != PolicyKind::global) return Ok{};
   const std::string name = policy_name(o.kind);
   const StyleGuide* guide = o.guide;
@@ -50,6 +70,29 @@ Status check_guide(const MotionGraph& graph, const PolicyOptions& o) {
   return Ok{};
 }
 
+// The composer's weights, memory and search.
+Status validate_compose_options(const PolicyOptions& o) {
+  const ComposeOptions& c = o.compose;
+  const ComposeWeights& w = c.weights;
+  for (double x : {w.style, w.replay, w.reuse, w.cut, w.velocity, w.length}) {
+    if (!(x >= 0.0) || !std::isfinite(x)) {
+      return Error{"policy compose: weights must be finite and >= 0"};
+    }
+  }
+  if (!(c.memory_seconds > 0.0) || !(c.reuse_memory_seconds > 0.0)) {
+    return Error{"policy compose: memory times must be > 0 seconds"};
+  }
+  if (c.reuse_frames < 0) return Error{"policy compose: reuse_frames must be >= 0"};
+  if (c.horizon < 1) return Error{"policy compose: horizon must be >= 1"};
+  if (c.max_segment < o.max_interval) {
+    return Error{"policy compose: max_segment must be >= max_interval"};
+  }
+  if (!(c.reach_share > 0.0 && c.reach_share <= 1.0)) {
+    return Error{"policy compose: reach_share must be in (0, 1]"};
+  }
+  return Ok{};
+}
+
 }  // namespace
 
 const char* policy_name(PolicyKind kind) {
@@ -62,25 +105,34 @@ const char* policy_name(PolicyKind kind) {
       return "example";
     case PolicyKind::global:
       return "global";
+    case PolicyKind::compose:
+      return "compose";
   }
   return "?";
 }
 
 Result<PolicyKind> parse_policy(const std::string& name) {
-  for (PolicyKind k :
-       {PolicyKind::highest, PolicyKind::random, PolicyKind::example, PolicyKind::global}) {
+  for (PolicyKind k : {PolicyKind::highest, PolicyKind::random, PolicyKind::example,
+                       PolicyKind::global, PolicyKind::compose}) {
     if (name == policy_name(k)) return k;
   }
-  return Error{"unknown policy '" + name + "' (expected highest, random, example or global)"};
+  return Error{"unknown policy '" + name +
+               "' (expected compose, highest, random, example or global)"};
 }
 
 Status validate_policy_options(const PolicyOptions& o) {
   if (o.kind != PolicyKind::highest && o.kind != PolicyKind::random &&
-      o.kind != PolicyKind::example && o.kind != PolicyKind::global) {
+      o.kind != PolicyKind::example && o.kind != PolicyKind::global &&
+      o.kind != PolicyKind::compose) {
     return Error{"policy: unknown selection rule"};
   }
+  if (o.kind == PolicyKind::compose) {
+    if (Status s = validate_compose_options(o); !s) return s;
+  }
   if (o.beam_width < 1) return Error{"policy: beam_width must be >= 1"};
-  if ((o.kind == PolicyKind::example || o.kind == PolicyKind::global) && !o.guide) {
+  if ((o.kind == PolicyKind::example || o.kind == PolicyKind::global ||
+       o.kind == PolicyKind::compose) &&
+      !o.guide) {
     return Error{std::string("policy ") + policy_name(o.kind) +
                  ": needs a style guide (library style vectors" +
                  (o.kind == PolicyKind::example ? " and an example clip)" : ")")};
@@ -88,6 +140,7 @@ Status validate_policy_options(const PolicyOptions& o) {
   if (o.min_interval < 1 || o.max_interval < o.min_interval) {
     return Error{"policy: intervals must satisfy 1 <= min <= max"};
   }
+  if (o.min_segment < 1) return Error{"policy: min_segment must be >= 1 frame"};
   if (o.avoid_recent < 0) return Error{"policy: avoid_recent must be >= 0"};
   if (o.lookahead < 1) return Error{"policy: lookahead must be >= 1"};
   if (o.start_frame >= 0 && o.start_clip < 0) {
@@ -116,6 +169,8 @@ Status extend_composition(const MotionGraph& graph, const CandidateTable& table,
   }
   if (options.kind == PolicyKind::global) {
     if (Status s = policy_detail::run_global(walker, transitions); !s) return s;
+  } else if (options.kind == PolicyKind::compose) {
+    if (Status s = policy_detail::run_compose(walker, transitions); !s) return s;
   } else {
     for (int n = 0; n < transitions; ++n) {
       Status s = options.kind == PolicyKind::example ? policy_detail::step_example(walker)
@@ -123,7 +178,7 @@ Status extend_composition(const MotionGraph& graph, const CandidateTable& table,
       if (!s) return s;
     }
   }
-  walker.finish();
+  if (options.kind != PolicyKind::compose) walker.finish();  // compose ends its own dance
   if (stats) *stats = walker.stats;
   composition = std::move(next);
   return Ok{};

@@ -38,6 +38,14 @@
 // segment start, dance frame and last avoid_recent clips) are merged, keeping the cheaper; ties are
 // broken by generation order, so the search is deterministic. The start is chosen as for example
 // when the guide has an example, else as for highest.
+//
+// compose (the default of `synth`): a receding-horizon beam search (policy_compose.cpp) that
+// minimises the documented objective of compose_options.h: the style distance to the plan's
+// target (the start clip's own mean style without a plan), replays of recently played frames,
+// reuse of transitions, the posture mismatch and velocity change at each cut, and segment lengths
+// far from [min_interval, max_interval]. Segments are min_segment … compose.max_segment frames;
+// transitions go to other, allowed clips whose kept run leaves min_segment frames to play. It
+// starts as highest does. On mg the style term is off unless compose.style_aware is set.
 
 #include <cstdint>
 #include <string>
@@ -46,7 +54,9 @@
 #include "core/analysis/candidates.h"
 #include "core/base/result.h"
 #include "core/graph/motion_graph.h"
+#include "core/synthesis/compose_options.h"
 #include "core/synthesis/composition.h"
+#include "core/synthesis/plan.h"
 #include "core/synthesis/seeded_random.h"
 #include "core/synthesis/style_guide.h"
 
@@ -62,6 +72,8 @@ enum class PolicyKind {
   example,
   /// Beam search minimising the accumulated style drift of the whole dance.
   global,
+  /// The composer: holds the plan's style targets without replaying itself, with smooth cuts.
+  compose,
 };
 
 /// The policy's name as used on the command line ("highest", "random", "example", "global").
@@ -79,6 +91,8 @@ struct PolicyOptions {
   int min_interval = 80;
   /// Longest interval between transitions, frames (≥ min_interval).
   int max_interval = 100;
+  /// Shortest segment any policy plays, frames (≥ 1; 30 is one second).
+  int min_segment = 30;
   /// K of the anti-cycle rule: targets in the clips of the last K segments are avoided (0 off).
   int avoid_recent = 3;
   /// For random, example and global: how many frames from the forced frame on are candidates
@@ -93,6 +107,10 @@ struct PolicyOptions {
   int32_t start_clip = -1;
   /// Start frame (must be kept), or −1 for a random kept frame of the start clip.
   int32_t start_frame = -1;
+  /// For compose: its objective and search.
+  ComposeOptions compose;
+  /// The choreographer's plan (not owned; must outlive the call), or null for none.
+  const ComposePlan* plan = nullptr;
 };
 
 /// Checks the options (intervals, K, lookahead, beam width, a guide for the guided policies; the
@@ -122,6 +140,11 @@ struct PolicyStats {
   std::vector<double> guide_scores;
   /// For global: accumulated style drift Σ (1 − S) of this run's transitions.
   double total_drift = 0.0;
+  /// For compose: the cost terms of each transition of this run, in order.
+  std::vector<ComposeCutTerms> cut_terms;
+  /// For compose: when each target of the style schedule was reached (one entry per target that
+  /// began during this run).
+  std::vector<TargetReach> targets;
 };
 
 /// Walks `graph` from a start frame and takes `transitions` transitions; the dance ends one

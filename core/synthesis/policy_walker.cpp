@@ -45,11 +45,15 @@ Result<int32_t> Walker::start_clip() {
     for (int32_t a = 0; a < graph_.clip_count(); ++a) {
       if (first_kept(a) >= 0) clips.push_back(a);
     }
-    if (clips.empty()) return Error{"policy: the graph has no kept frame"};
+    if (clips.empty()) {
+      return Error{"policy: the graph has no run of " + std::to_string(options_.min_segment) +
+                   " kept frames to start in"};
+    }
     return clips[random_.below(clips.size())];
   }
   if (clip >= graph_.clip_count() || first_kept(clip) < 0) {
-    return Error{"policy: start clip " + std::to_string(clip) + " has no kept frame"};
+    return Error{"policy: start clip " + std::to_string(clip) + " has no run of " +
+                 std::to_string(options_.min_segment) + " kept frames"};
   }
   return clip;
 }
@@ -89,7 +93,7 @@ Status Walker::start() {
     std::vector<int32_t> frames;
     const GraphLibrary& lib = *graph_.library;
     for (int32_t v = lib.clip_node_begin[clip]; v < lib.clip_node_begin[clip + 1]; ++v) {
-      if (graph_.node_kept[v]) frames.push_back(graph_.node_frame(v));
+      if (can_start(v)) frames.push_back(graph_.node_frame(v));
     }
     frame = frames[random_.below(frames.size())];
   } else if (!graph_.kept(clip, frame)) {
@@ -136,16 +140,20 @@ void Walker::finish() {
   CompositionSegment& seg = dance_.segments.back();
   const int32_t v0 = graph_.node(seg.clip, seg.first);
   const int32_t e = run_end(v0);
-  const int32_t length = draw_interval();
+  const int32_t length = std::max(draw_interval(), options_.min_segment);
   seg.last = graph_.node_frame(std::min(e, v0 + length - 1));
 }
 
 int32_t Walker::first_kept(int32_t clip) const {
   const GraphLibrary& lib = *graph_.library;
   for (int32_t v = lib.clip_node_begin[clip]; v < lib.clip_node_begin[clip + 1]; ++v) {
-    if (graph_.node_kept[v]) return v;
+    if (can_start(v)) return v;
   }
   return -1;
+}
+
+bool Walker::can_start(int32_t v) const {
+  return graph_.node_kept[v] && run_end(v) - v + 1 >= options_.min_segment;
 }
 
 int32_t Walker::run_end(int32_t v) const {

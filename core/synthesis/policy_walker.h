@@ -150,6 +150,8 @@ class Walker {
   const PolicyOptions& options() const { return options_; }
   /// The dance so far.
   const Composition& dance() const { return dance_; }
+  /// The dance's last segment, for a policy that ends it itself.
+  CompositionSegment& last_segment() { return dance_.segments.back(); }
   /// Dance frame at which the last segment starts.
   int64_t dance_start() const { return dance_start_; }
   /// Length of the next interval between transitions, drawn from the walk's stream.
@@ -168,6 +170,8 @@ class Walker {
 
  private:
   int32_t first_kept(int32_t clip) const;
+  // Whether a first segment of min_segment frames can start at node v.
+  bool can_start(int32_t v) const;
   Result<int32_t> start_clip();
   Status start_like_example(int32_t& clip, int32_t& frame);
 
@@ -186,5 +190,7 @@ Status step_greedy(Walker& walker);
 Status step_example(Walker& walker);
 /// The global beam search over `transitions` transitions; appends the best dance found.
 Status run_global(Walker& walker, int transitions);
+/// The composer's `transitions` transitions (policy_compose.cpp).
+Status run_compose(Walker& walker, int transitions);
 
 }  // namespace ks::policy_detail

@@ -1,0 +1,42 @@
+#include "app/cli/compose_flags.h"
+
+#include <cmath>
+
+namespace ks::cli {
+namespace {
+
+Status read_weight(const ParsedArgs& parsed, const std::string& option, double& out) {
+  const auto text = parsed.get(option);
+  if (!text) return Ok{};
+  Result<double> v = read_number(option, *text);
+  if (!v) return v.error();
+  if (!(*v >= 0.0) || *v > 1000.0) return Error{option + " must be a number from 0 to 1000"};
+  out = *v;
+  return Ok{};
+}
+
+}  // namespace
+
+std::set<std::string> compose_valued_names() {
+  return {"--novelty", "--style-weight", "--horizon"};
+}
+
+std::set<std::string> compose_flag_names() {
+  return {"--style-aware"};
+}
+
+Status read_compose_flags(const ParsedArgs& parsed, ComposeOptions& o) {
+  double novelty = 1.0;
+  if (Status s = read_weight(parsed, "--novelty", novelty); !s) return s;
+  const ComposeWeights defaults;
+  o.weights.replay = novelty * defaults.replay;
+  o.weights.reuse = novelty * defaults.reuse;
+  if (Status s = read_weight(parsed, "--style-weight", o.weights.style); !s) return s;
+  int64_t horizon = o.horizon;
+  if (Status s = read_whole_number(parsed, "--horizon", 1, 8, horizon); !s) return s;
+  o.horizon = static_cast<int>(horizon);
+  o.style_aware = parsed.has("--style-aware");
+  return Ok{};
+}
+
+}  // namespace ks::cli

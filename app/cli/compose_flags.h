@@ -1,0 +1,24 @@
+#pragma once
+// The composer's options on the command line (synth and eval): --novelty W scales the replay and
+// reuse weights, --style-weight W sets the style weight, --style-aware weighs style on mg too,
+// --horizon N sets how many cuts it searches ahead.
+
+#include <set>
+#include <string>
+
+#include "app/cli/args.h"
+#include "core/base/result.h"
+#include "core/synthesis/compose_options.h"
+
+namespace ks::cli {
+
+/// The valued options read_compose_flags understands.
+std::set<std::string> compose_valued_names();
+/// The flags read_compose_flags understands.
+std::set<std::string> compose_flag_names();
+
+/// Reads the composer's options into `o` (defaults stay where an option is not given). Errors
+/// are one line without the command's prefix (usage errors).
+Status read_compose_flags(const ParsedArgs& parsed, ComposeOptions& o);
+
+}  // namespace ks::cli

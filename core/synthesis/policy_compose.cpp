@@ -1,0 +1,297 @@
+// The composer (policy `compose`, policy.h): a receding-horizon beam search over the segment
+// graph. Before each cut it searches `horizon` cuts ahead, `beam_width` partial paths per level,
+// each step choosing where the current segment ends and which transition leaves it; it keeps the
+// first cut of the cheapest path and searches again from there. The cost of a step is the
+// weighted sum of compose_options.h's terms, read from compose_costs.h's tables and memory; a
+// path's own earlier steps count in its replay and reuse terms as if committed.
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include "core/synthesis/compose_costs.h"
+#include "core/synthesis/policy_walker.h"
+
+namespace ks::policy_detail {
+namespace {
+
+// One cut of a searched path: the segment it ends and the transition it takes.
+struct PathStep {
+  // Index of the step before it in the previous level, or −1 for the committed dance.
+  int parent = -1;
+  // Library entry taken at the cut.
+  int32_t entry = -1;
+  // Nodes where the segment starts and ends (the cut's source).
+  int32_t first = 0, cut = 0;
+  // Node where the next segment starts.
+  int32_t next = 0;
+  // Dance frame at which the segment starts.
+  int64_t start = 0;
+  // Cost of the path up to and including this cut.
+  double cost = 0.0;
+  // This cut's terms (total: its weighted cost).
+  ComposeCutTerms terms;
+  int32_t length() const { return cut - first + 1; }
+};
+
+double weighted(const ComposeWeights& w, const ComposeCutTerms& t) {
+  return w.style * t.style + w.replay * t.replay + w.reuse * t.reuse + w.cut * t.cut +
+         w.velocity * t.velocity + w.length * t.length;
+}
+
+// How far a segment's length lies outside [lo, hi], as a share of the bound.
+double length_term(int32_t length, int lo, int hi) {
+  if (length < lo) return static_cast<double>(lo - length) / lo;
+  if (length > hi) return static_cast<double>(length - hi) / hi;
+  return 0.0;
+}
+
+class Composer {
+ public:
+  Composer(Walker& walker, ComposeCosts& costs)
+      : w_(walker),
+        g_(walker.graph()),
+        o_(walker.options()),
+        costs_(costs),
+        memory_(walker.graph().library->frame_counts) {}
+
+  // Searches ahead and commits the first cut of the cheapest path.
+  Status step(int remaining) {
+    remaining_ = remaining;
+    levels_.assign(1, {});
+    expand_root();
+    if (levels_[0].empty()) return no_way_out();
+    const int horizon = std::min(o_.compose.horizon, remaining);
+    for (int h = 1; h < horizon; ++h) {
+      std::vector<PathStep> next;
+      for (int i = 0; i < static_cast<int>(levels_.back().size()); ++i) {
+        add_children(levels_.back()[i], i, next);
+      }
+      if (next.empty()) break;
+      levels_.push_back(select(std::move(next)));
+    }
+    const std::vector<PathStep>& last = levels_.back();
+    int best = 0;
+    for (int i = 1; i < static_cast<int>(last.size()); ++i) {
+      if (last[i].cost < last[best].cost) best = i;
+    }
+    for (int h = static_cast<int>(levels_.size()) - 1; h > 0; --h) best = levels_[h][best].parent;
+    commit(levels_[0][best]);
+    return Ok{};
+  }
+
+  // Ends the last segment after max(min_segment, min_interval) frames, or its kept run: the
+  // length the last cut's landing was costed with.
+  void finish() {
+    CompositionSegment& seg = w_.last_segment();
+    const int32_t v = g_.node(seg.clip, seg.first);
+    seg.last = g_.node_frame(std::min(costs_.run_end(v), v + final_length() - 1));
+  }
+
+  // Fills in the reach of the first target when the start window is already close to it.
+  void note_start() {
+    if (!costs_.weighs_style()) return;
+    note_reach(g_.node(w_.dance().segments.back().clip, w_.dance().segments.back().first), 0);
+  }
+
+ private:
+  void expand_root() {
+    const CompositionSegment& seg = w_.dance().segments.back();
+    PathStep root;
+    root.next = g_.node(seg.clip, seg.first);
+    root.start = w_.dance_start();
+    std::vector<PathStep> children;
+    add_children(root, -1, children);
+    levels_[0] = select(std::move(children));
+  }
+
+  // The path's steps from the first searched cut to step `index` of level `level`, oldest first.
+  std::vector<const PathStep*> path_to(int level, int index) const {
+    std::vector<const PathStep*> path;
+    for (int h = level; h >= 0 && index >= 0; --h) {
+      path.push_back(&levels_[h][index]);
+      index = levels_[h][index].parent;
+    }
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+
+  // Every allowed transition out of the segment that starts at `from.next`, with its cost; `from`
+  // is step `index` of the last level, or the committed dance's end when `index` is −1.
+  void add_children(const PathStep& from, int index, std::vector<PathStep>& out) {
+    const int level = static_cast<int>(levels_.size()) - 1;
+    const bool last_cut = (index < 0 ? 1 : level + 2) == remaining_;  // the dance's last cut
+    const std::vector<const PathStep*> path =
+        index < 0 ? std::vector<const PathStep*>{} : path_to(level, index);
+    const int32_t first = from.next, clip = g_.node_clip(first), end = costs_.run_end(first);
+    const int64_t start = index < 0 ? from.start : from.start + from.length();
+    const int32_t lo = first + o_.min_segment - 1;
+    const int32_t hi = std::min(end, first + o_.compose.max_segment - 1);
+    const double memory = o_.compose.memory_seconds * 30.0;
+    const double tau = o_.compose.reuse_memory_seconds * 30.0;
+    const ComposeWeights& wt = o_.compose.weights;
+    std::vector<PathStep> mine;
+    double replayed = 0.0;
+    for (int32_t v = first; v <= hi; ++v) {
+      const int32_t frame = g_.node_frame(v);
+      const int64_t now = start + (v - first);
+      replayed += replay_weight(now - last_played(path, clip, frame), memory);
+      if (v < lo) continue;
+      const int32_t length = v - first + 1;
+      ComposeCutTerms base;
+      base.length = length_term(length, o_.min_interval, o_.max_interval);
+      const int64_t arrival = start + length;
+      const int target = costs_.weighs_style() ? costs_.target_at(arrival) : -1;
+      g_.for_each_transition(v, [&](int32_t k) {
+        const int32_t dst = g_.library->dst_clip[k], next = g_.library->next_node[k];
+        if (dst == clip || (o_.plan && !o_.plan->allows(dst))) return;
+        if (costs_.run_end(next) - next + 1 < o_.min_segment) return;
+        // The first frames it lands on are played whatever the next cut: min_segment of them, or
+        // the whole last segment after the dance's last cut.
+        const int32_t land =
+            std::min(last_cut ? final_length() : o_.min_segment, costs_.run_end(next) - next + 1);
+        double landing = 0.0;
+        for (int32_t u = next; u < next + land; ++u) {
+          const int64_t then = arrival + (u - next);
+          landing += replay_weight(then - last_played(path, dst, g_.node_frame(u)), memory);
+        }
+        PathStep s;
+        s.parent = index;
+        s.entry = k;
+        s.first = first;
+        s.cut = v;
+        s.next = next;
+        s.start = start;
+        s.terms = base;
+        s.terms.replay = (replayed + landing) / (length + land);
+        if (target >= 0) s.terms.style = costs_.targets()[target].rank[next];
+        s.terms.reuse = reuse(path, key(k, v), arrival, tau);
+        costs_.cut_terms(k, v, s.terms);
+        s.terms.total = weighted(wt, s.terms);
+        s.cost = (index < 0 ? 0.0 : from.cost) + s.terms.total;
+        mine.push_back(s);
+      });
+    }
+    // Only the cheapest few children of each state can survive the level's selection.
+    keep_cheapest(mine, static_cast<size_t>(o_.beam_width));
+    out.insert(out.end(), mine.begin(), mine.end());
+  }
+
+  CutKey key(int32_t entry, int32_t node) const {
+    const int32_t row = g_.library->row[entry];
+    const CandidateTable& t = w_.table();
+    return {g_.node_clip(node), g_.node_frame(node), t.dst_clip[row], t.dst_frame[row]};
+  }
+
+  int64_t last_played(const std::vector<const PathStep*>& path, int32_t clip, int32_t frame) const {
+    int64_t last = memory_.last_played(clip, frame);
+    for (const PathStep* p : path) {
+      const int32_t f0 = g_.node_frame(p->first);
+      if (g_.node_clip(p->first) == clip && frame >= f0 && frame <= g_.node_frame(p->cut)) {
+        last = std::max(last, p->start + (frame - f0));
+      }
+    }
+    return last;
+  }
+
+  double reuse(const std::vector<const PathStep*>& path, const CutKey& cut, int64_t time,
+               double tau) const {
+    double sum = memory_.reuse(cut, time, o_.compose.reuse_frames, tau);
+    for (const PathStep* p : path) {
+      if (cut.near(key(p->entry, p->cut), o_.compose.reuse_frames)) {
+        sum += std::exp(-static_cast<double>(time - (p->start + p->length())) / tau);
+      }
+    }
+    return sum;
+  }
+
+  // The cheapest `n` steps, in cost order (ties: generation order).
+  static void keep_cheapest(std::vector<PathStep>& steps, size_t n) {
+    std::vector<size_t> order(steps.size());
+    std::iota(order.begin(), order.end(), 0);
+    const auto cheaper = [&](size_t a, size_t b) {
+      return steps[a].cost < steps[b].cost || (steps[a].cost == steps[b].cost && a < b);
+    };
+    if (order.size() > n) {
+      std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n), order.end(),
+                       cheaper);
+      order.resize(n);
+    }
+    std::sort(order.begin(), order.end(), cheaper);
+    std::vector<PathStep> kept;
+    for (size_t i : order) kept.push_back(steps[i]);
+    steps = std::move(kept);
+  }
+
+  // The level's beam: the cheapest paths, one per node the next segment starts at.
+  std::vector<PathStep> select(std::vector<PathStep> steps) const {
+    keep_cheapest(steps, steps.size());
+    std::vector<PathStep> out;
+    std::unordered_set<int32_t> seen;
+    for (const PathStep& s : steps) {
+      if (out.size() == static_cast<size_t>(o_.beam_width)) break;
+      if (seen.insert(s.next).second) out.push_back(s);
+    }
+    return out;
+  }
+
+  void note_reach(int32_t node, int64_t time) {
+    std::vector<ScheduledTarget>& targets = costs_.targets();
+    ScheduledTarget& t = targets[static_cast<size_t>(costs_.target_at(time))];
+    if (t.reach.reached < 0 && t.rank[node] <= o_.compose.reach_share) t.reach.reached = time;
+  }
+
+  void commit(const PathStep& s) {
+    const int32_t clip = g_.node_clip(s.first);
+    memory_.play({clip, g_.node_frame(s.first), g_.node_frame(s.cut)}, s.start);
+    memory_.take(key(s.entry, s.cut), s.start + s.length());
+    w_.commit_choice({s.entry, s.cut, g_.score(s.entry)});
+    w_.stats.cut_terms.push_back(s.terms);
+    if (costs_.weighs_style()) note_reach(s.next, s.start + s.length());
+  }
+
+  Error no_way_out() const {
+    const CompositionSegment& seg = w_.dance().segments.back();
+    const int32_t v = g_.node(seg.clip, seg.first);
+    return Error{"policy compose: no transition leaves clip " + std::to_string(seg.clip) +
+                 " between frames " + std::to_string(seg.first + o_.min_segment - 1) + " and " +
+                 std::to_string(g_.node_frame(costs_.run_end(v))) +
+                 " into an allowed clip with at least " + std::to_string(o_.min_segment) +
+                 " frames to play"};
+  }
+
+  // Length of the segment after the dance's last cut (see finish()).
+  int32_t final_length() const { return std::max(o_.min_segment, o_.min_interval); }
+
+  Walker& w_;
+  const MotionGraph& g_;
+  const PolicyOptions& o_;
+  ComposeCosts& costs_;
+  ComposeMemory memory_;
+  std::vector<std::vector<PathStep>> levels_;
+  int remaining_ = 0;
+};
+
+}  // namespace
+
+Status run_compose(Walker& walker, int transitions) {
+  Result<ComposeCosts> costs = ComposeCosts::make(walker.graph(), walker.table(), walker.options(),
+                                                  walker.dance().segments.back().clip);
+  if (!costs) return costs.error();
+  Composer composer(walker, *costs);
+  composer.note_start();
+  for (int n = 0; n < transitions; ++n) {
+    if (Status s = composer.step(transitions - n); !s) return s;
+  }
+  composer.finish();
+  const int64_t end = walker.dance_start() + walker.options().max_interval;
+  for (const ScheduledTarget& t : costs->targets()) {
+    if (t.reach.begin < end) walker.stats.targets.push_back(t.reach);
+  }
+  return Ok{};
+}
+
+}  // namespace ks::policy_detail
