@@ -265,9 +265,11 @@ std::string synth_json(const SynthDescription& d) {
                        {"cut", t.cut},
                        {"velocity", t.velocity},
                        {"length", t.length},
+                       {"long_replay", t.long_replay},
                        {"total", t.total}});
     }
     out["stats"]["cut_terms"] = std::move(terms);
+    out["stats"]["long_replays"] = d.stats.long_replays;
     nlohmann::json targets = nlohmann::json::array();
     for (const TargetReach& t : d.stats.targets) {
       targets.push_back({{"name", t.name},

@@ -238,7 +238,16 @@ Outcome<SynthReport> run_synth(const SynthOptions& o) {
   if (Status written = write_dance(o, lib, description); !written) {
     return file_failure(written.error().message);
   }
-  return SynthReport{c.segments.size(), c.transitions.size(), c.frame_count()};
+  SynthReport report;
+  report.segments = c.segments.size();
+  report.transitions = c.transitions.size();
+  report.frames = c.frame_count();
+  report.long_replays = composed->stats.long_replays;
+  report.graph_frames = walked.stats.frames_kept;
+  for (const TargetReach& t : composed->stats.targets) {
+    if (!t.on_time()) report.late_targets.push_back(t.name);
+  }
+  return report;
 }
 
 void print_synth(const SynthOptions& o, const SynthReport& r) {
@@ -247,6 +256,18 @@ void print_synth(const SynthOptions& o, const SynthReport& r) {
               o.output ? o.output->c_str() : o.project->c_str(), r.segments, r.transitions,
               static_cast<long long>(r.frames), r.frames / 30.0, graph_method_name(o.params.method),
               policy_name(policy.kind), static_cast<unsigned long long>(policy.seed));
+  // A small library cannot hold a long dance without replays: say so, and why.
+  if (r.long_replays > 0) {
+    std::printf(
+        "note: %lld cuts replay a span of more than %.0f s played within %.0f s: the graph keeps "
+        "only %.1f s of motion for a %.1f s dance\n",
+        static_cast<long long>(r.long_replays), policy.compose.long_replay_seconds,
+        policy.compose.long_replay_window_seconds, r.graph_frames / 30.0, r.frames / 30.0);
+  }
+  for (const std::string& name : r.late_targets) {
+    std::printf("note: the style target %s was not reached within the first quarter of its time\n",
+                name.c_str());
+  }
 }
 
 int synth_command(const Args& args) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/cli/command_steps.h"
 #include "app/cli/composition_output.h"
@@ -49,6 +50,12 @@ struct SynthReport {
   size_t transitions = 0;
   /// Frames of the dance at 30 fps.
   int64_t frames = 0;
+  /// Cuts of compose that replay a long span shortly after playing it (PolicyStats::long_replays).
+  int64_t long_replays = 0;
+  /// Frames the walked graph keeps (the motion a dance can use).
+  int64_t graph_frames = 0;
+  /// Targets of the style schedule not reached within the first quarter of their time.
+  std::vector<std::string> late_targets;
 };
 
 /// Reads the arguments of `synth`; a failure is a usage error (exit 2).

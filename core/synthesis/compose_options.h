@@ -17,6 +17,10 @@
 //   velocity  × how far the largest velocity change at the cut (the frames either side of it,
 //               the destination placed by the transition's alignment) exceeds the source clip's
 //               own 95th percentile p: 0 up to p, 1 − p / jump above it (½ at twice p);
+//   and a fixed 10 when the segment, or the min_segment frames it lands on, holds a run of more
+//   than `long_replay_seconds` played within the last `long_replay_window_seconds` (a phrase the
+//   viewer sees again): more than any mix of the other terms, so only an unavoidable one is taken,
+//   and counted (PolicyStats::long_replays);
 //   length    × how far the segment's length lies outside [min_interval, max_interval], as a
 //               share of that bound (so segments stay near the three seconds the app promises
 //               unless every nearer cut would replay).
@@ -60,6 +64,10 @@ struct ComposeOptions {
   /// Transitions whose source and destination frames both lie within this many frames of an
   /// earlier one's (same clips) count as a reuse of it (≥ 0).
   int reuse_frames = 5;
+  /// A replayed run longer than this, seconds, counts as a long replay (> 0).
+  double long_replay_seconds = 2.0;
+  /// ... when its frames were played within this many seconds (> 0).
+  double long_replay_window_seconds = 30.0;
   /// Cuts searched ahead before the first of them is kept (≥ 1).
   int horizon = 3;
   /// Longest segment, frames (≥ max_interval).
@@ -88,6 +96,8 @@ struct ComposeCutTerms {
   double velocity = 0.0;
   /// Segment length outside [min_interval, max_interval], as a share of the bound.
   double length = 0.0;
+  /// Whether the segment or its landing replays a long run played shortly before.
+  bool long_replay = false;
   /// The weighted sum the composer minimised (over its horizon, this cut's share).
   double total = 0.0;
 };

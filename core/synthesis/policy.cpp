@@ -83,6 +83,9 @@ Status validate_compose_options(const PolicyOptions& o) {
     return Error{"policy compose: memory times must be > 0 seconds"};
   }
   if (c.reuse_frames < 0) return Error{"policy compose: reuse_frames must be >= 0"};
+  if (!(c.long_replay_seconds > 0.0) || !(c.long_replay_window_seconds > 0.0)) {
+    return Error{"policy compose: long-replay times must be > 0 seconds"};
+  }
   if (c.horizon < 1) return Error{"policy compose: horizon must be >= 1"};
   if (c.max_segment < o.max_interval) {
     return Error{"policy compose: max_segment must be >= max_interval"};

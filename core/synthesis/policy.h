@@ -44,7 +44,8 @@
 // target (the start clip's own mean style without a plan), replays of recently played frames,
 // reuse of transitions, the posture mismatch and velocity change at each cut, and segment lengths
 // far from [min_interval, max_interval]. Segments are min_segment … compose.max_segment frames;
-// transitions go to other, allowed clips whose kept run leaves min_segment frames to play. It
+// transitions go to allowed clips (the same clip too: a small library has few others) whose
+// kept run leaves min_segment frames to play. It
 // starts as highest does. On mg the style term is off unless compose.style_aware is set.
 
 #include <cstdint>
@@ -140,6 +141,10 @@ struct PolicyStats {
   std::vector<double> guide_scores;
   /// For global: accumulated style drift Σ (1 − S) of this run's transitions.
   double total_drift = 0.0;
+  /// For compose: transitions whose segment or landing replays a run of more than
+  /// compose.long_replay_seconds played within compose.long_replay_window_seconds (when every
+  /// path the composer saw did).
+  int64_t long_replays = 0;
   /// For compose: the cost terms of each transition of this run, in order.
   std::vector<ComposeCutTerms> cut_terms;
   /// For compose: when each target of the style schedule was reached (one entry per target that

@@ -37,10 +37,21 @@ struct PathStep {
   int32_t length() const { return cut - first + 1; }
 };
 
+// A long replay costs this much on top of its terms: more than any mix of the weighted terms, so
+// the composer replays a long span only when every path it sees does.
+constexpr double kLongReplayCost = 10.0;
+
 double weighted(const ComposeWeights& w, const ComposeCutTerms& t) {
   return w.style * t.style + w.replay * t.replay + w.reuse * t.reuse + w.cut * t.cut +
-         w.velocity * t.velocity + w.length * t.length;
+         w.velocity * t.velocity + w.length * t.length + (t.long_replay ? kLongReplayCost : 0.0);
 }
+
+// How much of a stretch of frames replays what the dance played: the recency-weighted sum, and
+// the longest run of frames each played within the long-replay window.
+struct ReplayScan {
+  double weighted = 0.0;
+  int32_t run = 0, longest = 0;
+};
 
 // How far a segment's length lies outside [lo, hi], as a share of the bound.
 double length_term(int32_t length, int lo, int hi) {
@@ -130,54 +141,66 @@ class Composer {
     const int64_t start = index < 0 ? from.start : from.start + from.length();
     const int32_t lo = first + o_.min_segment - 1;
     const int32_t hi = std::min(end, first + o_.compose.max_segment - 1);
-    const double memory = o_.compose.memory_seconds * 30.0;
-    const double tau = o_.compose.reuse_memory_seconds * 30.0;
-    const ComposeWeights& wt = o_.compose.weights;
     std::vector<PathStep> mine;
-    double replayed = 0.0;
+    ReplayScan segment;
     for (int32_t v = first; v <= hi; ++v) {
-      const int32_t frame = g_.node_frame(v);
-      const int64_t now = start + (v - first);
-      replayed += replay_weight(now - last_played(path, clip, frame), memory);
+      scan(segment, path, clip, g_.node_frame(v), start + (v - first));
       if (v < lo) continue;
-      const int32_t length = v - first + 1;
-      ComposeCutTerms base;
-      base.length = length_term(length, o_.min_interval, o_.max_interval);
-      const int64_t arrival = start + length;
-      const int target = costs_.weighs_style() ? costs_.target_at(arrival) : -1;
+      PathStep s;
+      s.parent = index;
+      s.first = first;
+      s.cut = v;
+      s.start = start;
+      s.terms.length = length_term(s.length(), o_.min_interval, o_.max_interval);
       g_.for_each_transition(v, [&](int32_t k) {
         const int32_t dst = g_.library->dst_clip[k], next = g_.library->next_node[k];
-        if (dst == clip || (o_.plan && !o_.plan->allows(dst))) return;
+        if (o_.plan && !o_.plan->allows(dst)) return;
         if (costs_.run_end(next) - next + 1 < o_.min_segment) return;
-        // The first frames it lands on are played whatever the next cut: min_segment of them, or
-        // the whole last segment after the dance's last cut.
-        const int32_t land =
-            std::min(last_cut ? final_length() : o_.min_segment, costs_.run_end(next) - next + 1);
-        double landing = 0.0;
-        for (int32_t u = next; u < next + land; ++u) {
-          const int64_t then = arrival + (u - next);
-          landing += replay_weight(then - last_played(path, dst, g_.node_frame(u)), memory);
-        }
-        PathStep s;
-        s.parent = index;
         s.entry = k;
-        s.first = first;
-        s.cut = v;
         s.next = next;
-        s.start = start;
-        s.terms = base;
-        s.terms.replay = (replayed + landing) / (length + land);
-        if (target >= 0) s.terms.style = costs_.targets()[target].rank[next];
-        s.terms.reuse = reuse(path, key(k, v), arrival, tau);
-        costs_.cut_terms(k, v, s.terms);
-        s.terms.total = weighted(wt, s.terms);
-        s.cost = (index < 0 ? 0.0 : from.cost) + s.terms.total;
+        cost_child(s, segment, path, last_cut, index < 0 ? 0.0 : from.cost);
         mine.push_back(s);
       });
     }
     // Only the cheapest few children of each state can survive the level's selection.
     keep_cheapest(mine, static_cast<size_t>(o_.beam_width));
     out.insert(out.end(), mine.begin(), mine.end());
+  }
+
+  // Adds one frame played at dance frame `now` to a replay scan.
+  void scan(ReplayScan& r, const std::vector<const PathStep*>& path, int32_t clip, int32_t frame,
+            int64_t now) const {
+    const int64_t age = now - last_played(path, clip, frame);
+    r.weighted += replay_weight(age, o_.compose.memory_seconds * 30.0);
+    r.run = age <= o_.compose.long_replay_window_seconds * 30.0 ? r.run + 1 : 0;
+    r.longest = std::max(r.longest, r.run);
+  }
+
+  // Fills in the terms and cost of step `s` (its segment scanned in `segment`), `before` being
+  // the cost of the path before it.
+  void cost_child(PathStep& s, const ReplayScan& segment, const std::vector<const PathStep*>& path,
+                  bool last_cut, double before) {
+    const int64_t arrival = s.start + s.length();
+    // The first frames it lands on are played whatever the next cut: min_segment of them, or
+    // the whole last segment after the dance's last cut.
+    const int32_t land =
+        std::min(last_cut ? final_length() : o_.min_segment, costs_.run_end(s.next) - s.next + 1);
+    ReplayScan landing;
+    const int32_t dst = g_.node_clip(s.next);
+    for (int32_t u = s.next; u < s.next + land; ++u) {
+      scan(landing, path, dst, g_.node_frame(u), arrival + (u - s.next));
+    }
+    s.terms.replay = (segment.weighted + landing.weighted) / (s.length() + land);
+    const double long_run = o_.compose.long_replay_seconds * 30.0;
+    s.terms.long_replay = segment.longest > long_run || landing.longest > long_run;
+    if (costs_.weighs_style()) {
+      s.terms.style = costs_.targets()[costs_.target_at(arrival)].rank[s.next];
+    }
+    s.terms.reuse =
+        reuse(path, key(s.entry, s.cut), arrival, o_.compose.reuse_memory_seconds * 30.0);
+    costs_.cut_terms(s.entry, s.cut, s.terms);
+    s.terms.total = weighted(o_.compose.weights, s.terms);
+    s.cost = before + s.terms.total;
   }
 
   CutKey key(int32_t entry, int32_t node) const {
@@ -250,6 +273,7 @@ class Composer {
     memory_.take(key(s.entry, s.cut), s.start + s.length());
     w_.commit_choice({s.entry, s.cut, g_.score(s.entry)});
     w_.stats.cut_terms.push_back(s.terms);
+    if (s.terms.long_replay) ++w_.stats.long_replays;
     if (costs_.weighs_style()) note_reach(s.next, s.start + s.length());
   }
 

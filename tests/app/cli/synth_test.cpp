@@ -231,7 +231,7 @@ TEST_CASE("synth JSON is a valid composition of the library's candidate transiti
     const nlohmann::json j =
         synth_json({ksa, "--method", method, "--transitions", "10", "--seed", "3"});
     CHECK(j["method"] == method);
-    CHECK(j["policy"] == "highest");
+    CHECK(j["policy"] == "compose");  // the default policy
     CHECK(j["seed"] == 3);
     CHECK(j["fps"] == 30);
     CHECK(j["params"]["tmg"] == 0.9);
