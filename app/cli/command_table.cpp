@@ -25,9 +25,10 @@ const Command kCommands[] = {
      "one clip as glTF 2.0 binary or BVH", convert_command},
     {"eval",
      "eval LIB.ksa --labels regex:PATTERN|LABELS.csv [--distances CSV] [--runs R] "
-     "[--transitions N] [--seed S] [--policy highest|random|global|example] [--tmg X] [--tlma X] "
-     "[--weights b,e,s,p] [--blend K] [--beam N] [--min-segment SECONDS] "
+     "[--transitions N] [--seed S] [--policy compose|highest|random|global|example] [--tmg X] "
+     "[--tlma X] [--weights b,e,s,p] [--blend K] [--beam N] [--min-segment SECONDS] "
      "[--protocol product|paper] [--threads N] "
+     "[--novelty W] [--style-weight W] [--style-aware] [--horizon N] "
      "[--example FILE.bvh [--example-labels SPEC|label@frame,...]] [--json]",
      "the paper's evaluation, MG vs LMA MG vs LMA MG*", eval_command},
     {"graph", "graph LIB.ksa [--tmg X] [--tlma X] [--weights b,e,s,p] [--json]",
@@ -35,9 +36,10 @@ const Command kCommands[] = {
      "connected component), SCC frames, open and rebuild times",
      graph_command},
     {"synth",
-     "synth LIB.ksa [--method mg|lmamg|lmamg27] [--policy highest|random|example|global] "
+     "synth LIB.ksa [--method mg|lmamg|lmamg27] [--policy compose|highest|random|example|global] "
      "[--example FILE.bvh] [--lookahead N] [--beam N] [--min-segment SECONDS] "
      "[--transitions N | --seconds S] [--seed S] "
+     "[--novelty W] [--style-weight W] [--style-aware] [--horizon N] "
      "[--tmg X] [--tlma X] [--weights b,e,s,p] [--blend K] [-o OUT.json|OUT.bvh|OUT.glb] "
      "[--no-mesh] [--units-per-metre U] [--project PROJECT.json] [--name NAME] [--plan PLAN.json]",
      "compose a dance (at least one of -o and --project); a plan's seed, length, policy and blend "

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "app/cli/args.h"
+#include "app/cli/compose_flags.h"
 #include "app/cli/graph_options.h"
 #include "app/cli/synth_plan.h"
 #include "core/base/atomic_file.h"
@@ -52,6 +53,7 @@ Status read_output(const ParsedArgs& parsed, SynthOptions& o) {
 
 // The policy, its seed and the dance's length.
 Status read_dance(const ParsedArgs& parsed, DanceDurationOptions& d) {
+  d.policy.kind = PolicyKind::compose;  // the default of synth
   if (auto name = parsed.get("--policy")) {
     Result<PolicyKind> kind = parse_policy(*name);
     if (!kind) return Error{"--policy: " + kind.error().message};
@@ -107,15 +109,21 @@ Status read_details(const ParsedArgs& parsed, SynthOptions& o) {
   return Ok{};
 }
 
-bool guided(const PolicyOptions& policy) {
+// Whether the policy follows an example clip when one is given.
+bool follows_example(const PolicyOptions& policy) {
   return policy.kind == PolicyKind::example || policy.kind == PolicyKind::global;
+}
+
+// Whether the policy reads a style guide (the library's style vectors and motions).
+bool guided(const PolicyOptions& policy) {
+  return follows_example(policy) || policy.kind == PolicyKind::compose;
 }
 
 // The example (when one is followed) and its check against the policy.
 Status read_example(const ParsedArgs& parsed, SynthOptions& o) {
   o.example = parsed.get("--example");
   const PolicyOptions& policy = o.dance.policy;
-  if (o.example && !guided(policy)) {
+  if (o.example && !follows_example(policy)) {
     return Error{std::string("--example: the ") + policy_name(policy.kind) +
                  " policy follows no example"};
   }
@@ -178,7 +186,10 @@ Outcome<SynthOptions> parse_synth_options(const Args& args) {
   valued.insert({"--policy", "--example", "--lookahead", "--beam", "--transitions", "--seconds",
                  "--seed", "--blend", "-o", "--units-per-metre", "--project", "--name", "--plan",
                  "--min-segment"});
-  Result<ParsedArgs> parsed = read_args(args, {"--no-mesh"}, valued);
+  valued.merge(compose_valued_names());
+  std::set<std::string> flags = compose_flag_names();
+  flags.insert("--no-mesh");
+  Result<ParsedArgs> parsed = read_args(args, flags, valued);
   if (!parsed) return usage_failure(kSynthName, parsed.error().message);
   if (parsed->positional.size() != 1 || (!parsed->get("-o") && !parsed->get("--project"))) {
     return usage_line_failure(kSynthName);
@@ -186,7 +197,8 @@ Outcome<SynthOptions> parse_synth_options(const Args& args) {
   SynthOptions o;
   o.library = parsed->positional[0];
   for (Status s : {read_output(*parsed, o), read_graph_options(*parsed, o.params),
-                   read_dance(*parsed, o.dance), read_details(*parsed, o)}) {
+                   read_dance(*parsed, o.dance), read_details(*parsed, o),
+                   read_compose_flags(*parsed, o.dance.policy.compose)}) {
     if (!s) return usage_failure(kSynthName, s.error().message);
   }
   // The plan's settings, where the command line gives none, come before the example's checks.
@@ -241,7 +253,16 @@ Outcome<SynthReport> run_synth(const SynthOptions& o) {
   if (Status written = write_dance(o, lib, description); !written) {
     return file_failure(written.error().message);
   }
-  return SynthReport{c.segments.size(), c.transitions.size(), c.frame_count()};
+  SynthReport report;
+  report.segments = c.segments.size();
+  report.transitions = c.transitions.size();
+  report.frames = c.frame_count();
+  report.long_replays = composed->stats.long_replays;
+  report.graph_frames = walked.stats.frames_kept;
+  for (const TargetReach& t : composed->stats.targets) {
+    if (!t.on_time()) report.late_targets.push_back(t.name);
+  }
+  return report;
 }
 
 void print_synth(const SynthOptions& o, const SynthReport& r) {
@@ -250,6 +271,18 @@ void print_synth(const SynthOptions& o, const SynthReport& r) {
               o.output ? o.output->c_str() : o.project->c_str(), r.segments, r.transitions,
               static_cast<long long>(r.frames), r.frames / 30.0, graph_method_name(o.params.method),
               policy_name(policy.kind), static_cast<unsigned long long>(policy.seed));
+  // A small library cannot hold a long dance without replays: say so, and why.
+  if (r.long_replays > 0) {
+    std::printf(
+        "note: %lld cuts replay a span of more than %.0f s played within %.0f s: the graph keeps "
+        "only %.1f s of motion for a %.1f s dance\n",
+        static_cast<long long>(r.long_replays), policy.compose.long_replay_seconds,
+        policy.compose.long_replay_window_seconds, r.graph_frames / 30.0, r.frames / 30.0);
+  }
+  for (const std::string& name : r.late_targets) {
+    std::printf("note: the style target %s was not reached within the first quarter of its time\n",
+                name.c_str());
+  }
 }
 
 int synth_command(const Args& args) {

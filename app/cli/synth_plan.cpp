@@ -51,19 +51,20 @@ Status apply_synth_plan(const PlanSpec& spec, const AnalysedLibrary& library,
 }
 
 Status attach_plan(const ComposePlan& plan, const PlanSpec& spec, PolicyOptions& policy) {
-  // The seam for the composer (policy `compose`), the one policy that reads a ComposePlan: it
-  // becomes `if (policy.kind == PolicyKind::compose) { policy.plan = &plan; return Ok{}; }`.
-  // The paper's policies read none of it, so a plan that asks for more than its settings is
-  // refused rather than walked as if it asked for nothing.
-  const char* asked = !plan.schedule.empty()                                    ? "/schedule"
-                      : !spec.include.empty()                                   ? "/include"
-                      : !spec.exclude.empty()                                   ? "/exclude"
-                      : !plan.must_clips.empty() || !plan.must_passages.empty() ? "/must"
-                                                                                : nullptr;
-  if (asked == nullptr) return Ok{};
-  return Error{plan_name(spec) + ": " + asked + ": the " + policy_name(policy.kind) +
-               " policy does not follow a plan's schedule, clips or passages (only its seed, "
-               "length, start and blends)"};
+  // Every policy keeps out of the clips a plan excludes; only compose follows its style schedule.
+  // No policy composes must-appear clips and passages yet, so a plan that asks for them, or for a
+  // schedule from another policy, is refused rather than walked as if it asked for nothing.
+  const char* asked = !plan.must_clips.empty() || !plan.must_passages.empty()        ? "/must"
+                      : !plan.schedule.empty() && policy.kind != PolicyKind::compose ? "/schedule"
+                                                                                     : nullptr;
+  if (asked != nullptr) {
+    return Error{plan_name(spec) + ": " + asked + ": the " + policy_name(policy.kind) +
+                 " policy does not compose " +
+                 (asked[1] == 'm' ? "must-appear clips and passages yet"
+                                  : "a style schedule (the compose policy does)")};
+  }
+  policy.plan = &plan;
+  return Ok{};
 }
 
 }  // namespace ks::cli

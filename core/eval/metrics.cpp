@@ -29,12 +29,6 @@ double sample_sd(const std::vector<double>& v) {
   return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
-Vec3 place(const FloorTransform& t, const Vec3& p) {
-  const double c = std::cos(t.theta), s = std::sin(t.theta);
-  // Rotation about +y by θ (as Eigen's AngleAxis about UnitY), then the floor translation.
-  return Vec3(c * p.x() + s * p.z() + t.x, p.y(), -s * p.x() + c * p.z() + t.z);
-}
-
 }  // namespace
 
 Status validate_label_costs(const LabelCosts& costs, size_t clip_count) {
@@ -305,30 +299,6 @@ double example_divergence(const Composition& composition, const LabelCosts& cost
   }
   if (scored) *scored = n;
   return n > 0 ? sum / static_cast<double>(n) : 0.0;
-}
-
-std::vector<double> velocity_changes(std::span<const Vec3> positions, int joints, double fps) {
-  const int64_t frames = joints > 0 ? static_cast<int64_t>(positions.size()) / joints : 0;
-  std::vector<double> out(static_cast<size_t>(frames), 0.0);
-  for (int64_t t = 1; t + 1 < frames; ++t) {
-    double m = 0.0;
-    for (int j = 0; j < joints; ++j) {
-      const Vec3 d2 = positions[(t + 1) * joints + j] - 2.0 * positions[t * joints + j] +
-                      positions[(t - 1) * joints + j];
-      m = std::max(m, d2.norm());
-    }
-    out[t] = m * fps;
-  }
-  return out;
-}
-
-double quantile(std::vector<double> values, double q) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const double pos = std::clamp(q, 0.0, 1.0) * static_cast<double>(values.size() - 1);
-  const size_t lo = static_cast<size_t>(std::floor(pos));
-  const size_t hi = std::min(lo + 1, values.size() - 1);
-  return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
 }
 
 std::vector<Vec3> dance_positions(const Composition& c,

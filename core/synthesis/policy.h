@@ -56,6 +56,15 @@
 // transitions to a clip the plan excludes (the rule above counts only allowed clips). With
 // same_clip set, transitions inside the segment's own clip are candidates like any other (the
 // paper's protocol, [S17] §5.3); otherwise they are only the last fallback.
+//
+// compose (the default of `synth`): a receding-horizon beam search (policy_compose.cpp) that
+// minimises the documented objective of compose_options.h: the style distance to the plan's
+// target (the start clip's own mean style without a plan), replays of recently played frames,
+// reuse of transitions, the posture mismatch and velocity change at each cut, and segment lengths
+// far from [min_interval, max_interval]. Segments are min_segment … compose.max_segment frames;
+// transitions go to allowed clips (the same clip too: a small library has few others) whose
+// kept run leaves min_segment frames to play. It starts as highest does. On mg the style term
+// is off unless compose.style_aware is set.
 
 #include <cstdint>
 #include <string>
@@ -64,6 +73,7 @@
 #include "core/analysis/candidates.h"
 #include "core/base/result.h"
 #include "core/graph/motion_graph.h"
+#include "core/synthesis/compose_options.h"
 #include "core/synthesis/composition.h"
 #include "core/synthesis/plan.h"
 #include "core/synthesis/seeded_random.h"
@@ -81,6 +91,8 @@ enum class PolicyKind {
   example,
   /// Beam search minimising the accumulated style drift of the whole dance.
   global,
+  /// The composer: holds the plan's style targets without replaying itself, with smooth cuts.
+  compose,
 };
 
 /// The policy's name as used on the command line ("highest", "random", "example", "global").
@@ -117,8 +129,11 @@ struct PolicyOptions {
   /// Whether transitions inside the segment's own clip are candidates like any other (otherwise
   /// only the last fallback).
   bool same_clip = false;
+  /// For compose: its objective and search.
+  ComposeOptions compose;
   /// The choreographer's plan (not owned; must outlive the call), or null for none; its `allowed`
-  /// flags restrict where every policy starts and which clips it enters.
+  /// flags restrict where every policy starts and which clips it enters, and compose follows the
+  /// rest of it.
   const ComposePlan* plan = nullptr;
 };
 
@@ -150,6 +165,15 @@ struct PolicyStats {
   std::vector<double> guide_scores;
   /// For global: accumulated style drift Σ (1 − S) of this run's transitions.
   double total_drift = 0.0;
+  /// For compose: transitions whose segment or landing replays a run of more than
+  /// compose.long_replay_seconds played within compose.long_replay_window_seconds (when every
+  /// path the composer saw did).
+  int64_t long_replays = 0;
+  /// For compose: the cost terms of each transition of this run, in order.
+  std::vector<ComposeCutTerms> cut_terms;
+  /// For compose: when each target of the style schedule was reached (one entry per target that
+  /// began during this run).
+  std::vector<TargetReach> targets;
 };
 
 /// Walks `graph` from a start frame and takes `transitions` transitions; the dance ends one

@@ -118,6 +118,8 @@ class Walker {
   const PolicyOptions& options() const { return options_; }
   /// The dance so far.
   const Composition& dance() const { return dance_; }
+  /// The dance's last segment, for a policy that ends it itself.
+  CompositionSegment& last_segment() { return dance_.segments.back(); }
   /// Dance frame at which the last segment starts.
   int64_t dance_start() const { return dance_start_; }
   /// Length of the next interval between transitions, drawn from the walk's stream.
@@ -211,5 +213,7 @@ Status step_greedy(Walker& walker);
 Status step_example(Walker& walker);
 /// The global beam search over `transitions` transitions; appends the best dance found.
 Status run_global(Walker& walker, int transitions);
+/// The composer's `transitions` transitions (policy_compose.cpp).
+Status run_compose(Walker& walker, int transitions);
 
 }  // namespace ks::policy_detail

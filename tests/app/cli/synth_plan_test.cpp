@@ -78,6 +78,25 @@ TEST_CASE("synth --plan: its settings apply, and the command line wins") {
   }
 }
 
+TEST_CASE("synth --plan: compose keeps out of excluded clips and reports its schedule's targets") {
+  KS_REQUIRE_CMU();
+  // 01_01 (clip 0) and 01_03 (clip 1) share a skeleton; excluding 01_03 leaves 01_01 alone.
+  const std::string plan = plan_file("synth_plan_compose.json", R"({"transitions": 6,
+      "exclude": ["01_03"], "schedule": [{"clip": "01_01", "seconds": 4}, {"own": true, "seconds": 60}]})");
+  const nlohmann::json j = synth_with_plan(plan, {});
+  CHECK(j["policy"] == "compose");
+  REQUIRE(j["segments"].size() == 7);
+  for (const nlohmann::json& s : j["segments"]) CHECK(s["name"] != "01_03");
+  const nlohmann::json& targets = j["stats"]["targets"];
+  REQUIRE(targets.size() == 2);
+  CHECK(targets[0]["name"] == "clip 01_01");
+  CHECK(targets[0]["begin_frame"] == 0);
+  CHECK(targets[0]["frames"] == 120);
+  CHECK(targets[1]["begin_frame"] == 120);
+  CHECK(j["stats"]["cut_terms"].size() == 6);
+  std::filesystem::remove(plan);
+}
+
 TEST_CASE("synth --plan: the plan's blends reach the project") {
   KS_REQUIRE_CMU();
   const std::string plan = plan_file(
@@ -114,12 +133,11 @@ TEST_CASE("synth --plan: bad plans exit 1 with one line naming the file and the 
        "dance)"},
       {R"({"cut_blends": [{"cut": 11, "frames": 5}]})",  // synth's default is 10 transitions
        "/cut_blends/0/cut: the dance has 10 cuts, so no cut 11"},
-      {R"({"schedule": [{"own": true, "seconds": 5}]})",
-       "/schedule: the highest policy does not follow a plan's schedule, clips or passages (only "
-       "its seed, length, start and blends)"},
-      {R"({"exclude": ["01_03"]})",
-       "/exclude: the highest policy does not follow a plan's schedule, clips or passages (only "
-       "its seed, length, start and blends)"},
+      {R"({"policy": "highest", "schedule": [{"own": true, "seconds": 5}]})",
+       "/schedule: the highest policy does not compose a style schedule (the compose policy "
+       "does)"},
+      {R"({"must": [{"clip": "01_03"}]})",
+       "/must: the compose policy does not compose must-appear clips and passages yet"},
   };
   for (const auto& [text, message] : cases) {
     CAPTURE(text);
