@@ -102,6 +102,8 @@ ordered_json method_json(const MethodEvaluation& m, const ClipLabels& labels) {
       {"drift_sd", drift_sd},
       {"run_drifts", m.drift},
       {"transitions", m.summary.transitions},
+      {"within_clip_share", m.summary.within_clip_share},
+      {"cross_clip_same_label_share", m.summary.cross_clip_same_label_share},
       {"distinct_transition_share", m.summary.distinct_transition_share},
       {"distinct_clips", m.summary.distinct_clips},
       {"repeat_share", m.summary.repeat_share},

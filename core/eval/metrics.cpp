@@ -74,6 +74,7 @@ TransitionScore score_transitions(const Composition& composition, const LabelCos
     const double d = t.src_clip == t.dst_clip ? 0.0 : costs.cost(a, b);
     s.cost_sum += d;
     if (a == b) ++s.same_label;
+    if (t.src_clip == t.dst_clip) ++s.within_clip;
   }
   std::set<int32_t> clips;
   for (const CompositionSegment& seg : composition.segments) clips.insert(seg.clip);
@@ -86,11 +87,13 @@ RunSummary summarize_runs(std::span<const TransitionScore> runs,
                           std::span<const RepetitionScore> repetition) {
   RunSummary out;
   out.runs = static_cast<int>(runs.size());
-  std::vector<double> cost, share, distinct, clips;
+  std::vector<double> cost, share, within, cross, distinct, clips;
   for (const TransitionScore& r : runs) {
     out.transitions += r.transitions;
     cost.push_back(r.cost());
     share.push_back(r.same_label_share());
+    within.push_back(r.within_clip_share());
+    cross.push_back(r.cross_clip_same_label_share());
     distinct.push_back(r.transitions > 0 ? static_cast<double>(r.distinct_transitions) /
                                                static_cast<double>(r.transitions)
                                          : 0.0);
@@ -100,6 +103,8 @@ RunSummary summarize_runs(std::span<const TransitionScore> runs,
   out.cost_sd = sample_sd(cost);
   out.same_label_share = mean_of(share);
   out.same_label_share_sd = sample_sd(share);
+  out.within_clip_share = mean_of(within);
+  out.cross_clip_same_label_share = mean_of(cross);
   out.distinct_transition_share = mean_of(distinct);
   out.distinct_clips = mean_of(clips);
   std::vector<double> repeat, longest, short_share;

@@ -73,12 +73,23 @@ struct TransitionScore {
   int64_t distinct_clips = 0;
   /// Distinct transitions (by source and destination clip and frame) among the transitions.
   int64_t distinct_transitions = 0;
+  /// Scored transitions inside one clip (same label by definition).
+  int64_t within_clip = 0;
 
   /// Mean transition cost C = cost_sum / labelled (0 without scored transitions).
   double cost() const { return labelled > 0 ? cost_sum / labelled : 0.0; }
   /// same_label / labelled (0 without scored transitions).
   double same_label_share() const {
     return labelled > 0 ? static_cast<double>(same_label) / labelled : 0.0;
+  }
+  /// within_clip / labelled (0 without scored transitions).
+  double within_clip_share() const {
+    return labelled > 0 ? static_cast<double>(within_clip) / labelled : 0.0;
+  }
+  /// The same-label share of the scored transitions between two different clips (0 without).
+  double cross_clip_same_label_share() const {
+    const int64_t cross = labelled - within_clip;
+    return cross > 0 ? static_cast<double>(same_label - within_clip) / cross : 0.0;
   }
 };
 
@@ -101,6 +112,10 @@ struct RunSummary {
   double same_label_share = 0.0;
   /// Sample standard deviation of the runs' same-label shares; 0 for one run.
   double same_label_share_sd = 0.0;
+  /// Mean over runs of the share of scored transitions inside one clip.
+  double within_clip_share = 0.0;
+  /// Mean over runs of the same-label share of the scored transitions between different clips.
+  double cross_clip_same_label_share = 0.0;
   /// Mean over runs of distinct_transitions / transitions (1: no transition taken twice).
   double distinct_transition_share = 0.0;
   /// Mean over runs of the distinct clips played.

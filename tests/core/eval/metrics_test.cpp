@@ -105,6 +105,11 @@ TEST_CASE("transition cost and same-label share of a composition") {
   CHECK(s.cost() == doctest::Approx(0.255));
   CHECK(s.same_label == 2);
   CHECK(s.same_label_share() == doctest::Approx(0.5));
+  // One of the 4 scored cuts (0→0) stays in its clip; of the 3 between clips, 2→0 alone keeps
+  // its label: 1/3.
+  CHECK(s.within_clip == 1);
+  CHECK(s.within_clip_share() == doctest::Approx(0.25));
+  CHECK(s.cross_clip_same_label_share() == doctest::Approx(1.0 / 3.0));
   CHECK(s.distinct_clips == 4);
   CHECK(s.distinct_transitions == 5);
   CHECK(score_transitions(Composition{}, c).cost() == 0.0);
