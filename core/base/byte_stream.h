@@ -86,6 +86,7 @@ class ByteReader {
       ok_ = false;
       return false;
     }
+    if (n == 0) return true;  // an empty array's data() may be null, which memcpy must not get
     std::memcpy(out, bytes_.data() + pos_, n);
     pos_ += n;
     return true;
