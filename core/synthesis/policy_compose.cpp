@@ -102,6 +102,19 @@ class Composer {
     seg.last = g_.node_frame(std::min(costs_.run_end(v), v + final_length() - 1));
   }
 
+  // Remembers what the dance being extended played and took before its last segment, so that
+  // an extension does not replay it either.
+  void remember_dance() {
+    const Composition& d = w_.dance();
+    int64_t start = 0;
+    for (size_t k = 0; k + 1 < d.segments.size(); ++k) {
+      memory_.play(d.segments[k], start);
+      start += d.segments[k].length();
+      const CompositionTransition& t = d.transitions[k];
+      memory_.take({t.src_clip, t.src_frame, t.dst_clip, t.dst_frame}, start);
+    }
+  }
+
   // Fills in the reach of the first target when the start window is already close to it.
   void note_start() {
     if (!costs_.weighs_style()) return;
@@ -306,6 +319,7 @@ Status run_compose(Walker& walker, int transitions) {
                                                   walker.dance().segments.back().clip);
   if (!costs) return costs.error();
   Composer composer(walker, *costs);
+  composer.remember_dance();
   composer.note_start();
   for (int n = 0; n < transitions; ++n) {
     if (Status s = composer.step(transitions - n); !s) return s;

@@ -7,6 +7,7 @@
 
 #include <map>
 #include <numbers>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -93,6 +94,33 @@ TEST_CASE("the best-scoring walk replays its clips, the composer plays nothing t
   REQUIRE(greedy.ok());
   CHECK(replayed_frames(*greedy) > 0);
   for (const CompositionTransition& t : greedy->transitions) CHECK(t.dst_clip != 2);
+}
+
+TEST_CASE("the composer extending a dance does not replay the segments it already has") {
+  const PairLibrary lib = loop_library();
+  const ComposeGuide g(3, same_style);
+  PolicyOptions o = compose_options(g.guide);
+  o.compose.weights.replay = 10.0;  // replays far above every other term: avoided when possible
+  Result<Composition> head = compose(lib.graph, lib.table, o, 3);
+  REQUIRE(head.ok());
+  Composition dance = *head;
+  REQUIRE(extend_composition(lib.graph, lib.table, o, 3, dance).ok());
+  REQUIRE(dance.transitions.size() == 6);
+  // The head's segments but its last (which the extension ends anew) stay as they were, and no
+  // frame of them is played again by the new segments.
+  std::set<std::pair<int32_t, int32_t>> kept;
+  const size_t fixed = head->segments.size() - 1;
+  for (size_t k = 0; k < fixed; ++k) {
+    CHECK(dance.segments[k] == head->segments[k]);
+    for (int32_t f = head->segments[k].first; f <= head->segments[k].last; ++f)
+      kept.insert({head->segments[k].clip, f});
+  }
+  int64_t again = 0;
+  for (size_t k = fixed + 1; k < dance.segments.size(); ++k) {
+    for (int32_t f = dance.segments[k].first; f <= dance.segments[k].last; ++f)
+      again += kept.count({dance.segments[k].clip, f});
+  }
+  CHECK(again == 0);
 }
 
 TEST_CASE("every segment of a composed dance is at least min_segment long") {
