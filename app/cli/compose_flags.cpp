@@ -17,12 +17,9 @@ Status read_weight(const ParsedArgs& parsed, const std::string& option, double& 
 
 }  // namespace
 
-std::set<std::string> compose_valued_names() {
-  return {"--novelty", "--style-weight", "--horizon"};
-}
-
-std::set<std::string> compose_flag_names() {
-  return {"--style-aware"};
+void add_compose_names(std::set<std::string>& flags, std::set<std::string>& valued) {
+  flags.insert("--style-aware");
+  valued.insert({"--novelty", "--style-weight", "--horizon"});
 }
 
 Status read_compose_flags(const ParsedArgs& parsed, ComposeOptions& o) {

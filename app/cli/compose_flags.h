@@ -12,10 +12,8 @@
 
 namespace ks::cli {
 
-/// The valued options read_compose_flags understands.
-std::set<std::string> compose_valued_names();
-/// The flags read_compose_flags understands.
-std::set<std::string> compose_flag_names();
+/// Adds the flags and the valued options read_compose_flags understands to read_args's sets.
+void add_compose_names(std::set<std::string>& flags, std::set<std::string>& valued);
 
 /// Reads the composer's options into `o` (defaults stay where an option is not given). Errors
 /// are one line without the command's prefix (usage errors).

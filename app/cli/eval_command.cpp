@@ -112,9 +112,8 @@ Outcome<EvalOptions> parse_eval_options(const Args& args) {
   valued.insert({"--labels", "--distances", "--runs", "--transitions", "--seed", "--policy",
                  "--blend", "--beam", "--threads", "--example", "--example-labels", "--protocol",
                  "--min-segment"});
-  valued.merge(compose_valued_names());
-  std::set<std::string> flags = compose_flag_names();
-  flags.insert("--json");
+  std::set<std::string> flags = {"--json"};
+  add_compose_names(flags, valued);
   Result<ParsedArgs> parsed = read_args(args, flags, valued);
   if (!parsed) return usage_failure(kEvalName, parsed.error().message);
   const auto label_spec = parsed->get("--labels");

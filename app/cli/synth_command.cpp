@@ -186,9 +186,8 @@ Outcome<SynthOptions> parse_synth_options(const Args& args) {
   valued.insert({"--policy", "--example", "--lookahead", "--beam", "--transitions", "--seconds",
                  "--seed", "--blend", "-o", "--units-per-metre", "--project", "--name", "--plan",
                  "--min-segment"});
-  valued.merge(compose_valued_names());
-  std::set<std::string> flags = compose_flag_names();
-  flags.insert("--no-mesh");
+  std::set<std::string> flags = {"--no-mesh"};
+  add_compose_names(flags, valued);
   Result<ParsedArgs> parsed = read_args(args, flags, valued);
   if (!parsed) return usage_failure(kSynthName, parsed.error().message);
   if (parsed->positional.size() != 1 || (!parsed->get("-o") && !parsed->get("--project"))) {

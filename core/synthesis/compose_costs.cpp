@@ -42,14 +42,8 @@ double replay_weight(int64_t age, double memory) {
 Result<ComposeCosts> ComposeCosts::make(const MotionGraph& graph, const CandidateTable& table,
                                         const PolicyOptions& o, int32_t start_clip) {
   ComposeCosts c(graph, table, o);
-  const StyleGuide& guide = *o.guide;
-  const size_t clips = static_cast<size_t>(graph.clip_count());
-  if (guide.library_motions.size() != clips) {
-    return Error{"policy compose: the guide has motions for " +
-                 std::to_string(guide.library_motions.size()) + " clips, the graph has " +
-                 std::to_string(clips)};
-  }
-  for (const CanonicalMotion& m : guide.library_motions) {
+  // check_guide (policy.cpp) made sure the guide has one motion per clip.
+  for (const CanonicalMotion& m : o.guide->library_motions) {
     const double p95 = quantile(velocity_changes(m.positions, kRoleCount, m.fps), 0.95);
     c.clip_p95_.push_back(std::max(p95, kSmallestChange));
   }

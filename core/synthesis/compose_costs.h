@@ -29,8 +29,8 @@ struct ScheduledTarget {
 /// The run's fixed tables.
 class ComposeCosts {
  public:
-  /// Builds the tables for a dance starting in `start_clip`. Fails when the guide lacks the
-  /// library's style vectors or motions, or a target cannot be scored.
+  /// Builds the tables for a dance starting in `start_clip` (the guide's motions checked by the
+  /// caller). Fails when the guide lacks the library's style vectors or a target cannot be scored.
   static Result<ComposeCosts> make(const MotionGraph& graph, const CandidateTable& table,
                                    const PolicyOptions& options, int32_t start_clip);
 

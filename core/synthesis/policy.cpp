@@ -13,7 +13,7 @@ namespace ks {
 namespace {
 
 // The composer reads the library's motions (cut velocity) and, when it weighs style, its style
-// vectors.
+// vectors (checked when its targets are scored).
 Status check_compose_guide(const MotionGraph& graph, const PolicyOptions& o) {
   if (!o.guide) return Error{"policy compose: needs a style guide (library style vectors)"};
   const size_t clips = static_cast<size_t>(graph.clip_count());
@@ -21,11 +21,6 @@ Status check_compose_guide(const MotionGraph& graph, const PolicyOptions& o) {
     return Error{"policy compose: the guide has motions for " +
                  std::to_string(o.guide->library_motions.size()) + " clips, the graph has " +
                  std::to_string(clips)};
-  }
-  if (o.plan) {
-    if (Status s = validate_compose_plan(*o.plan, graph.library->frame_counts); !s) {
-      return Error{"policy compose: plan: " + s.error().message};
-    }
   }
   return Ok{};
 }

@@ -62,8 +62,8 @@
 // target (the start clip's own mean style without a plan), replays of recently played frames,
 // reuse of transitions, the posture mismatch and velocity change at each cut, and segment lengths
 // far from [min_interval, max_interval]. Segments are min_segment … compose.max_segment frames;
-// transitions go to allowed clips (the same clip too: a small library has few others) whose
-// kept run leaves min_segment frames to play. It starts as highest does. On mg the style term
+// transitions go to allowed clips (the same clip too: a small library has few others), landing
+// where a segment may start under the rule above. It starts as highest does. On mg the style term
 // is off unless compose.style_aware is set.
 
 #include <cstdint>

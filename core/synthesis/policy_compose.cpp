@@ -152,7 +152,7 @@ class Composer {
         index < 0 ? std::vector<const PathStep*>{} : path_to(level, index);
     const int32_t first = from.next, clip = g_.node_clip(first), end = costs_.run_end(first);
     const int64_t start = index < 0 ? from.start : from.start + from.length();
-    const int32_t lo = first + o_.min_segment - 1;
+    const int32_t lo = w_.rule().earliest_exit(first);
     const int32_t hi = std::min(end, first + o_.compose.max_segment - 1);
     std::vector<PathStep> mine;
     ReplayScan segment;
@@ -166,11 +166,10 @@ class Composer {
       s.start = start;
       s.terms.length = length_term(s.length(), o_.min_interval, o_.max_interval);
       g_.for_each_transition(v, [&](int32_t k) {
-        const int32_t dst = g_.library->dst_clip[k], next = g_.library->next_node[k];
-        if (o_.plan && !o_.plan->allows(dst)) return;
-        if (costs_.run_end(next) - next + 1 < o_.min_segment) return;
+        // Only into allowed clips, on a frame a segment may start at (segment_rule.h).
+        if (!w_.admissible(k)) return;
         s.entry = k;
-        s.next = next;
+        s.next = g_.library->next_node[k];
         cost_child(s, segment, path, last_cut, index < 0 ? 0.0 : from.cost);
         mine.push_back(s);
       });
