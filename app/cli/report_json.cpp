@@ -229,6 +229,46 @@ std::string graph_json(const GraphOptions& o, const GraphReport& r) {
   return one_line(j);
 }
 
+namespace {
+
+// What the composer reports of its run: each cut's terms, long replays, the schedule's targets
+// and where the plan's musts begin.
+ordered_json compose_stats_json(const SynthDescription& d) {
+  ordered_json out;
+  nlohmann::json terms = nlohmann::json::array();
+  for (const ComposeCutTerms& t : d.stats.cut_terms) {
+    terms.push_back({{"style", t.style},
+                     {"replay", t.replay},
+                     {"reuse", t.reuse},
+                     {"cut", t.cut},
+                     {"velocity", t.velocity},
+                     {"length", t.length},
+                     {"long_replay", t.long_replay},
+                     {"must", t.must},
+                     {"total", t.total}});
+  }
+  out["cut_terms"] = std::move(terms);
+  out["long_replays"] = d.stats.long_replays;
+  nlohmann::json targets = nlohmann::json::array();
+  for (const TargetReach& t : d.stats.targets) {
+    targets.push_back({{"name", t.name},
+                       {"begin_frame", t.begin},
+                       {"frames", t.frames},
+                       {"reached_frame", t.reached},
+                       {"on_time", t.on_time()}});
+  }
+  out["targets"] = std::move(targets);
+  nlohmann::json musts = nlohmann::json::array();
+  for (size_t k = 0; k < d.stats.must_starts.size() && d.policy.plan; ++k) {
+    musts.push_back(
+        {{"name", d.policy.plan->must[k].name}, {"dance_frame", d.stats.must_starts[k]}});
+  }
+  out["musts"] = std::move(musts);
+  return out;
+}
+
+}  // namespace
+
 std::string synth_json(const SynthDescription& d) {
   const std::vector<LibraryClip>& clips = d.library.analysis.clips;
   ordered_json segments = ordered_json::array();
@@ -278,30 +318,7 @@ std::string synth_json(const SynthDescription& d) {
   if (!d.stats.example_frames.empty()) out["stats"]["example_frames"] = d.stats.example_frames;
   if (!d.stats.guide_scores.empty()) out["stats"]["guide_scores"] = d.stats.guide_scores;
   if (o.kind == PolicyKind::global) out["stats"]["total_drift"] = d.stats.total_drift;
-  if (o.kind == PolicyKind::compose) {
-    nlohmann::json terms = nlohmann::json::array();
-    for (const ComposeCutTerms& t : d.stats.cut_terms) {
-      terms.push_back({{"style", t.style},
-                       {"replay", t.replay},
-                       {"reuse", t.reuse},
-                       {"cut", t.cut},
-                       {"velocity", t.velocity},
-                       {"length", t.length},
-                       {"long_replay", t.long_replay},
-                       {"total", t.total}});
-    }
-    out["stats"]["cut_terms"] = std::move(terms);
-    out["stats"]["long_replays"] = d.stats.long_replays;
-    nlohmann::json targets = nlohmann::json::array();
-    for (const TargetReach& t : d.stats.targets) {
-      targets.push_back({{"name", t.name},
-                         {"begin_frame", t.begin},
-                         {"frames", t.frames},
-                         {"reached_frame", t.reached},
-                         {"on_time", t.on_time()}});
-    }
-    out["stats"]["targets"] = std::move(targets);
-  }
+  if (o.kind == PolicyKind::compose) out["stats"].update(compose_stats_json(d));
   return out.dump(2);
 }
 

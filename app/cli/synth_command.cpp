@@ -261,6 +261,9 @@ Outcome<SynthReport> run_synth(const SynthOptions& o) {
   for (const TargetReach& t : composed->stats.targets) {
     if (!t.on_time()) report.late_targets.push_back(t.name);
   }
+  for (size_t k = 0; k < composed->stats.must_starts.size(); ++k) {
+    report.musts.emplace_back(plan.must[k].name, composed->stats.must_starts[k]);
+  }
   return report;
 }
 
@@ -270,7 +273,17 @@ void print_synth(const SynthOptions& o, const SynthReport& r) {
               o.output ? o.output->c_str() : o.project->c_str(), r.segments, r.transitions,
               static_cast<long long>(r.frames), r.frames / 30.0, graph_method_name(o.params.method),
               policy_name(policy.kind), static_cast<unsigned long long>(policy.seed));
+  for (const auto& [name, frame] : r.musts) {
+    std::printf("must %s plays from %.2f s\n", name.c_str(), frame / 30.0);
+  }
   // A small library cannot hold a long dance without replays: say so, and why.
+  if (r.long_replays == 0 && r.graph_frames < r.frames) {
+    std::printf(
+        "note: the library is small for this dance: the graph keeps %.1f s of motion for a "
+        "%.1f s dance, so some of it plays twice (a larger library, or analyze --mirror, "
+        "gives more)\n",
+        r.graph_frames / 30.0, r.frames / 30.0);
+  }
   if (r.long_replays > 0) {
     std::printf(
         "note: %lld cuts replay a span of more than %.0f s played within %.0f s: the graph keeps "

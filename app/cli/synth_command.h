@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/cli/command_steps.h"
@@ -59,6 +60,8 @@ struct SynthReport {
   int64_t graph_frames = 0;
   /// Targets of the style schedule not reached within the first quarter of their time.
   std::vector<std::string> late_targets;
+  /// The plan's must-appear clips and passages with the dance frame each begins at.
+  std::vector<std::pair<std::string, int64_t>> musts;
 };
 
 /// Reads the arguments of `synth`; a failure is a usage error (exit 2).

@@ -51,17 +51,18 @@ Status apply_synth_plan(const PlanSpec& spec, const AnalysedLibrary& library,
 }
 
 Status attach_plan(const ComposePlan& plan, const PlanSpec& spec, PolicyOptions& policy) {
-  // Every policy keeps out of the clips a plan excludes; only compose follows its style schedule.
-  // No policy composes must-appear clips and passages yet, so a plan that asks for them, or for a
-  // schedule from another policy, is refused rather than walked as if it asked for nothing.
-  const char* asked = !plan.must_clips.empty() || !plan.must_passages.empty()        ? "/must"
-                      : !plan.schedule.empty() && policy.kind != PolicyKind::compose ? "/schedule"
-                                                                                     : nullptr;
+  // Every policy keeps out of the clips a plan excludes; only compose follows its style schedule
+  // and plays its must-appear clips and passages, so a plan that asks another policy for them is
+  // refused rather than walked as if it asked for nothing.
+  const char* asked = policy.kind == PolicyKind::compose ? nullptr
+                      : !plan.must.empty()               ? "/must"
+                      : !plan.schedule.empty()           ? "/schedule"
+                                                         : nullptr;
   if (asked != nullptr) {
     return Error{plan_name(spec) + ": " + asked + ": the " + policy_name(policy.kind) +
                  " policy does not compose " +
-                 (asked[1] == 'm' ? "must-appear clips and passages yet"
-                                  : "a style schedule (the compose policy does)")};
+                 (asked[1] == 'm' ? "must-appear clips and passages" : "a style schedule") +
+                 " (the compose policy does)"};
   }
   policy.plan = &plan;
   return Ok{};

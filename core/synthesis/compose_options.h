@@ -23,7 +23,10 @@
 //   and counted (PolicyStats::long_replays);
 //   length    × how far the segment's length lies outside [min_interval, max_interval], as a
 //               share of that bound (so segments stay near the three seconds the app promises
-//               unless every nearer cut would replay).
+//               unless every nearer cut would replay);
+//   and a fixed 20 per cut still needed to reach the plan's next must-appear clip or passage
+//   while it is being pursued (compose_must.h): a hard constraint, so it outweighs everything
+//   else, long replays included.
 // The defaults weigh a replayed segment, a reused transition and the farthest style equally (1),
 // and the two cut terms at half: a rough cut is worse than a plain one but better than a loop.
 // They were chosen on label-free figures (distinct transitions, replays, cut smoothness), never
@@ -98,6 +101,9 @@ struct ComposeCutTerms {
   double length = 0.0;
   /// Whether the segment or its landing replays a long run played shortly before.
   bool long_replay = false;
+  /// Cuts still needed from the destination to the plan's next must-appear clip or passage, when
+  /// the composer is pursuing one (0 otherwise).
+  double must = 0.0;
   /// The weighted sum the composer minimised (over its horizon, this cut's share).
   double total = 0.0;
 };

@@ -42,16 +42,12 @@ Status validate_compose_plan(const ComposePlan& plan, std::span<const int32_t> f
     if (!any) return Error{"include: every clip of the library is excluded"};
   }
   if (Status s = check_schedule(plan, n); !s) return s;
-  for (size_t i = 0; i < plan.must_clips.size(); ++i) {
-    const std::string field = "must_clips/" + std::to_string(i);
-    if (Status s = check_clip(plan.must_clips[i], n, field); !s) return s;
-    if (!plan.allows(plan.must_clips[i])) return Error{field + ": the clip is excluded"};
-  }
-  for (size_t i = 0; i < plan.must_passages.size(); ++i) {
-    const PlanPassage& p = plan.must_passages[i];
-    const std::string field = "must_passages/" + std::to_string(i);
+  for (size_t i = 0; i < plan.must.size(); ++i) {
+    const PlanMust& p = plan.must[i];
+    const std::string field = "must/" + std::to_string(i);
     if (Status s = check_clip(p.clip, n, field); !s) return s;
     if (!plan.allows(p.clip)) return Error{field + ": the clip is excluded"};
+    if (!p.passage() && p.last == -1) continue;
     if (p.first < 0 || p.last < p.first || p.last >= frame_counts[static_cast<size_t>(p.clip)]) {
       return Error{field + ": frames " + std::to_string(p.first) + " to " + std::to_string(p.last) +
                    " are not inside the clip (" +

@@ -4,11 +4,12 @@
 // (`synth --plan P.json`) is read by core/io/plan_file and resolved against a library by
 // core/workflow/plan_setup; the composer (policy `compose`) reads only this.
 //
-// Sections: style targets, passages, the plan, building targets.
+// Sections: style targets, clips and passages that must appear, the plan, building targets.
 
 #include <cstdint>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/analysis/style.h"
@@ -33,17 +34,33 @@ struct StyleTarget {
   int64_t frames = 0;
 };
 
-/// A passage of a library clip that must appear whole, once, in the dance.
-struct PlanPassage {
+/// A clip that must appear in the dance (for at least one segment), or a passage of it that must
+/// appear whole, in one segment.
+struct PlanMust {
   /// Library clip.
   int32_t clip = 0;
-  /// First frame of the passage.
-  int32_t first = 0;
-  /// Last frame of the passage (inclusive, ≥ first).
-  int32_t last = 0;
-  /// Whether both name the same frames.
-  bool operator==(const PlanPassage&) const = default;
+  /// First frame of the passage, or −1 when any segment of the clip will do.
+  int32_t first = -1;
+  /// Last frame of the passage (inclusive, ≥ first), or −1 with first.
+  int32_t last = -1;
+  /// How messages name it, e.g. "/must/1 (walk_happy_001, frames 0 to 120)"; empty: by index.
+  std::string name;
+  /// Whether a passage (not just the clip) must appear.
+  bool passage() const { return first >= 0; }
+  /// Whether both ask for the same frames (names aside).
+  bool operator==(const PlanMust& o) const {
+    return clip == o.clip && first == o.first && last == o.last;
+  }
 };
+
+/// A must clip: any segment of `clip` will do.
+inline PlanMust must_clip(int32_t clip, std::string name = "") {
+  return {clip, -1, -1, std::move(name)};
+}
+/// A must passage: frames first … last of `clip`, whole, in one segment.
+inline PlanMust must_passage(int32_t clip, int32_t first, int32_t last, std::string name = "") {
+  return {clip, first, last, std::move(name)};
+}
 
 /// The composer's plan. Every field is optional: a default plan is "as many transitions as asked,
 /// holding the start's own style, any clip".
@@ -53,10 +70,8 @@ struct ComposePlan {
   std::vector<StyleTarget> schedule;
   /// Whether each library clip may be played (empty: all may).
   std::vector<bool> allowed;
-  /// Clips that must appear in the dance (for at least one segment).
-  std::vector<int32_t> must_clips;
-  /// Passages that must appear whole.
-  std::vector<PlanPassage> must_passages;
+  /// Clips and passages that must appear, in the order the composer plays them.
+  std::vector<PlanMust> must;
 
   /// Whether `clip` may be played.
   bool allows(int32_t clip) const {
@@ -68,7 +83,7 @@ struct ComposePlan {
 /// Checks a plan against a library of clips with these frame counts: a flag per clip when
 /// `allowed` is given and at least one clip allowed, targets with a duration and a one-row style
 /// (or `own`), clips and passages in range, passages inside their clip, and nothing that must
-/// appear excluded. Errors name the field ("schedule/1", "must_passages/0").
+/// appear excluded. Errors name the field ("schedule/1", "must/0").
 Status validate_compose_plan(const ComposePlan& plan, std::span<const int32_t> frame_counts);
 
 /// The mean style of a clip's windows as a one-row target (anchor 0): per component, the mean of

@@ -64,7 +64,8 @@
 // far from [min_interval, max_interval]. Segments are min_segment … compose.max_segment frames;
 // transitions go to allowed clips (the same clip too: a small library has few others), landing
 // where a segment may start under the rule above. It starts as highest does. On mg the style term
-// is off unless compose.style_aware is set.
+// is off unless compose.style_aware is set. It plays the plan's must-appear clips and passages in
+// plan order, spread over the dance (compose_must.h), and fails, naming the one, when it cannot.
 
 #include <cstdint>
 #include <string>
@@ -174,6 +175,9 @@ struct PolicyStats {
   /// For compose: when each target of the style schedule was reached (one entry per target that
   /// began during this run).
   std::vector<TargetReach> targets;
+  /// For compose: the dance frame at which each of the plan's must-appear clips and passages
+  /// begins playing, in plan order (the ones this run played).
+  std::vector<int64_t> must_starts;
 };
 
 /// Walks `graph` from a start frame and takes `transitions` transitions; the dance ends one

@@ -8,11 +8,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <span>
 #include <string>
 #include <unordered_set>
 #include <vector>
 
 #include "core/synthesis/compose_costs.h"
+#include "core/synthesis/compose_must.h"
 #include "core/synthesis/policy_walker.h"
 
 namespace ks::policy_detail {
@@ -34,16 +36,21 @@ struct PathStep {
   double cost = 0.0;
   // This cut's terms (total: its weighted cost).
   ComposeCutTerms terms;
+  // Musts of the plan the path has played, this step's segment included.
+  int musts = 0;
   int32_t length() const { return cut - first + 1; }
 };
 
 // A long replay costs this much on top of its terms: more than any mix of the weighted terms, so
 // the composer replays a long span only when every path it sees does.
 constexpr double kLongReplayCost = 10.0;
+// Each cut still needed to reach the must being pursued costs this much: a hard constraint.
+constexpr double kMustCost = 20.0;
 
 double weighted(const ComposeWeights& w, const ComposeCutTerms& t) {
   return w.style * t.style + w.replay * t.replay + w.reuse * t.reuse + w.cut * t.cut +
-         w.velocity * t.velocity + w.length * t.length + (t.long_replay ? kLongReplayCost : 0.0);
+         w.velocity * t.velocity + w.length * t.length + (t.long_replay ? kLongReplayCost : 0.0) +
+         kMustCost * t.must;
 }
 
 // How much of a stretch of frames replays what the dance played: the recency-weighted sum, and
@@ -62,12 +69,14 @@ double length_term(int32_t length, int lo, int hi) {
 
 class Composer {
  public:
-  Composer(Walker& walker, ComposeCosts& costs)
+  Composer(Walker& walker, ComposeCosts& costs, std::vector<MustTarget> musts, int transitions)
       : w_(walker),
         g_(walker.graph()),
         o_(walker.options()),
         costs_(costs),
-        memory_(walker.graph().library->frame_counts) {}
+        memory_(walker.graph().library->frame_counts),
+        musts_(std::move(musts)),
+        transitions_(transitions) {}
 
   // Searches ahead and commits the first cut of the cheapest path.
   Status step(int remaining) {
@@ -95,17 +104,26 @@ class Composer {
   }
 
   // Ends the last segment after max(min_segment, min_interval) frames, or its kept run: the
-  // length the last cut's landing was costed with.
-  void finish() {
+  // length the last cut's landing was costed with (longer when it plays a must through). Fails
+  // when a must was not played.
+  Status finish() {
     CompositionSegment& seg = w_.last_segment();
     const int32_t v = g_.node(seg.clip, seg.first);
-    seg.last = g_.node_frame(std::min(costs_.run_end(v), v + final_length() - 1));
+    seg.last = g_.node_frame(
+        std::max(std::min(costs_.run_end(v), v + final_length() - 1), through(done_, v)));
+    note_must(seg, w_.dance_start());
+    if (done_ == static_cast<int>(musts_.size())) return Ok{};
+    const MustTarget& m = musts_[static_cast<size_t>(done_)];
+    return Error{"policy compose: " + m.must.name +
+                 " was not reached before the dance ended (a longer dance, or fewer musts, gives "
+                 "it room)"};
   }
 
   // Remembers what the dance being extended played and took before its last segment, so that
   // an extension does not replay it either.
   void remember_dance() {
     const Composition& d = w_.dance();
+    done_ = musts_played(musts_, std::span(d.segments).first(d.segments.size() - 1));
     int64_t start = 0;
     for (size_t k = 0; k + 1 < d.segments.size(); ++k) {
       memory_.play(d.segments[k], start);
@@ -152,8 +170,12 @@ class Composer {
         index < 0 ? std::vector<const PathStep*>{} : path_to(level, index);
     const int32_t first = from.next, clip = g_.node_clip(first), end = costs_.run_end(first);
     const int64_t start = index < 0 ? from.start : from.start + from.length();
-    const int32_t lo = w_.rule().earliest_exit(first);
-    const int32_t hi = std::min(end, first + o_.compose.max_segment - 1);
+    const int cut = index < 0 ? cut_ : cut_ + level + 1;  // of this run, for the children
+    const int musts = index < 0 ? done_ : from.musts;
+    // A segment from an entry of the must being pursued plays it through before it may leave.
+    const int32_t must_end = pursuing(musts, cut, first) ? through(musts, first) : -1;
+    const int32_t lo = std::max(w_.rule().earliest_exit(first), must_end);
+    const int32_t hi = std::max(std::min(end, first + o_.compose.max_segment - 1), must_end);
     std::vector<PathStep> mine;
     ReplayScan segment;
     for (int32_t v = first; v <= hi; ++v) {
@@ -165,12 +187,13 @@ class Composer {
       s.cut = v;
       s.start = start;
       s.terms.length = length_term(s.length(), o_.min_interval, o_.max_interval);
+      s.musts = musts + (plays(musts, clip, g_.node_frame(first), g_.node_frame(v)) ? 1 : 0);
       g_.for_each_transition(v, [&](int32_t k) {
         // Only into allowed clips, on a frame a segment may start at (segment_rule.h).
         if (!w_.admissible(k)) return;
         s.entry = k;
         s.next = g_.library->next_node[k];
-        cost_child(s, segment, path, last_cut, index < 0 ? 0.0 : from.cost);
+        cost_child(s, segment, path, last_cut, cut, index < 0 ? 0.0 : from.cost);
         mine.push_back(s);
       });
     }
@@ -191,7 +214,7 @@ class Composer {
   // Fills in the terms and cost of step `s` (its segment scanned in `segment`), `before` being
   // the cost of the path before it.
   void cost_child(PathStep& s, const ReplayScan& segment, const std::vector<const PathStep*>& path,
-                  bool last_cut, double before) {
+                  bool last_cut, int cut, double before) {
     const int64_t arrival = s.start + s.length();
     // The first frames it lands on are played whatever the next cut: min_segment of them, or
     // the whole last segment after the dance's last cut.
@@ -211,6 +234,7 @@ class Composer {
     s.terms.reuse =
         reuse(path, key(s.entry, s.cut), arrival, o_.compose.reuse_memory_seconds * 30.0);
     costs_.cut_terms(s.entry, s.cut, s.terms);
+    s.terms.must = must_term(s.musts, cut + 1, s.next);
     s.terms.total = weighted(o_.compose.weights, s.terms);
     s.cost = before + s.terms.total;
   }
@@ -281,7 +305,10 @@ class Composer {
 
   void commit(const PathStep& s) {
     const int32_t clip = g_.node_clip(s.first);
-    memory_.play({clip, g_.node_frame(s.first), g_.node_frame(s.cut)}, s.start);
+    const CompositionSegment played{clip, g_.node_frame(s.first), g_.node_frame(s.cut)};
+    note_must(played, s.start);
+    ++cut_;
+    memory_.play(played, s.start);
     memory_.take(key(s.entry, s.cut), s.start + s.length());
     w_.commit_choice({s.entry, s.cut, g_.score(s.entry)});
     w_.stats.cut_terms.push_back(s.terms);
@@ -299,6 +326,43 @@ class Composer {
                  " frames to play"};
   }
 
+  // Whether must `k` (if any is left) is pursued at cut `cut` of the run from a segment starting
+  // at `node`: from its due cut, or earlier when the cuts left would not reach it otherwise.
+  bool pursuing(int k, int cut, int32_t node) const {
+    if (k >= static_cast<int>(musts_.size())) return false;
+    const MustTarget& m = musts_[static_cast<size_t>(k)];
+    const int64_t later = 2 * (static_cast<int64_t>(musts_.size()) - k - 1);  // for the others
+    return cut >= m.due || transitions_ - cut <= int64_t{m.hops[node]} + later + 1;
+  }
+
+  // The node a segment starting at entry `node` of must `k` plays through, or −1.
+  int32_t through(int k, int32_t node) const {
+    if (k >= static_cast<int>(musts_.size())) return -1;
+    const MustTarget& m = musts_[static_cast<size_t>(k)];
+    return m.entry(node) ? std::max(m.through, node) : -1;
+  }
+
+  // Whether must `k` (if any is left) is played by a segment of `clip`, frames first … last.
+  bool plays(int k, int32_t clip, int32_t first, int32_t last) const {
+    return k < static_cast<int>(musts_.size()) &&
+           plays_must(musts_[static_cast<size_t>(k)], clip, first, last);
+  }
+
+  // The cuts from a segment starting at `node` to must `k` while it is pursued, 0 otherwise.
+  double must_term(int k, int cut, int32_t node) const {
+    if (!pursuing(k, cut, node)) return 0.0;
+    const int32_t hops = musts_[static_cast<size_t>(k)].hops[node];
+    return hops == kUnreachable ? 1e3 : hops;
+  }
+
+  // Records a committed segment that plays the next must.
+  void note_must(const CompositionSegment& seg, int64_t start) {
+    if (!plays(done_, seg.clip, seg.first, seg.last)) return;
+    const MustTarget& m = musts_[static_cast<size_t>(done_)];
+    w_.stats.must_starts.push_back(start + (m.must.passage() ? m.first_played - seg.first : 0));
+    ++done_;
+  }
+
   // Length of the segment after the dance's last cut (see finish()).
   int32_t final_length() const { return std::max(o_.min_segment, o_.min_interval); }
 
@@ -309,6 +373,10 @@ class Composer {
   ComposeMemory memory_;
   std::vector<std::vector<PathStep>> levels_;
   int remaining_ = 0;
+  std::vector<MustTarget> musts_;
+  int transitions_ = 0;  // cuts of this run
+  int cut_ = 0;          // cuts committed in this run
+  int done_ = 0;         // musts played, in order
 };
 
 }  // namespace
@@ -317,13 +385,17 @@ Status run_compose(Walker& walker, int transitions) {
   Result<ComposeCosts> costs = ComposeCosts::make(walker.graph(), walker.table(), walker.options(),
                                                   walker.dance().segments.back().clip);
   if (!costs) return costs.error();
-  Composer composer(walker, *costs);
+  Result<std::vector<MustTarget>> musts =
+      make_must_targets(walker.graph(), walker.rule(), walker.options().plan,
+                        walker.options().compose.max_segment, transitions);
+  if (!musts) return musts.error();
+  Composer composer(walker, *costs, std::move(*musts), transitions);
   composer.remember_dance();
   composer.note_start();
   for (int n = 0; n < transitions; ++n) {
     if (Status s = composer.step(transitions - n); !s) return s;
   }
-  composer.finish();
+  if (Status s = composer.finish(); !s) return s;
   const int64_t end = walker.dance_start() + walker.options().max_interval;
   for (const ScheduledTarget& t : costs->targets()) {
     if (t.reach.begin < end) walker.stats.targets.push_back(t.reach);

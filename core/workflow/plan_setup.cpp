@@ -258,14 +258,17 @@ Status resolve_must(const PlanSpec& plan, const CachedAnalysis& a, ComposePlan& 
     if (Status s = check_playable(plan, a, *clip, json_child(ptr, "clip"), "the must clip"); !s) {
       return s;
     }
+    const std::string name = ptr + " (" + m.clip;
     if (!m.frames) {
-      out.must_clips.push_back(*clip);
+      out.must.push_back(must_clip(*clip, name + ")"));
       continue;
     }
     for (auto [frame, key] : {std::pair{m.frames->from, "from"}, std::pair{m.frames->to, "to"}}) {
       if (Status s = check_frame(a, *clip, frame, json_child(ptr, key)); !s) return s;
     }
-    out.must_passages.push_back({*clip, m.frames->from, m.frames->to});
+    out.must.push_back(must_passage(*clip, m.frames->from, m.frames->to,
+                                    name + ", frames " + std::to_string(m.frames->from) + " to " +
+                                        std::to_string(m.frames->to) + ")"));
   }
   return Ok{};
 }

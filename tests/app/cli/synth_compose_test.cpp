@@ -59,3 +59,20 @@ TEST_CASE("synth on the CMU library replays no span of over 2 s within 30 s, or 
     if (longest > 60) CHECK(test::contains(r.out, "note: "));
   }
 }
+
+TEST_CASE("synth says when the library is small for the dance, and only then") {
+  KS_REQUIRE_CMU();
+  for (const char* cuts : {"4", "60"}) {
+    CAPTURE(cuts);
+    const std::string out = test::temp_path("synth_small.json");
+    const test::CommandResult r =
+        test::run_cli({"synth", test::cmu_library(), "--transitions", cuts, "-o", out});
+    REQUIRE(r.exit_code == 0);
+    const nlohmann::json j = nlohmann::json::parse(test::read_text(out));
+    std::filesystem::remove(out);
+    // Small: the graph keeps less motion than the dance plays, so some must play twice.
+    const bool small = j["stats"]["graph_scc_frames"] < j["frames"];
+    CHECK(small == (std::string(cuts) == "60"));  // 4 cuts play ~12 s of the graph's ~58 s
+    CHECK(test::contains(r.out, "note: the library is small for this dance") == small);
+  }
+}

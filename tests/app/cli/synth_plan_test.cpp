@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -97,6 +98,44 @@ TEST_CASE("synth --plan: compose keeps out of excluded clips and reports its sch
   std::filesystem::remove(plan);
 }
 
+TEST_CASE("synth --plan: compose plays a must passage whole and says where it begins") {
+  KS_REQUIRE_CMU();
+  const std::string plan = plan_file("synth_plan_must.json", R"({"transitions": 12,
+      "must": [{"clip": "01_03", "from": 400, "to": 560}]})");
+  const std::string out = test::temp_path("synth_plan_must_out.json");
+  const test::CommandResult r =
+      test::run_cli({"synth", test::cmu_library(), "--plan", plan, "-o", out});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  std::ifstream in(out);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  // Brute force over the segments: the first that plays frames 400-560 of 01_03 in one piece.
+  int64_t start = 0, found = -1;
+  for (const nlohmann::json& s : j["segments"]) {
+    const int64_t first = s["first"], last = s["last"];
+    if (found < 0 && s["name"] == "01_03" && first <= 400 && last >= 560) {
+      found = start + (400 - first);
+    }
+    start += last - first + 1;
+  }
+  REQUIRE(found >= 0);
+  REQUIRE(j["stats"]["musts"].size() == 1);
+  CHECK(j["stats"]["musts"][0]["name"] == "/must/0 (01_03, frames 400 to 560)");
+  CHECK(j["stats"]["musts"][0]["dance_frame"] == found);
+  char line[128];
+  std::snprintf(line, sizeof line, "must /must/0 (01_03, frames 400 to 560) plays from %.2f s\n",
+                static_cast<double>(found) / 30.0);
+  CHECK(test::contains(r.out, line));
+  // 01_01 has 688 frames at 30 fps: windows are centred on frames 17 to 670 only.
+  const std::string outside = plan_file("synth_plan_must_outside.json",
+                                        R"({"must": [{"clip": "01_01", "from": 0, "to": 10}]})");
+  CHECK(test::contains(plan_failure(outside),
+                       "policy compose: /must/0 (01_01, frames 0 to 10): the "
+                       "graph plays only frames 17 to 670 of the clip (those "
+                       "with a whole window)\n"));
+  for (const std::string& f : {plan, out, outside}) std::filesystem::remove(f);
+}
+
 TEST_CASE("synth --plan: the plan's blends reach the project") {
   KS_REQUIRE_CMU();
   const std::string plan = plan_file(
@@ -136,8 +175,9 @@ TEST_CASE("synth --plan: bad plans exit 1 with one line naming the file and the 
       {R"({"policy": "highest", "schedule": [{"own": true, "seconds": 5}]})",
        "/schedule: the highest policy does not compose a style schedule (the compose policy "
        "does)"},
-      {R"({"must": [{"clip": "01_03"}]})",
-       "/must: the compose policy does not compose must-appear clips and passages yet"},
+      {R"({"policy": "random", "must": [{"clip": "01_03"}]})",
+       "/must: the random policy does not compose must-appear clips and passages (the compose "
+       "policy does)"},
   };
   for (const auto& [text, message] : cases) {
     CAPTURE(text);

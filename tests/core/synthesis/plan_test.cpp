@@ -79,8 +79,7 @@ TEST_CASE("validate_compose_plan: the default plan and a full plan are valid") {
   example.name = "example take.bvh";
   p.schedule.push_back(example);  // an example outside the library has no clip
   p.allowed = {true, true, false};
-  p.must_clips = {0, 1};
-  p.must_passages = {{1, 0, 199}, {0, 40, 40}};
+  p.must = {must_clip(0), must_clip(1), must_passage(1, 0, 199), must_passage(0, 40, 40)};
   CHECK(validate_compose_plan(p, frames).ok());
   CHECK(p.allows(0));
   CHECK_FALSE(p.allows(2));
@@ -120,24 +119,23 @@ TEST_CASE("validate_compose_plan: schedule targets") {
 
 TEST_CASE("validate_compose_plan: clips and passages that must appear") {
   ComposePlan p;
-  p.must_clips = {0, 3};
-  CHECK(error_of(p) == "must_clips/1: clip 3 is not in the library (3 clips)");
-  p.must_clips = {2};
+  p.must = {must_clip(0), must_clip(3)};
+  CHECK(error_of(p) == "must/1: clip 3 is not in the library (3 clips)");
+  p.must = {must_clip(2)};
   p.allowed = {true, true, false};
-  CHECK(error_of(p) == "must_clips/0: the clip is excluded");
-  p.must_clips.clear();
-  p.must_passages = {{0, 0, 10}, {-1, 0, 10}};
-  CHECK(error_of(p) == "must_passages/1: clip -1 is not in the library (3 clips)");
-  p.must_passages = {{2, 0, 10}};
-  CHECK(error_of(p) == "must_passages/0: the clip is excluded");
+  CHECK(error_of(p) == "must/0: the clip is excluded");
+  p.must = {must_passage(0, 0, 10), must_passage(-1, 0, 10)};
+  CHECK(error_of(p) == "must/1: clip -1 is not in the library (3 clips)");
+  p.must = {must_passage(2, 0, 10)};
+  CHECK(error_of(p) == "must/0: the clip is excluded");
   p.allowed.clear();
-  p.must_passages = {{2, -1, 10}};
-  CHECK(error_of(p) == "must_passages/0: frames -1 to 10 are not inside the clip (50 frames)");
-  p.must_passages = {{2, 11, 10}};
-  CHECK(error_of(p) == "must_passages/0: frames 11 to 10 are not inside the clip (50 frames)");
-  p.must_passages = {{2, 0, 50}};
-  CHECK(error_of(p) == "must_passages/0: frames 0 to 50 are not inside the clip (50 frames)");
-  p.must_passages = {{2, 0, 49}};  // the whole clip
+  p.must = {must_passage(2, -1, 10)};
+  CHECK(error_of(p) == "must/0: frames -1 to 10 are not inside the clip (50 frames)");
+  p.must = {must_passage(2, 11, 10)};
+  CHECK(error_of(p) == "must/0: frames 11 to 10 are not inside the clip (50 frames)");
+  p.must = {must_passage(2, 0, 50)};
+  CHECK(error_of(p) == "must/0: frames 0 to 50 are not inside the clip (50 frames)");
+  p.must = {must_passage(2, 0, 49)};  // the whole clip
   CHECK(validate_compose_plan(p, std::vector<int32_t>{100, 200, 50}).ok());
 }
 

@@ -8,6 +8,8 @@
 #include <map>
 #include <numbers>
 #include <set>
+#include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -150,6 +152,84 @@ TEST_CASE("a plan's excluded clips never appear in the composed dance") {
   for (const CompositionSegment& s : c->segments) CHECK(s.clip != 1);
   plan.allowed = {false, false, false};
   CHECK_FALSE(compose(lib.graph, lib.table, o, 6).ok());
+}
+
+// Dance frame at which segment k of `c` starts.
+int64_t segment_start(const Composition& c, size_t k) {
+  int64_t t = 0;
+  for (size_t i = 0; i < k; ++i) t += c.segments[i].length();
+  return t;
+}
+
+TEST_CASE("a plan's must passages play whole and its must clips appear, in plan order") {
+  const PairLibrary lib = loop_library();
+  const ComposeGuide g(3, same_style);
+  PolicyOptions o = compose_options(g.guide);
+  // Transitions land on frames 21-201 and leave from frames up to 380, so frames 201-379 of
+  // clip 2 fit one segment only when it lands on 201 or before and leaves at 380: a segment far
+  // longer than the 80-100 frames the composer plays without a plan.
+  const auto plays = [](const CompositionSegment& s, int32_t clip, int32_t first, int32_t last) {
+    return s.clip == clip && s.first <= first && s.last >= last;
+  };
+  Result<Composition> free = compose(lib.graph, lib.table, o, 8);
+  REQUIRE(free.ok());
+  for (const CompositionSegment& s : free->segments) CHECK_FALSE(plays(s, 2, 201, 379));
+  ComposePlan plan;
+  plan.must = {must_passage(2, 201, 379), must_passage(1, 150, 300), must_clip(0)};
+  o.plan = &plan;
+  PolicyStats stats;
+  Result<Composition> c = compose(lib.graph, lib.table, o, 8, &stats);
+  REQUIRE_MESSAGE(c.ok(), (c.ok() ? "" : c.error().message));
+  // Brute force: the first segment playing each must, each after the one before.
+  std::vector<int64_t> starts;
+  size_t k = 0;
+  for (const auto& [clip, first, last] : {std::tuple{2, 201, 379}, {1, 150, 300}, {0, -1, -1}}) {
+    while (k < c->segments.size() &&
+           !(first < 0 ? c->segments[k].clip == clip : plays(c->segments[k], clip, first, last))) {
+      ++k;
+    }
+    REQUIRE(k < c->segments.size());
+    starts.push_back(segment_start(*c, k) + (first < 0 ? 0 : first - c->segments[k].first));
+    ++k;
+  }
+  CHECK(stats.must_starts == starts);
+  for (const CompositionSegment& s : c->segments) CHECK(s.length() >= o.min_segment);
+}
+
+TEST_CASE("a must the graph cannot play, or the dance cannot reach, is an error naming it") {
+  const PairLibrary lib = loop_library();
+  const ComposeGuide g(3, same_style);
+  PolicyOptions o = compose_options(g.guide);
+  ComposePlan plan;
+  o.plan = &plan;
+  const auto error = [&](int transitions) {
+    Result<Composition> c = compose(lib.graph, lib.table, o, transitions);
+    return c.ok() ? std::string("(composed)") : c.error().message;
+  };
+  // 400-frame clips have windows centred on frames 17-382 only.
+  plan.must = {must_passage(2, 0, 10, "P")};
+  CHECK(error(6) ==
+        "policy compose: P: the graph plays only frames 17 to 382 of the clip (those "
+        "with a whole window)");
+  // Only frames 26-380 are in the graph (its strongly connected part): the last transitions leave
+  // from 380, and the earliest landing from a frame that can itself be reached is 26 (from frame
+  // 205 to 205 - 180 = 25, the next segment starting one after it; a landing on frame i + 1 from
+  // frame i <= 200 needs frame i reached first). So frames 100-382 (395 clamped to the windows)
+  // and 25-300 cannot play whole.
+  plan.must = {must_passage(2, 100, 395, "Q")};
+  CHECK(error(6) == "policy compose: Q: no segment can play it whole at these thresholds: frame "
+                    "381 is not in the graph");
+  plan.must = {must_passage(2, 25, 300, "R")};
+  CHECK(error(6) == "policy compose: R: no segment can play it whole at these thresholds: frame "
+                    "25 is not in the graph");
+  plan.must = {must_passage(2, 26, 380, "S")};  // the whole kept run: fine
+  CHECK(error(6) == "(composed)");
+  // One cut cannot play two passages in two other clips.
+  plan.must = {must_passage(1, 100, 200, "A"), must_passage(2, 100, 200, "B")};
+  CHECK(error(1) ==
+        "policy compose: B was not reached before the dance ended (a longer dance, or "
+        "fewer musts, gives it room)");
+  CHECK(error(4) == "(composed)");
 }
 
 TEST_CASE("a style target leads the dance into the clips of that style, on time") {

@@ -221,8 +221,11 @@ TEST_CASE("resolve_plan: a good plan on the CMU files") {
   CHECK(c.schedule[2].own);
   CHECK(c.schedule[2].style.rows() == 0);
   CHECK(c.schedule[2].frames == 300);
-  CHECK(c.must_clips == std::vector<int32_t>{1});
-  CHECK(c.must_passages == std::vector<PlanPassage>{{2, 10, 40}});
+  REQUIRE(c.must.size() == 2);
+  CHECK(c.must[0] == must_clip(1));
+  CHECK(c.must[0].name == "/must/0 (01_03)");
+  CHECK(c.must[1] == must_passage(2, 10, 40));
+  CHECK(c.must[1].name == "/must/1 (Boxing_Toes, frames 10 to 40)");
   const PlanSettings& s = r->settings;
   CHECK(s.dance.policy.kind == PolicyKind::random);
   CHECK(s.dance.policy.seed == 9);
