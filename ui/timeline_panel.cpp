@@ -199,15 +199,26 @@ void alternatives_list(const TimelineView& view, TimelineRequest& request) {
         !alt.current) {
       request.pick = static_cast<int>(i);
     }
-    hover_tip(alt.current ? "The cut the dance takes now."
-                          : "Take this cut instead: the dance up to here stays, and the rest is "
-                            "composed anew from it (Ctrl+Z takes it back).");
+    if (!alt.current) {
+      hover_tip(
+          "Take this cut instead: the dance up to here stays, and the rest is composed anew "
+          "from it (Ctrl+Z takes it back).");
+    } else {
+      std::string tip = "The cut the dance takes now.";
+      if (!alt.kept) {
+        tip +=
+            " The graph as set now no longer keeps it (the sliders moved since it was taken); "
+            "the dance still plays it.";
+      }
+      if (alt.terms) tip += "\nThe composer chose it for: " + describe_terms(*alt.terms) + ".";
+      hover_tip(tip.c_str());
+    }
     ImGui::TableSetColumnIndex(1);
     ImGui::Text("frame %d (%+d)", alt.src_frame, alt.src_frame - a.last);
     ImGui::TableSetColumnIndex(2);
     ImGui::Text("%s frame %d", clip_name(view, alt.dst_clip), alt.dst_frame + 1);
     ImGui::TableSetColumnIndex(3);
-    ImGui::Text("%.3f", alt.score);
+    ImGui::Text(alt.kept ? "%.3f" : "%.3f (not kept now)", alt.score);
   }
   ImGui::EndTable();
 }

@@ -5,9 +5,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "core/graph/motion_graph.h"
+#include "core/synthesis/compose_options.h"
 
 namespace ks::ui {
 
@@ -43,11 +46,23 @@ struct TransitionAlternative {
   float score = 0.0f;
   /// True for the transition the dance takes now.
   bool current = false;
+  /// Whether the graph as set now keeps it (false only for the current transition, listed even
+  /// when the sliders have moved since it was taken).
+  bool kept = true;
+  /// For the current transition when the composer chose it: why, its cost terms.
+  std::optional<ComposeCutTerms> terms;
 };
+
+/// The composer's terms of a cut in one line, e.g. "style 0.12, replay 0.00, reuse 0.00, cut 0.31,
+/// velocity 0.00, length 0.00: cost 0.28" (with ", long replay" and the cuts still needed to a
+/// must when they count).
+std::string describe_terms(const ComposeCutTerms& terms);
 
 /// The kept transitions out of frames [max(earliest, src − window), src + window] of the source
 /// clip, best score first; equal scores go to the source frame nearest the cut, then to the
-/// earlier entry. Empty when the graph has no kept node there.
+/// earlier entry. The current transition (query.current_row) is always listed, within the limit
+/// and in its place by score, even when the graph as set now no longer keeps it (then marked
+/// not kept). Empty when there is neither a kept transition there nor a current one.
 std::vector<TransitionAlternative> rank_alternatives(const MotionGraph& graph,
                                                      const AlternativeQuery& query);
 

@@ -89,6 +89,7 @@ Status DanceComposer::generate(const PolicyOptions& options, int transitions) {
   if (!dance) return dance.error();
   if (Status s = editor_->set(std::move(dance->composition)); !s) return s;
   dance_changed();
+  terms_.assign(dance->stats.cut_terms.begin(), dance->stats.cut_terms.end());
   return Ok{};
 }
 
@@ -113,6 +114,9 @@ Status DanceComposer::regenerate_from(int64_t frame, const PolicyOptions& option
   }
   const int32_t played = keep == at.segment ? at.frame - from.first + 1 : 0;
   const int more = std::max(transitions - keep, 1);
+  std::vector<std::optional<ComposeCutTerms>> terms(
+      terms_.begin(), terms_.begin() + std::min<size_t>(keep, terms_.size()));
+  terms.resize(static_cast<size_t>(keep));
   const Status s = editor_->edit([&](Composition& d) -> Status {
     d.segments.resize(static_cast<size_t>(keep) + 1);
     d.transitions.resize(static_cast<size_t>(keep));
@@ -122,13 +126,17 @@ Status DanceComposer::regenerate_from(int64_t frame, const PolicyOptions& option
       first.max_interval = played + (options.max_interval - options.min_interval);
       first.min_interval = played;
     }
-    if (Status step = extend_composition(graph, *table_, first, 1, d); !step) {
+    PolicyStats stats;
+    if (Status step = extend_composition(graph, *table_, first, 1, d, &stats); !step) {
       return step;
     }
+    terms.insert(terms.end(), stats.cut_terms.begin(), stats.cut_terms.end());
     if (more == 1) return Ok{};
-    return extend_composition(graph, *table_, options, more - 1, d);
+    Status rest = extend_composition(graph, *table_, options, more - 1, d, &stats);
+    terms.insert(terms.end(), stats.cut_terms.begin(), stats.cut_terms.end());
+    return rest;
   });
-  if (s) dance_changed();
+  if (s) composed(std::move(terms));
   return s;
 }
 
@@ -143,6 +151,9 @@ Status DanceComposer::take_alternative(int cut, const ui::TransitionAlternative&
     return Error{"no such transition"};
   }
   const int more = static_cast<int>(now.transitions.size()) - cut - 1;
+  std::vector<std::optional<ComposeCutTerms>> terms(
+      terms_.begin(), terms_.begin() + std::min<size_t>(static_cast<size_t>(cut), terms_.size()));
+  terms.resize(static_cast<size_t>(cut) + 1);  // the picked cut: the user's, not the composer's
   const Status s = editor_->edit([&](Composition& d) -> Status {
     d.segments.resize(static_cast<size_t>(cut) + 1);
     d.transitions.resize(static_cast<size_t>(cut));
@@ -151,9 +162,12 @@ Status DanceComposer::take_alternative(int cut, const ui::TransitionAlternative&
         transition_from_candidate(*table_, alternative.row, alternative.score);
     d.transitions.push_back(t);
     d.segments.push_back({t.dst_clip, t.dst_frame + 1, t.dst_frame + 1});
-    return extend_composition(walked(), *table_, options, more, d);
+    PolicyStats stats;
+    Status rest = extend_composition(walked(), *table_, options, more, d, &stats);
+    terms.insert(terms.end(), stats.cut_terms.begin(), stats.cut_terms.end());
+    return rest;
   });
-  if (s) dance_changed();
+  if (s) composed(std::move(terms));
   return s;
 }
 
@@ -189,11 +203,22 @@ std::vector<ui::TransitionAlternative> DanceComposer::alternatives(int cut) cons
   query.src_frame = t.src_frame;
   query.earliest_frame = before.first;
   query.current_row = t.candidate_row;
-  return ui::rank_alternatives(walked(), query);
+  std::vector<ui::TransitionAlternative> out = ui::rank_alternatives(walked(), query);
+  const size_t k = static_cast<size_t>(cut);
+  for (ui::TransitionAlternative& a : out) {
+    if (a.current && k < terms_.size()) a.terms = terms_[k];
+  }
+  return out;
+}
+
+void DanceComposer::composed(std::vector<std::optional<ComposeCutTerms>> terms) {
+  dance_changed();
+  terms_ = std::move(terms);
 }
 
 void DanceComposer::dance_changed() {
   ++dance_version_;
+  terms_.clear();
   const Composition& c = composition();
   starts_ = segment_start_frames(c);
   dance_.reset();

@@ -106,11 +106,14 @@ class DanceComposer {
   /// Increases whenever the dance changes (edit, undo, redo, new library).
   int dance_version() const { return dance_version_; }
 
-  /// The ranked alternatives at cut `cut` of the dance in the walked graph.
+  /// The ranked alternatives at cut `cut` of the dance in the walked graph; the current one
+  /// carries the composer's terms when it chose that cut.
   std::vector<ui::TransitionAlternative> alternatives(int cut) const;
 
  private:
   void dance_changed();
+  // A dance composed by an edit, with the composer's terms of its cuts.
+  void composed(std::vector<std::optional<ComposeCutTerms>> terms);
 
   std::shared_ptr<const CachedAnalysis> analysis_;
   std::vector<Clip> clips_;
@@ -130,6 +133,9 @@ class DanceComposer {
   std::optional<Clip> dance_;
   std::string bake_error_;
   int dance_version_ = 0;
+  // The composer's terms of each cut of the dance, when the composer chose it in this session
+  // (none for a cut the user picked, a paper policy's, or one restored by undo or from a file).
+  std::vector<std::optional<ComposeCutTerms>> terms_;
 };
 
 /// A composer made ready from a finished analysis, off the UI thread (see prepare_composer).

@@ -21,7 +21,7 @@ ks::Candidate row(int a, int i, int b, int j, float p) {
 struct Graph {
   ks::CandidateTable table;
   ks::MotionGraph graph;
-  Graph() {
+  explicit Graph(double t_mg = 0.9) {
     table.push_back(row(0, 60, 1, 40, 0.95f));   // row 0
     table.push_back(row(0, 62, 1, 50, 0.95f));   // row 1: ties with row 0, nearer frame 62
     table.push_back(row(0, 62, 1, 60, 0.97f));   // row 2: the best
@@ -30,7 +30,7 @@ struct Graph {
     table.push_back(row(1, 150, 0, 30, 0.93f));  // row 5: the way back
     ks::GraphParams p;
     p.method = ks::GraphMethod::mg;
-    p.t_mg = 0.9;
+    p.t_mg = t_mg;
     const std::vector<int32_t> frames{200, 200};
     auto built = ks::build_motion_graph(table, frames, p);
     REQUIRE(built.ok());
@@ -100,4 +100,31 @@ TEST_CASE("the earliest frame and the limit cut the list, keeping the current tr
   CHECK(alts[0].row == 2);
   CHECK(alts[1].row == 3);
   CHECK(alts[1].current);
+}
+
+TEST_CASE("the current transition is listed even when the graph as set now drops it") {
+  // At T_MG 0.92 row 3 (P 0.91, frame 70 to clip 1) is dropped; frames 31-100 of clip 0 stay in
+  // the graph by rows 0-2, 4 and 5.
+  const Graph g(0.92);
+  ks::ui::AlternativeQuery q;
+  q.src_clip = 0;
+  q.src_frame = 70;
+  q.window = 10;
+  q.current_row = 3;
+  auto alts = ks::ui::rank_alternatives(g.graph, q);
+  REQUIRE(alts.size() == 4);  // rows 2, 1, 0 kept (frames 60-62), then the current row 3
+  CHECK(alts[0].row == 2);
+  CHECK(alts[3].row == 3);
+  CHECK(alts[3].current);
+  CHECK_FALSE(alts[3].kept);
+  CHECK(alts[3].score == doctest::Approx(0.91f));
+  CHECK(alts[3].src_frame == 70);
+  CHECK(alts[3].dst_clip == 1);
+  CHECK(alts[3].dst_frame == 80);
+  for (size_t i = 0; i < 3; ++i) CHECK(alts[i].kept);
+  q.limit = 2;  // still in the list, in the last place
+  alts = ks::ui::rank_alternatives(g.graph, q);
+  REQUIRE(alts.size() == 2);
+  CHECK(alts[1].row == 3);
+  CHECK_FALSE(alts[1].kept);
 }

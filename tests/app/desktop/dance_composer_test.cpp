@@ -3,6 +3,7 @@
 // generated and baked, and regenerating, taking an alternative, undo and redo behave.
 
 #include "app/desktop/dance_composer.h"
+#include "core/workflow/library_view.h"
 
 #include <doctest/doctest.h>
 
@@ -18,6 +19,7 @@ struct ComposerFixture {
   std::shared_ptr<const ks::CachedAnalysis> analysis;
   std::vector<ks::LoadedClip> loaded;
   std::vector<std::string> paths;
+  std::vector<ks::CanonicalMotion> canonical;  // in analysis order
 
   ComposerFixture() {
     // Loaded in the other order from the analysis, so matching by path is exercised.
@@ -29,6 +31,10 @@ struct ComposerFixture {
     cached->clips = result->clips;
     cached->candidates = result->candidates;
     cached->recipe = ks::make_recipe(files, {});
+    cached->style_stats = result->style_stats;
+    cached->distance_min = result->distance_min;
+    cached->distance_max = result->distance_max;
+    canonical = result->canonical;
     analysis = cached;
     for (auto it = files.rbegin(); it != files.rend(); ++it) {
       auto clip = ks::load_clip(*it);
@@ -225,4 +231,58 @@ TEST_CASE("preparing a composer off the UI thread: graphs and a first dance, or 
   CHECK(ready.composer->has_library());
   CHECK_FALSE(ready.composer->has_graphs());
   CHECK_FALSE(ready.error.empty());
+}
+
+TEST_CASE("the current cut's alternative says why the composer chose it, until it is not its") {
+  const std::unique_ptr<DanceComposer> composer = composer_fixture().ready();
+  DanceComposer& c = *composer;
+  // The composer reads the library's style guide (the desktop's desk will make it).
+  const ks::LibraryView view{"fixture", composer_fixture().analysis.get(),
+                             composer_fixture().canonical};
+  ks::Result<ks::StyleGuide> guide = ks::make_library_guide(view);
+  REQUIRE(guide.ok());
+  ks::PolicyOptions o;
+  o.kind = ks::PolicyKind::compose;
+  o.guide = &*guide;
+  REQUIRE(c.generate(o, 4).ok());
+  // The terms of cut k are the ones the composer's run reported for it.
+  const auto current = [&](int cut) {
+    for (const auto& a : c.alternatives(cut)) {
+      if (a.current) return a;
+    }
+    FAIL("no current transition listed at cut " << cut);
+    return ks::ui::TransitionAlternative{};
+  };
+  for (int cut = 0; cut < 4; ++cut) REQUIRE(current(cut).terms.has_value());
+  // Picking another transition at cut 1: the user chose it, the composer chose the rest.
+  const ks::ui::TransitionAlternative* other = nullptr;
+  const auto alternatives = c.alternatives(1);
+  for (const auto& a : alternatives) {
+    if (!a.current) other = &a;
+  }
+  REQUIRE(other != nullptr);
+  REQUIRE(c.take_alternative(1, *other, o).ok());
+  CHECK(current(0).terms.has_value());
+  CHECK_FALSE(current(1).terms.has_value());
+  CHECK(current(2).terms.has_value());
+  // A paper policy's dance has none, and neither has one brought back by undo.
+  REQUIRE(c.undo());
+  CHECK_FALSE(current(0).terms.has_value());
+  o.kind = ks::PolicyKind::highest;
+  REQUIRE(c.generate(o, 4).ok());
+  CHECK_FALSE(current(0).terms.has_value());
+}
+
+TEST_CASE("a cut's terms in one line") {
+  ks::ComposeCutTerms t;
+  t.style = 0.125;
+  t.cut = 0.31;
+  t.total = 0.28;
+  CHECK(ks::ui::describe_terms(t) ==
+        "style 0.12, replay 0.00, reuse 0.00, cut 0.31, velocity 0.00, length 0.00: cost 0.28");
+  t.long_replay = true;
+  t.must = 2;
+  CHECK(ks::ui::describe_terms(t) ==
+        "style 0.12, replay 0.00, reuse 0.00, cut 0.31, velocity "
+        "0.00, length 0.00, long replay, 2 cuts to a must: cost 0.28");
 }
