@@ -10,6 +10,8 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <system_error>
+#include <vector>
 
 namespace ks::test {
 
@@ -38,6 +40,24 @@ inline std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() /
           ("ks_" + std::to_string(::getpid()) + "_" + name))
       .string();
+}
+
+/// Files removed when the test program exits (caches a program makes once and shares between
+/// its test cases, so that no run leaves them behind in the temporary folder).
+struct FilesRemovedAtExit {
+  /// The files.
+  std::vector<std::string> paths;
+  ~FilesRemovedAtExit() {
+    std::error_code ignored;
+    for (const std::string& p : paths) std::filesystem::remove(p, ignored);
+  }
+};
+
+/// Removes `path` when the test program exits; returns it.
+inline const std::string& remove_at_exit(const std::string& path) {
+  static FilesRemovedAtExit files;
+  files.paths.push_back(path);
+  return path;
 }
 
 /// Whether `text` contains `part`.

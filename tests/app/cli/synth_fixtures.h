@@ -26,7 +26,7 @@ inline std::string analysed(const std::string& name, const std::vector<std::stri
   args.insert(args.end(), {"-o", path});
   const CommandResult r = run_cli(args);
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);
-  return path;
+  return remove_at_exit(path);
 }
 
 /// CMU 01_01 and 01_03 (one 31-joint skeleton, 120 fps read at 30).

@@ -35,7 +35,7 @@ const std::string& cmu_cache() {
   static const std::string path = [] {
     const std::string p = test::temp_path("analysed_cmu.ksa");
     analyse_to({test::cmu_bvh("01_01.bvh"), test::cmu_bvh("01_03.bvh")}, p);
-    return p;
+    return test::remove_at_exit(p);
   }();
   return path;
 }
