@@ -170,6 +170,9 @@ Outcome<EvalReport> run_eval(const EvalOptions& o) {
   for (const LibraryClip& c : lib.analysis.clips) r.clip_names.push_back(c.name);
   r.evaluation = std::move(*evaluated);
   derive_figures(o, *setup, r);
+  Result<StyleRank> rank = style_rank(setup->guide, guide_weights(o.params), setup->labels);
+  if (!rank) return command_failure(kEvalName, rank.error().message);
+  r.style_rank = *rank;
   r.labels = setup->labels;
   r.schedule = setup->schedule;
   r.example_frames = setup->example ? setup->example->frame_count : 0;
@@ -200,6 +203,10 @@ void print_eval(const EvalOptions& o, const EvalReport& r) {
       "%.1f %%, LMA MG* %.1f %%)\n",
       f.chance, 100 * f.edge_reduction, 100 * f.edge_reduction_kept,
       100 * f.edge_reduction_lmamg27);
+  std::printf(
+      "style rank: S to a clip's mean style puts the windows of its label at percentile %.0f "
+      "percentile (50 is chance; %lld clips)\n",
+      100 * r.style_rank.same_label, static_cast<long long>(r.style_rank.clips));
   std::printf(
       "first %lld frames of MG run 0: %lld MG / %lld LMA MG candidate transitions "
       "(%.1f %% fewer)\n",

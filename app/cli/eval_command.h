@@ -12,6 +12,7 @@
 
 #include "app/cli/command_steps.h"
 #include "core/eval/evaluation.h"
+#include "core/eval/style_rank.h"
 #include "core/graph/motion_graph.h"
 #include "core/synthesis/policy.h"
 #include "core/workflow/evaluation_setup.h"
@@ -70,6 +71,8 @@ struct EvalReport {
   double clip_window_p95 = 0.0;
   /// Mean and sample standard deviation of each method's by-example divergence.
   std::array<std::pair<double, double>, 3> divergence{};
+  /// How S to each clip's mean style ranks the windows of its label (core/eval/style_rank.h).
+  StyleRank style_rank;
 };
 
 /// Reads the arguments of `eval`; a failure is a usage error (exit 2).

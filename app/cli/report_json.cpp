@@ -171,6 +171,7 @@ std::string eval_json(const EvalOptions& o, const EvalReport& r) {
       {"blend", o.blend},
       {"labels", labels_json(r)},
       {"chance_same_label_share", r.figures.chance},
+      {"style_rank", {{"same_label", r.style_rank.same_label}, {"clips", r.style_rank.clips}}},
       {"mg", method_json(m[0], r.labels)},
       {"lmamg", method_json(m[1], r.labels)},
       {"lmamg27", has27 ? method_json(m[2], r.labels) : nullptr},

@@ -119,6 +119,8 @@ void check_cmu_json(const nlohmann::json& j) {
   CHECK(reduction <= 1.0);
   // Two walk clips and one box clip: same-label ordered pairs 2·1 of 3·2 → 1/3.
   CHECK(j["chance_same_label_share"].get<double>() == doctest::Approx(1.0 / 3.0));
+  // The style rank scores the two walk clips (the box clip has no other clip of its label).
+  CHECK(j["style_rank"]["clips"] == 2);
   CHECK(j["labels"]["count"] == 2);
   CHECK(j["labels"]["unmatched_entries"] == nlohmann::json::array({"none.bvh"}));
   CHECK(j["labels"]["unused_distance_labels"] == nlohmann::json::array({"jump"}));
