@@ -12,12 +12,10 @@
 #include "core/base/result.h"
 #include "core/graph/motion_graph.h"
 #include "core/synthesis/composition.h"
+#include "core/synthesis/dance_length.h"
 #include "core/synthesis/policy.h"
 
 namespace ks {
-
-/// The most transitions one dance may have.
-inline constexpr int kMaxDanceTransitions = 1000000;
 
 /// The longest dance, in seconds (a day).
 inline constexpr double kMaxDanceSeconds = 24.0 * 3600.0;
@@ -45,18 +43,6 @@ struct ComposedDance {
 
 /// The frames of a dance of `seconds` seconds at 30 fps: round(seconds × 30), at least one.
 int64_t dance_frames(double seconds);
-
-/// Keeps the first `frames` frames (≥ 1) of a dance: later segments and their cuts are dropped
-/// and the last one kept is shortened. A shorter dance is left as it is.
-void truncate_composition(Composition& composition, int64_t frames);
-
-/// When the last segment of a dance of several is shorter than `min_segment` frames (as a cut to
-/// a number of frames may leave it), drops it and its cut and lets the segment before it play on
-/// through its clip for as many frames (nothing needs the graph after the last cut), as far as
-/// the clip goes: the dance then ends up to min_segment − 1 frames early. `frame_counts` are the
-/// library's.
-void end_without_sliver(Composition& composition, int min_segment,
-                        std::span<const int32_t> frame_counts);
 
 /// Walks `graph` (built from `table`) with the policy for the duration asked. Fails on a duration
 /// out of range (no transitions below 0 or above the maximum, no seconds ≤ 0 or above a day) and
