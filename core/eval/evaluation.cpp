@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/motion/joint_map.h"
+#include "core/synthesis/dance_length.h"
 
 namespace ks {
 namespace {
@@ -88,7 +89,7 @@ Status check_input(const EvaluationInput& in) {
   if (in.candidates == nullptr || in.guide == nullptr || in.costs == nullptr) {
     return Error{"evaluation: the candidate table, style guide and label costs are required"};
   }
-  if (in.runs < 1 || in.transitions < 1 || in.blend < 1) {
+  if (in.runs < 1 || (in.frames <= 0 && in.transitions < 1) || in.blend < 1) {
     return Error{"evaluation: runs, transitions and the blend window must be at least 1"};
   }
   if (in.example != nullptr && in.schedule == nullptr) {
@@ -127,7 +128,8 @@ Status build_graphs(const EvaluationInput& in, ThreadPool& pool, Evaluation& ev)
   ev.starts.resize(in.runs);
   for (int64_t r = 0; r < in.runs; ++r) {
     Result<StartFrame> s = common_start(graphs, static_cast<uint64_t>(in.seed + r), &in.policy);
-    if (!s) return Error{named(in.library_name, s.error().message)};
+    const bool given = in.policy.start_clip >= 0 && !in.start_source.empty();
+    if (!s) return Error{named(given ? in.start_source : in.library_name, s.error().message)};
     ev.starts[r] = *s;
   }
   return Ok{};
@@ -166,8 +168,11 @@ Status run_dances(const EvaluationInput& in, const PolicyOptions& policy, Thread
           o.start_clip = ev.starts[r].clip;
           o.start_frame = ev.starts[r].frame;
         }
-        Result<Composition> c = compose(ev.methods[m].graph, *in.candidates, o,
-                                        static_cast<int>(in.transitions), &ev.methods[m].stats[r]);
+        const MotionGraph& g = ev.methods[m].graph;
+        PolicyStats* stats = &ev.methods[m].stats[r];
+        Result<Composition> c =
+            in.frames > 0 ? compose_frames(g, *in.candidates, o, in.frames, stats)
+                          : compose(g, *in.candidates, o, static_cast<int>(in.transitions), stats);
         if (!c) return c.error().message;
         ev.methods[m].runs[r] = std::move(*c);
         return {};
@@ -227,6 +232,11 @@ Status score_method(const EvaluationInput& in, const std::vector<std::vector<Vec
     jumps.insert(jumps.end(), j.begin(), j.end());
   }
   m.summary = summarize_runs(m.scores, m.repetition);
+  if (const ComposePlan* plan = in.policy.plan) {
+    for (const Composition& c : m.runs) {
+      m.adherence.push_back(score_plan_adherence(c, plan->schedule, in.costs->clip_label));
+    }
+  }
   const StyleWeights weights = guide_weights(m.graph.params);
   for (const Composition& c : m.runs) {
     Result<double> d = style_drift(c, *in.guide, weights);

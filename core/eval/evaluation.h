@@ -9,6 +9,10 @@
 // start (its minimum segment length), so the methods are compared from the same start. Runs are
 // independent items on the pool, each writing its own slot, so the figures do not depend on the
 // thread count.
+//
+// With a plan (policy.plan), every run keeps to it as the policy does (its allowed clips; compose
+// its schedule), starts in its start clip (and frame) when it names one, and is scored for plan
+// adherence (plan_adherence.h).
 
 #include <array>
 #include <cstdint>
@@ -20,6 +24,7 @@
 #include "core/base/result.h"
 #include "core/eval/label_distance.h"
 #include "core/eval/metrics.h"
+#include "core/eval/plan_adherence.h"
 #include "core/eval/style_labels.h"
 #include "core/graph/motion_graph.h"
 #include "core/jobs/progress.h"
@@ -77,14 +82,19 @@ struct EvaluationInput {
   const LabelCosts* costs = nullptr;
   /// Thresholds and weights shared by the three graphs (params.method is ignored).
   GraphParams params;
-  /// The policy of the runs (its seed, start and guide are set per run).
+  /// The policy of the runs (its seed, start and guide are set per run; a start clip or frame
+  /// given here, as a plan gives them, is kept by every run's common start). policy.plan, when set,
+  /// is the plan every run follows and is scored against.
   PolicyOptions policy;
   /// How the policy is walked (protocol_policy is applied to `policy`).
   EvaluationProtocol protocol = EvaluationProtocol::product;
   /// Runs per method, ≥ 1.
   int64_t runs = 3;
-  /// Transitions per run, ≥ 1.
+  /// Transitions per run, ≥ 1 (unless `frames` is set).
   int64_t transitions = 1000;
+  /// When > 0, every run is a dance of this many frames instead (compose_frames, as a plan with a
+  /// length in seconds asks) and `transitions` is not read.
+  int64_t frames = 0;
   /// Seed of run 0 (run r uses seed + r).
   int64_t seed = 1;
   /// Blend window in frames (the smoothness figure's).
@@ -101,6 +111,9 @@ struct EvaluationInput {
   const CancelFlag* cancel = nullptr;
   /// The library's name, put before messages about it ("lib.ksa: ...").
   std::string library_name;
+  /// Put instead before messages about a start clip or frame given in `policy` (a plan's
+  /// "p.json: /start"); empty: the library's name.
+  std::string start_source;
   /// The example's name, put before messages about it.
   std::string example_name;
 };
@@ -129,6 +142,8 @@ struct MethodEvaluation {
   std::vector<double> drift;
   /// By-example divergence of each run (empty without an example).
   std::vector<double> divergence;
+  /// Plan adherence of each run (empty without a plan).
+  std::vector<PlanAdherence> adherence;
   /// Transitions scored for each run's divergence.
   std::vector<int64_t> divergence_scored;
 };

@@ -204,8 +204,9 @@ struct StartFrame {
 /// A seeded random frame that every graph of `graphs` kept: a uniformly drawn clip among those
 /// with such a frame, then a uniform frame of it. With `policy`, the frame must also be one where
 /// a segment of that policy may start in every graph (its minimum segment length and plan, see
-/// segment_rule.h). All graphs must come from one library. Fails when no frame qualifies in all
-/// of them.
+/// segment_rule.h). When `policy` names a start clip, the frame is drawn in that clip (and is its
+/// start frame when one is given, as a plan's start gives them). All graphs must come from one
+/// library. Fails when no frame qualifies in all of them.
 Result<StartFrame> common_start(std::span<const MotionGraph* const> graphs, uint64_t seed,
                                 const PolicyOptions* policy = nullptr);
 

@@ -220,6 +220,44 @@ TEST_CASE("the common start is kept in every graph, seeded and reproducible") {
   CHECK(none.error().message.find("61 frames") != std::string::npos);
 }
 
+TEST_CASE("a common start given by the policy: drawn in its clip, or its frame when given") {
+  const MotionGraph mg = graph(GraphMethod::mg);
+  const MotionGraph lma = graph(GraphMethod::lmamg);
+  const MotionGraph* both[] = {&mg, &lma};
+  // Segments of 30 frames may start at frames 21 … 41 of clip 1 in both graphs (see above).
+  PolicyOptions policy;
+  policy.start_clip = 1;
+  for (uint64_t seed = 0; seed < 20; ++seed) {
+    Result<StartFrame> s = common_start(both, seed, &policy);
+    REQUIRE(s.ok());
+    CHECK(s->clip == 1);
+    CHECK(s->frame >= 21);
+    CHECK(s->frame <= 41);
+  }
+  policy.start_frame = 30;
+  Result<StartFrame> given = common_start(both, 5, &policy);
+  REQUIRE(given.ok());
+  CHECK(given->clip == 1);
+  CHECK(given->frame == 30);
+  policy.start_frame = 42;  // kept, but fewer than 30 frames before the clip's last exit at 70
+  Result<StartFrame> late = common_start(both, 5, &policy);
+  REQUIRE_FALSE(late.ok());
+  CHECK(late.error().message ==
+        "eval: frame 42 of start clip 1 cannot start a segment of 30 frames in every graph");
+  // A plan that leaves clip 1 out: clips 0 and 2 still cycle (0 → 2 at 70, 2 → 0 at 60), so
+  // only the start clip is refused.
+  ComposePlan plan;
+  plan.allowed = {true, false, true};
+  policy.plan = &plan;
+  policy.start_frame = -1;
+  Result<StartFrame> excluded = common_start(both, 5, &policy);
+  REQUIRE_FALSE(excluded.ok());
+  CHECK(excluded.error().message ==
+        "eval: no frame of start clip 1 can start a segment of 30 frames in every graph");
+  policy.start_clip = 2;
+  CHECK(common_start(both, 5, &policy)->clip == 2);
+}
+
 TEST_CASE("by-example divergence: expected label at each cut versus the destination's label") {
   // Labels 0 and 1 with D = 0.5 between them; clips 0 and 2 have label 0, clip 1 label 1.
   LabelCosts c;
