@@ -141,7 +141,7 @@ Status validate_policy_options(const PolicyOptions& o) {
   if (o.min_segment < 1) return Error{"policy: min_segment must be >= 1 frame"};
   if (o.avoid_recent < 0) return Error{"policy: avoid_recent must be >= 0"};
   if (o.lookahead < 1) return Error{"policy: lookahead must be >= 1"};
-  if (o.min_segment < 1) return Error{"policy: min_segment must be >= 1 frame"};
+  if (o.novelty_memory < 0) return Error{"policy: novelty_memory must be >= 0 frames"};
   if (o.start_frame >= 0 && o.start_clip < 0) {
     return Error{"policy: a start frame needs a start clip"};
   }

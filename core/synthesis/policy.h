@@ -52,6 +52,17 @@
 // frame or the length to lower. With min_segment 1 every kept frame qualifies and the walks are
 // exactly those without the rule.
 //
+// Novelty memory (highest and random; off unless options.novelty_memory > 0, so the paper's walks
+// are unchanged): a transition whose landing, the first min_segment frames the segment it starts
+// plays, holds a (clip, frame) the dance played at most novelty_memory dance frames before the
+// frame the transition leaves from is avoided as a transition into a recent clip is: highest
+// takes the best transition that neither rule avoids (searching later frames for one as above),
+// random draws only among those, and when every candidate of the kept run is avoided the
+// fallbacks above apply (the latest frame with any candidate, counted as a recent fallback).
+// Skipping a better transition that only the memory avoids is counted (novelty_skips). It keeps
+// the walk from cutting back into a phrase it has just played, which the anti-cycle rule (by
+// clip) cannot see on a library of few clips or with in-clip transitions.
+//
 // A plan (options.plan) with `allowed` flags restricts every policy: the dance never starts in or
 // transitions to a clip the plan excludes (the rule above counts only allowed clips). With
 // same_clip set, transitions inside the segment's own clip are candidates like any other (the
@@ -129,6 +140,9 @@ struct PolicyOptions {
   /// Whether transitions inside the segment's own clip are candidates like any other (otherwise
   /// only the last fallback).
   bool same_clip = false;
+  /// For highest and random: the novelty memory, dance frames (≥ 0; 0 off): see the header
+  /// comment.
+  int novelty_memory = 0;
   /// For compose: its objective and search.
   ComposeOptions compose;
   /// The choreographer's plan (not owned; must outlive the call), or null for none; its `allowed`
@@ -152,8 +166,12 @@ struct PolicyStats {
   /// Transitions taken before the forced frame because the clip's kept run ended first (or, for
   /// random, because the look-ahead window had no usable transition).
   int64_t early_takes = 0;
-  /// Transitions to a recent clip because no other clip was reachable from the segment.
+  /// Transitions to a recent clip because no other clip was reachable from the segment (or, with
+  /// the novelty memory, to an avoided landing because every candidate was avoided).
   int64_t recent_fallbacks = 0;
+  /// For highest: transitions whose best target not in a recent clip was skipped by the novelty
+  /// memory.
+  int64_t novelty_skips = 0;
   /// Transitions inside the same clip because no other clip was reachable from the segment.
   int64_t same_clip_fallbacks = 0;
   /// For example, and global with an example: the example anchor frame each transition of this

@@ -12,24 +12,27 @@ namespace ks::policy_detail {
 
 namespace {
 
-// Highest: the best usable transition of the first frame at or after the forced one (and the
-// earliest one the segment may leave from) that has one; counts a skip when a recent target
-// scored better.
+// Highest: the best usable transition (neither into a recent clip nor, with the novelty memory,
+// onto frames just played) of the first frame at or after the forced one (and the earliest one
+// the segment may leave from) that has one; counts a skip when a recent target scored better,
+// and a novelty skip when a target the memory avoids did.
 Choice highest_choice(Walker& walker, const StepFrames& f) {
   const MotionGraph& graph = walker.graph();
   Choice take;
   for (int32_t v = std::max(f.forced, f.earliest); v <= f.run_end && !take.valid(); ++v) {
-    Choice usable, other;
+    Choice usable, other, new_clip;
     graph.for_each_transition(v, [&](int32_t k) {
       if (!walker.candidate(k, f.clip)) return;
-      const int32_t clip = graph.library->dst_clip[k];
       const float s = graph.score(k);
       keep_best(other, k, v, s);
-      if (!walker.recent(clip)) keep_best(usable, k, v, s);
+      if (walker.recent(graph.library->dst_clip[k])) return;
+      keep_best(new_clip, k, v, s);
+      if (!walker.stale(k, v)) keep_best(usable, k, v, s);
     });
     if (usable.valid()) {
       take = usable;
-      if (other.score > usable.score) ++walker.stats.recent_skips;
+      if (other.score > new_clip.score) ++walker.stats.recent_skips;
+      if (new_clip.score > usable.score) ++walker.stats.novelty_skips;
     }
   }
   return take;
@@ -48,6 +51,7 @@ Choice random_choice(Walker& walker, const StepFrames& f) {
   for (int32_t v = from; v <= last; ++v) {
     graph.for_each_transition(v, [&](int32_t k) {
       if (!walker.candidate(k, f.clip) || walker.recent(graph.library->dst_clip[k])) return;
+      if (walker.stale(k, v)) return;
       options.push_back({k, v, graph.score(k)});
       weights.push_back(1.0 / (1.0 + walker.visits(graph.library->row[k])));
     });
@@ -63,8 +67,9 @@ Choice random_choice(Walker& walker, const StepFrames& f) {
 
 // Fallbacks: play as long as the kept run allows, i.e. take the best transition of the latest
 // frame (searching back from the end of the run to the earliest frame the segment may leave
-// from) that has a usable one; failing that, the latest frame with any candidate (recent or
-// not); then any admissible transition at all.
+// from) that has a usable one (neither recent nor, with the novelty memory, stale); failing that,
+// the latest frame with any candidate (recent, stale or not); then any admissible transition at
+// all.
 Status fallback_choice(Walker& walker, const StepFrames& f, Choice& take) {
   const MotionGraph& graph = walker.graph();
   Choice usable, other, any;
@@ -76,7 +81,7 @@ Status fallback_choice(Walker& walker, const StepFrames& f, Choice& take) {
       keep_best(a, k, v, s);
       if (!walker.candidate(k, f.clip)) return;
       keep_best(o, k, v, s);
-      if (!walker.recent(graph.library->dst_clip[k])) keep_best(u, k, v, s);
+      if (!walker.recent(graph.library->dst_clip[k]) && !walker.stale(k, v)) keep_best(u, k, v, s);
     });
     if (u.valid()) usable = u;
     if (!other.valid() && o.valid()) other = o;

@@ -17,6 +17,9 @@ uint64_t stream_seed(uint64_t seed, size_t segments) {
   return z ^ (z >> 31);
 }
 
+// A node the dance has not played (far enough back that no memory reaches it).
+constexpr int64_t kNeverPlayed = std::numeric_limits<int64_t>::min() / 2;
+
 }  // namespace
 
 void count_source(Source source, PolicyStats& stats) {
@@ -35,9 +38,40 @@ Walker::Walker(const MotionGraph& graph, const CandidateTable& table, const Poli
       rule_(graph, options.min_segment,
             options.plan ? options.plan->allowed : std::vector<bool>()) {
   for (const CompositionTransition& tr : dance.transitions) ++visits_[tr.candidate_row];
+  if (options.novelty_memory > 0) {
+    played_at_.assign(static_cast<size_t>(graph.node_count()), kNeverPlayed);
+  }
   for (size_t k = 0; k + 1 < dance.segments.size(); ++k) {
+    remember(dance.segments[k], dance_start_);
     dance_start_ += dance.segments[k].length();
   }
+}
+
+void Walker::remember(const CompositionSegment& seg, int64_t start) {
+  if (played_at_.empty()) return;
+  for (int32_t f = seg.first; f <= seg.last; ++f) {
+    const int32_t v = graph_.node(seg.clip, f);
+    if (v >= 0) played_at_[static_cast<size_t>(v)] = start + (f - seg.first);
+  }
+}
+
+bool Walker::stale(int32_t entry, int32_t from) const {
+  if (played_at_.empty()) return false;
+  const GraphLibrary& lib = *graph_.library;
+  const CompositionSegment& seg = dance_.segments.back();
+  const int32_t leave = graph_.node_frame(from);
+  const int64_t now = dance_start_ + (leave - seg.first);
+  const int32_t clip = lib.dst_clip[entry], land = lib.next_node[entry];
+  const int32_t end = std::min(lib.clip_node_begin[clip + 1], land + options_.min_segment);
+  for (int32_t u = land; u < end; ++u) {
+    const int32_t f = graph_.node_frame(u);
+    // The last segment's frames up to the leaving one are being played now.
+    const bool playing = clip == seg.clip && f >= seg.first && f <= leave;
+    const int64_t at =
+        playing ? dance_start_ + (f - seg.first) : played_at_[static_cast<size_t>(u)];
+    if (now - at <= options_.novelty_memory) return true;
+  }
+  return false;
 }
 
 Result<int32_t> Walker::start_clip() {
@@ -155,6 +189,7 @@ void Walker::commit_choice(const Choice& choice) {
   const int32_t row = graph_.library->row[choice.entry];
   CompositionTransition tr = transition_from_candidate(table_, row, graph_.score(choice.entry));
   seg.last = graph_.node_frame(choice.node);
+  remember(seg, dance_start_);
   dance_start_ += seg.length();
   dance_.transitions.push_back(tr);
   dance_.segments.push_back({tr.dst_clip, tr.dst_frame + 1, tr.dst_frame + 1});

@@ -98,6 +98,11 @@ class Walker {
   int32_t run_end(int32_t v) const;
   /// Whether `clip` is among the clips of the last avoid_recent segments.
   bool recent(int32_t clip) const;
+  /// Whether kept transition `entry`, taken from graph node `from` of the last segment, lands
+  /// where the dance played within the novelty memory: a (clip, frame) of the first min_segment
+  /// frames its segment plays was played at most options.novelty_memory dance frames before
+  /// `from` (always false with the memory off).
+  bool stale(int32_t entry, int32_t from) const;
   /// How many times the dance has taken candidate row `row`.
   int visits(int64_t row) const;
   /// Whether kept transition `entry` may be taken at all (it lands where a segment may start).
@@ -151,6 +156,10 @@ class Walker {
   SegmentRule rule_;
   std::unordered_map<int64_t, int> visits_;
   int64_t dance_start_ = 0;
+  // With the novelty memory on: the dance frame each graph node was last played at (segments
+  // before the last one), or kNeverPlayed.
+  std::vector<int64_t> played_at_;
+  void remember(const CompositionSegment& segment, int64_t dance_start);
 };
 
 /// The candidates of one forced transition of a guided policy, out of the kept run
