@@ -223,15 +223,14 @@ Result<StartFrame> common_start(std::span<const MotionGraph* const> graphs, uint
   SeededRandom rng(seed);
   const int32_t given = policy ? policy->start_clip : -1;
   if (given >= 0 && std::find(clips.begin(), clips.end(), given) == clips.end()) {
-    return Error{"eval: no frame of start clip " + std::to_string(given) +
-                 " can start a segment of " + std::to_string(policy->min_segment) +
-                 " frames in every graph"};
+    return Error{"no frame of start clip " + std::to_string(given) + " can start a segment of " +
+                 std::to_string(policy->min_segment) + " frames in every graph"};
   }
   const int32_t clip = given >= 0 ? given : clips[rng.below(clips.size())];
   if (given >= 0 && policy->start_frame >= 0) {
     const int32_t v = g0.node(clip, policy->start_frame);
     if (v < 0 || !start_in_all(v)) {
-      return Error{"eval: frame " + std::to_string(policy->start_frame) + " of start clip " +
+      return Error{"frame " + std::to_string(policy->start_frame) + " of start clip " +
                    std::to_string(clip) + " cannot start a segment of " +
                    std::to_string(policy->min_segment) + " frames in every graph"};
     }

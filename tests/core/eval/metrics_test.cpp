@@ -243,7 +243,7 @@ TEST_CASE("a common start given by the policy: drawn in its clip, or its frame w
   Result<StartFrame> late = common_start(both, 5, &policy);
   REQUIRE_FALSE(late.ok());
   CHECK(late.error().message ==
-        "eval: frame 42 of start clip 1 cannot start a segment of 30 frames in every graph");
+        "frame 42 of start clip 1 cannot start a segment of 30 frames in every graph");
   // A plan that leaves clip 1 out: clips 0 and 2 still cycle (0 → 2 at 70, 2 → 0 at 60), so
   // only the start clip is refused.
   ComposePlan plan;
@@ -253,7 +253,7 @@ TEST_CASE("a common start given by the policy: drawn in its clip, or its frame w
   Result<StartFrame> excluded = common_start(both, 5, &policy);
   REQUIRE_FALSE(excluded.ok());
   CHECK(excluded.error().message ==
-        "eval: no frame of start clip 1 can start a segment of 30 frames in every graph");
+        "no frame of start clip 1 can start a segment of 30 frames in every graph");
   policy.start_clip = 2;
   CHECK(common_start(both, 5, &policy)->clip == 2);
 }
