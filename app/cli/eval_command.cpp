@@ -13,10 +13,13 @@
 
 #include "app/cli/args.h"
 #include "app/cli/compose_flags.h"
+#include "app/cli/eval_plan.h"
 #include "app/cli/graph_options.h"
+#include "app/cli/synth_plan.h"
 #include "core/eval/metrics.h"
 #include "core/jobs/thread_pool.h"
 #include "core/synthesis/transition_blend.h"
+#include "core/workflow/dance_duration.h"
 
 namespace ks::cli {
 
@@ -52,11 +55,9 @@ Status read_policy(const ParsedArgs& parsed, EvalOptions& o) {
     o.protocol = *protocol;
   }
   if (Status s = read_min_segment(parsed, o.policy.min_segment); !s) return s;
+  if (Status s = read_novelty_memory(parsed, o.policy.novelty_memory); !s) return s;
   o.example.example_path = parsed.get("--example");
   o.example.example_labels = parsed.get("--example-labels");
-  if (o.policy.kind == PolicyKind::example && !o.example.example_path) {
-    return Error{"--policy example needs --example FILE.bvh"};
-  }
   if (o.example.example_labels && !o.example.example_path) {
     return Error{"--example-labels needs --example"};
   }
@@ -65,6 +66,15 @@ Status read_policy(const ParsedArgs& parsed, EvalOptions& o) {
     if (Result<LabelRule> rule = parse_label_spec(o.labels.label_spec); !rule) return rule.error();
   }
   return Ok{};
+}
+
+// What the policy (the command line's or the plan's) needs: an example for example, highest or
+// random for a novelty memory.
+Status check_policy(const EvalOptions& o) {
+  if (o.policy.kind == PolicyKind::example && !o.example.example_path) {
+    return Error{"--policy example needs --example FILE.bvh"};
+  }
+  return check_novelty_memory(o.policy);
 }
 
 // The figures derived from the evaluation that the printout shows beside it.
@@ -111,7 +121,7 @@ Outcome<EvalOptions> parse_eval_options(const Args& args) {
   std::set<std::string> valued = graph_option_names(false);
   valued.insert({"--labels", "--distances", "--runs", "--transitions", "--seed", "--policy",
                  "--blend", "--beam", "--threads", "--example", "--example-labels", "--protocol",
-                 "--min-segment"});
+                 "--min-segment", "--plan", "--novelty-memory"});
   std::set<std::string> flags = {"--json"};
   add_compose_names(flags, valued);
   Result<ParsedArgs> parsed = read_args(args, flags, valued);
@@ -131,6 +141,11 @@ Outcome<EvalOptions> parse_eval_options(const Args& args) {
   if (Status s = read_compose_flags(*parsed, o.policy.compose); !s) {
     return usage_failure(kEvalName, s.error().message);
   }
+  // The plan's settings, where the command line gives none, come before the policy's checks.
+  if (auto plan = parsed->get("--plan")) {
+    if (Status s = read_eval_plan(*plan, *parsed, o); !s) return file_failure(s.error().message);
+  }
+  if (Status s = check_policy(o); !s) return usage_failure(kEvalName, s.error().message);
   return o;
 }
 
@@ -162,6 +177,14 @@ Outcome<EvalReport> run_eval(const EvalOptions& o) {
   input.transitions = o.transitions;
   input.seed = o.seed;
   input.blend = static_cast<int>(o.blend);
+  ComposePlan plan;  // read by the runs through input.policy, so it lives as long
+  if (o.plan) {
+    if (Status s = apply_plan(*o.plan, view, plan, input.policy); !s) {
+      return file_failure(s.error().message);
+    }
+    input.start_source = plan_name(*o.plan) + ": /start";
+    if (o.seconds) input.frames = dance_frames(*o.seconds);
+  }
   Result<Evaluation> evaluated = run_evaluation(input);
   if (!evaluated) return command_failure(kEvalName, evaluated.error().message);
 
@@ -173,6 +196,7 @@ Outcome<EvalReport> run_eval(const EvalOptions& o) {
   r.labels = setup->labels;
   r.schedule = setup->schedule;
   r.example_frames = setup->example ? setup->example->frame_count : 0;
+  if (o.plan) describe_plan(plan, r.labels, r);
   return r;
 }
 
@@ -187,14 +211,20 @@ void print_eval(const EvalOptions& o, const EvalReport& r) {
   std::printf("%s: %zu clips, %zu labels (%zu unlabelled clips), distances %s\n", r.library.c_str(),
               r.clip_names.size(), r.labels.names.size(), r.labels.unlabelled.size(),
               f.distances.c_str());
+  char length[48];
+  if (o.seconds) {
+    std::snprintf(length, sizeof length, "%g s", *o.seconds);
+  } else {
+    std::snprintf(length, sizeof length, "%lld transitions", static_cast<long long>(o.transitions));
+  }
   std::printf(
       "T_MG %.3g, T_LMA %.3g, weights %.3g,%.3g,%.3g,%.3g; policy %s, protocol %s, segments of "
-      "%d frames or more, %lld runs x %lld transitions, seed %lld\n\n",
+      "%d frames or more, %lld runs x %s, seed %lld\n\n",
       p.t_mg, p.t_lma, p.weights.w[0], p.weights.w[1], p.weights.w[2], p.weights.w[3],
       policy_name(o.policy.kind), protocol_name(o.protocol), o.policy.min_segment,
-      static_cast<long long>(o.runs), static_cast<long long>(o.transitions),
-      static_cast<long long>(o.seed));
+      static_cast<long long>(o.runs), length, static_cast<long long>(o.seed));
   print_method_table(r.evaluation);
+  print_plan_lines(o, r);
   std::printf(
       "\nchance same-label share %.3f; edge reduction MG -> LMA MG %.1f %% (kept edges "
       "%.1f %%, LMA MG* %.1f %%)\n",

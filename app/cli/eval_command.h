@@ -13,6 +13,7 @@
 #include "app/cli/command_steps.h"
 #include "core/eval/evaluation.h"
 #include "core/graph/motion_graph.h"
+#include "core/io/plan_file.h"
 #include "core/synthesis/policy.h"
 #include "core/workflow/evaluation_setup.h"
 
@@ -34,8 +35,13 @@ struct EvalOptions {
   EvaluationProtocol protocol = EvaluationProtocol::product;
   /// Runs per method.
   int64_t runs = 3;
-  /// Transitions per run.
+  /// Transitions per run (unless `seconds` is set).
   int64_t transitions = 1000;
+  /// The runs' length in seconds, from a plan that gives one (when --transitions does not
+  /// replace it); `transitions` is then not read.
+  std::optional<double> seconds;
+  /// The plan every run follows (--plan), with the command line's settings in place of its own.
+  std::optional<PlanSpec> plan;
   /// Seed of run 0.
   int64_t seed = 1;
   /// Blend window of the smoothness figure, frames.
@@ -44,6 +50,21 @@ struct EvalOptions {
   int64_t threads = 0;
   /// Print JSON instead of the table.
   bool json = false;
+};
+
+/// One target of the plan's schedule, as the report names it.
+struct EvalPlanTarget {
+  /// What the target was made from (StyleTarget::name).
+  std::string name;
+  /// Dance frame from which it holds.
+  int64_t from_frame = 0;
+  /// Dance frames it holds (the last target holds on to the dance's end).
+  int64_t frames = 0;
+  /// The label that scores it: its clip's, or empty for an example outside the library, a clip
+  /// without a label and `own` (whose label is each run's start clip's).
+  std::string label;
+  /// Whether the target is the start's own style.
+  bool own = false;
 };
 
 /// What `eval` measured, with what the printout names.
@@ -70,6 +91,14 @@ struct EvalReport {
   double clip_window_p95 = 0.0;
   /// Mean and sample standard deviation of each method's by-example divergence.
   std::array<std::pair<double, double>, 3> divergence{};
+  /// With --plan: its schedule's targets.
+  std::vector<EvalPlanTarget> plan_targets;
+  /// With --plan: each method's plan adherence, mean over runs (none when no frame was scored).
+  std::array<std::optional<double>, 3> plan_adherence{};
+  /// With --plan: each method's share of schedule targets reached on time (none without any).
+  std::array<std::optional<double>, 3> targets_on_time{};
+  /// With --plan: why plan adherence is null, or empty when every method has one.
+  std::string plan_note;
 };
 
 /// Reads the arguments of `eval`; a failure is a usage error (exit 2).

@@ -47,18 +47,44 @@ Status read_graph_options(const ParsedArgs& parsed, GraphParams& params) {
   return validate_graph_params(params);
 }
 
-Status read_min_segment(const ParsedArgs& parsed, int& frames) {
-  const auto text = parsed.get("--min-segment");
+namespace {
+
+// Reads `option` SECONDS (when given) into `frames`: round(seconds × 30), from `least` frames
+// (`lower` in the message) to an hour.
+Status read_seconds_as_frames(const ParsedArgs& parsed, const std::string& option, double least,
+                              const std::string& lower, int& frames) {
+  const auto text = parsed.get(option);
   if (!text) return Ok{};
-  Result<double> seconds = read_number("--min-segment", *text);
+  Result<double> seconds = read_number(option, *text);
   if (!seconds) return seconds.error();
   const double f = std::round(*seconds * 30.0);
-  if (!(f >= 1.0) || f > 3600.0 * 30.0) {
-    return Error{"--min-segment must be at least one frame (1/30 s) and at most an hour, got '" +
-                 *text + "'"};
+  if (!(*seconds >= 0.0) || !(f >= least) || f > 3600.0 * 30.0) {
+    return Error{option + " must be " + lower + " and at most an hour, got '" + *text + "'"};
   }
   frames = static_cast<int>(f);
   return Ok{};
+}
+
+}  // namespace
+
+Status read_min_segment(const ParsedArgs& parsed, int& frames) {
+  return read_seconds_as_frames(parsed, "--min-segment", 1.0, "at least one frame (1/30 s)",
+                                frames);
+}
+
+Status read_novelty_memory(const ParsedArgs& parsed, int& frames) {
+  return read_seconds_as_frames(parsed, "--novelty-memory", 0.0, "0 (off) or more seconds", frames);
+}
+
+Status check_novelty_memory(const PolicyOptions& policy) {
+  if (policy.novelty_memory == 0 || policy.kind == PolicyKind::highest ||
+      policy.kind == PolicyKind::random) {
+    return Ok{};
+  }
+  return Error{
+      std::string("--novelty-memory is for the highest and random policies, not ") +
+      policy_name(policy.kind) +
+      (policy.kind == PolicyKind::compose ? " (which weighs replays itself: --novelty)" : "")};
 }
 
 Outcome<AnalysedLibrary> open_library_step(const std::string& path,

@@ -1,7 +1,7 @@
 #pragma once
 // Options shared by the commands that build graphs and walk them (graph, synth, eval): the
 // sliders --tmg, --tlma, --weights b,e,s,p and the graph --method, read into GraphParams; the
-// walk's --min-segment; and opening a .ksa as one of those commands' steps.
+// walk's --min-segment and --novelty-memory; and opening a .ksa as one of those commands' steps.
 
 #include <set>
 #include <string>
@@ -11,6 +11,7 @@
 #include "core/base/result.h"
 #include "core/graph/motion_graph.h"
 #include "core/io/analysed_library.h"
+#include "core/synthesis/policy.h"
 
 namespace ks::cli {
 
@@ -30,6 +31,13 @@ Status read_graph_options(const ParsedArgs& parsed, GraphParams& params);
 /// Reads --min-segment SECONDS (when given) into `frames`: round(seconds × 30), at least one
 /// frame and at most an hour. Errors are one line without the command's prefix.
 Status read_min_segment(const ParsedArgs& parsed, int& frames);
+
+/// Reads --novelty-memory SECONDS (when given) into `frames`: round(seconds × 30), 0 (off) to an
+/// hour (PolicyOptions::novelty_memory). Errors are one line without the command's prefix.
+Status read_novelty_memory(const ParsedArgs& parsed, int& frames);
+
+/// Refuses a novelty memory for a policy that does not read it (all but highest and random).
+Status check_novelty_memory(const PolicyOptions& policy);
 
 /// Opens an analysed library (see open_analysed_library); the failure prints its error, which
 /// names the file (exit 1).

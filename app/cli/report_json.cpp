@@ -40,19 +40,27 @@ ordered_json stats_json(const GraphStats& s) {
           {"coverage", s.coverage}};
 }
 
-// The policy counters summed over a method's runs.
-ordered_json policy_totals_json(const MethodEvaluation& m) {
+// The policy counters summed over a method's runs (novelty skips with the novelty memory on).
+ordered_json policy_totals_json(const MethodEvaluation& m, bool novelty) {
   PolicyStats total;
   for (const PolicyStats& s : m.stats) {
     total.recent_skips += s.recent_skips;
     total.early_takes += s.early_takes;
     total.recent_fallbacks += s.recent_fallbacks;
     total.same_clip_fallbacks += s.same_clip_fallbacks;
+    total.novelty_skips += s.novelty_skips;
   }
-  return {{"recent_skips", total.recent_skips},
-          {"early_takes", total.early_takes},
-          {"recent_fallbacks", total.recent_fallbacks},
-          {"same_clip_fallbacks", total.same_clip_fallbacks}};
+  ordered_json j = {{"recent_skips", total.recent_skips},
+                    {"early_takes", total.early_takes},
+                    {"recent_fallbacks", total.recent_fallbacks},
+                    {"same_clip_fallbacks", total.same_clip_fallbacks}};
+  if (novelty) j["novelty_skips"] = total.novelty_skips;
+  return j;
+}
+
+// A figure that may be missing, as a number or null.
+ordered_json figure_json(const std::optional<double>& v) {
+  return v ? ordered_json(*v) : ordered_json(nullptr);
 }
 
 ordered_json smoothness_json(const SmoothnessScore& s) {
@@ -64,7 +72,7 @@ ordered_json smoothness_json(const SmoothnessScore& s) {
           {"share_above_clip_window_p95", s.share_above_clip_window_p95}};
 }
 
-ordered_json method_json(const MethodEvaluation& m, const ClipLabels& labels) {
+ordered_json method_json(const MethodEvaluation& m, const ClipLabels& labels, bool novelty) {
   ordered_json per_label = ordered_json::object();
   for (size_t l = 0; l < labels.names.size(); ++l) {
     const LabelEdgeShare& p = m.edges.per_label[l];
@@ -112,7 +120,7 @@ ordered_json method_json(const MethodEvaluation& m, const ClipLabels& labels) {
       {"run_repeat_shares", run_repeat},
       {"run_longest_repeat_s", run_longest},
       {"run_short_segment_shares", run_short},
-      {"policy", policy_totals_json(m)},
+      {"policy", policy_totals_json(m, novelty)},
       {"smoothness", smoothness_json(m.smoothness)},
       {"per_label", per_label},
   };
@@ -152,12 +160,40 @@ ordered_json divergence_json(const EvalOptions& o, const EvalReport& r) {
   return d;
 }
 
+// The plan: its file, length and targets, and why plan adherence is null where it is.
+ordered_json plan_json(const EvalOptions& o, const EvalReport& r) {
+  ordered_json targets = ordered_json::array();
+  for (const EvalPlanTarget& t : r.plan_targets) {
+    targets.push_back({{"name", t.name},
+                       {"from_frame", t.from_frame},
+                       {"frames", t.frames},
+                       {"label", t.label.empty() ? ordered_json(nullptr) : ordered_json(t.label)},
+                       {"own", t.own}});
+  }
+  return {{"path", o.plan->path},
+          {"seconds", o.seconds ? ordered_json(*o.seconds) : ordered_json(nullptr)},
+          {"targets", targets},
+          {"note", r.plan_note.empty() ? ordered_json(nullptr) : ordered_json(r.plan_note)}};
+}
+
+// A method's plan figures: plan adherence (mean, and each run's), targets on time.
+void add_plan_figures(const EvalReport& r, int m, ordered_json& method) {
+  ordered_json runs = ordered_json::array();
+  for (const PlanAdherence& a : r.evaluation.methods[m].adherence) {
+    runs.push_back(a.scored > 0 ? ordered_json(a.share()) : ordered_json(nullptr));
+  }
+  method["plan_adherence"] = figure_json(r.plan_adherence[m]);
+  method["run_plan_adherence"] = std::move(runs);
+  method["targets_on_time"] = figure_json(r.targets_on_time[m]);
+}
+
 }  // namespace
 
 std::string eval_json(const EvalOptions& o, const EvalReport& r) {
   const Evaluation& ev = r.evaluation;
   const auto& m = ev.methods;
   const bool has27 = ev.method_count > 2;
+  const bool novelty = o.policy.novelty_memory > 0;
   ordered_json j = {
       {"library", r.library},
       {"clips", r.clip_names.size()},
@@ -171,9 +207,9 @@ std::string eval_json(const EvalOptions& o, const EvalReport& r) {
       {"blend", o.blend},
       {"labels", labels_json(r)},
       {"chance_same_label_share", r.figures.chance},
-      {"mg", method_json(m[0], r.labels)},
-      {"lmamg", method_json(m[1], r.labels)},
-      {"lmamg27", has27 ? method_json(m[2], r.labels) : nullptr},
+      {"mg", method_json(m[0], r.labels, novelty)},
+      {"lmamg", method_json(m[1], r.labels, novelty)},
+      {"lmamg27", has27 ? method_json(m[2], r.labels, novelty) : nullptr},
       {"edge_reduction", r.figures.edge_reduction},
       {"edge_reduction_kept", r.figures.edge_reduction_kept},
       {"edge_reduction_lmamg27", r.figures.edge_reduction_lmamg27},
@@ -191,6 +227,14 @@ std::string eval_json(const EvalOptions& o, const EvalReport& r) {
     j["starts"].push_back({{"clip", r.clip_names[s.clip]}, {"frame", s.frame}});
   }
   if (r.schedule) j["divergence"] = divergence_json(o, r);
+  if (novelty) j["novelty_memory"] = o.policy.novelty_memory;
+  if (o.plan) {
+    j["plan"] = plan_json(o, r);
+    if (o.seconds) j["transitions"] = nullptr;  // the runs' length is the plan's seconds
+    for (int k = 0; k < ev.method_count; ++k) {
+      add_plan_figures(r, k, j[graph_method_name(kEvaluationMethods[k])]);
+    }
+  }
   return one_line(j);
 }
 
@@ -274,6 +318,10 @@ std::string synth_json(const SynthDescription& d) {
                         {"graph_total_frames", d.graph.frames_total}}}};
   for (const CutBlend& c : d.blend.cuts)
     out["params"]["cut_blends"].push_back({{"cut", c.cut}, {"window", c.window}});
+  if (o.novelty_memory > 0) {
+    out["params"]["novelty_memory"] = o.novelty_memory;
+    out["stats"]["novelty_skips"] = d.stats.novelty_skips;
+  }
   if (!d.example.empty()) out["example"] = d.example;
   if (!d.stats.example_frames.empty()) out["stats"]["example_frames"] = d.stats.example_frames;
   if (!d.stats.guide_scores.empty()) out["stats"]["guide_scores"] = d.stats.guide_scores;

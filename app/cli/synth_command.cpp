@@ -96,6 +96,7 @@ Status read_details(const ParsedArgs& parsed, SynthOptions& o) {
     o.units_per_metre = *units;
   }
   if (Status s = read_min_segment(parsed, o.dance.policy.min_segment); !s) return s;
+  if (Status s = read_novelty_memory(parsed, o.dance.policy.novelty_memory); !s) return s;
   o.name = parsed.get("--name").value_or("dance");
   if (o.name.empty()) return Error{"--name must not be empty"};
   PolicyOptions& policy = o.dance.policy;
@@ -119,7 +120,8 @@ bool guided(const PolicyOptions& policy) {
   return follows_example(policy) || policy.kind == PolicyKind::compose;
 }
 
-// The example (when one is followed) and its check against the policy.
+// The example (when one is followed) and its check against the policy, which reads the novelty
+// memory only when it is highest or random.
 Status read_example(const ParsedArgs& parsed, SynthOptions& o) {
   o.example = parsed.get("--example");
   const PolicyOptions& policy = o.dance.policy;
@@ -130,7 +132,7 @@ Status read_example(const ParsedArgs& parsed, SynthOptions& o) {
   if (policy.kind == PolicyKind::example && !o.example) {
     return Error{"--policy example needs --example FILE.bvh"};
   }
-  return Ok{};
+  return check_novelty_memory(policy);
 }
 
 // The guided policies' style guide, with the example read as the analysis read the library.
@@ -185,7 +187,7 @@ Outcome<SynthOptions> parse_synth_options(const Args& args) {
   std::set<std::string> valued = graph_option_names(true);
   valued.insert({"--policy", "--example", "--lookahead", "--beam", "--transitions", "--seconds",
                  "--seed", "--blend", "-o", "--units-per-metre", "--project", "--name", "--plan",
-                 "--min-segment"});
+                 "--min-segment", "--novelty-memory"});
   std::set<std::string> flags = {"--no-mesh"};
   add_compose_names(flags, valued);
   Result<ParsedArgs> parsed = read_args(args, flags, valued);

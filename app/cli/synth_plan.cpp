@@ -1,16 +1,15 @@
 #include "app/cli/synth_plan.h"
 
 #include "core/io/plan_file.h"
-#include "core/workflow/library_view.h"
 #include "core/workflow/plan_setup.h"
 
 namespace ks::cli {
 
-Status read_synth_plan(const std::string& path, const ParsedArgs& parsed, SynthOptions& o) {
+Result<PlanSpec> read_plan_settings(const std::string& path, const ParsedArgs& parsed,
+                                    DanceDurationOptions& dance, BlendOptions& blend) {
   Result<PlanSpec> spec = read_plan_file(path);
   if (!spec) return spec.error();
   // The command line's values replace the plan's, so the plan is checked as it will be used.
-  DanceDurationOptions& dance = o.dance;
   if (parsed.get("--policy")) spec->policy = dance.policy.kind;
   if (parsed.get("--seed")) spec->seed = dance.policy.seed;
   if (parsed.get("--seconds") || parsed.get("--transitions")) {
@@ -18,36 +17,47 @@ Status read_synth_plan(const std::string& path, const ParsedArgs& parsed, SynthO
     spec->transitions.reset();
     if (!dance.seconds) spec->transitions = dance.transitions;
   } else if (!spec->seconds && !spec->transitions) {
-    spec->transitions = dance.transitions;  // synth's default length
+    spec->transitions = dance.transitions;  // the command's default length
   }
-  if (parsed.get("--blend")) spec->blend = o.blend.window;
+  if (parsed.get("--blend")) spec->blend = blend.window;
   Result<PlanSettings> settings = plan_settings(*spec);
   if (!settings) return settings.error();
   if (spec->policy) dance.policy.kind = settings->dance.policy.kind;
   if (spec->seed) dance.policy.seed = settings->dance.policy.seed;
   dance.seconds = settings->dance.seconds;
   dance.transitions = settings->dance.transitions;
-  o.blend = settings->blend;
+  blend = settings->blend;
+  return spec;
+}
+
+Status read_synth_plan(const std::string& path, const ParsedArgs& parsed, SynthOptions& o) {
+  Result<PlanSpec> spec = read_plan_settings(path, parsed, o.dance, o.blend);
+  if (!spec) return spec.error();
   o.plan = std::move(*spec);
   return Ok{};
 }
 
+Status apply_plan(const PlanSpec& spec, const LibraryView& library, ComposePlan& plan,
+                  PolicyOptions& policy) {
+  Result<ResolvedPlan> resolved = resolve_plan(spec, library);
+  if (!resolved) return resolved.error();
+  policy.start_clip = resolved->settings.dance.policy.start_clip;
+  policy.start_frame = resolved->settings.dance.policy.start_frame;
+  plan = std::move(resolved->plan);
+  return attach_plan(plan, spec, policy);
+}
+
 Status apply_synth_plan(const PlanSpec& spec, const AnalysedLibrary& library,
                         const MotionGraph& graph, ComposePlan& plan, PolicyOptions& policy) {
-  Result<ResolvedPlan> resolved = resolve_plan(spec, library_view(library));
-  if (!resolved) return resolved.error();
-  const PolicyOptions& start = resolved->settings.dance.policy;
+  if (Status s = apply_plan(spec, library_view(library), plan, policy); !s) return s;
   // The graph depends on the sliders, so only here can a start frame be checked against it.
-  if (start.start_frame >= 0 && !graph.kept(start.start_clip, start.start_frame)) {
-    return Error{plan_name(spec) + ": /start/frame: frame " + std::to_string(start.start_frame) +
+  if (policy.start_frame >= 0 && !graph.kept(policy.start_clip, policy.start_frame)) {
+    return Error{plan_name(spec) + ": /start/frame: frame " + std::to_string(policy.start_frame) +
                  " of clip \"" + spec.start->clip + "\" is not in the " +
                  graph_method_name(graph.params.method) +
                  " graph at these thresholds (leave the frame out to let the policy choose one)"};
   }
-  policy.start_clip = start.start_clip;
-  policy.start_frame = start.start_frame;
-  plan = std::move(resolved->plan);
-  return attach_plan(plan, spec, policy);
+  return Ok{};
 }
 
 Status attach_plan(const ComposePlan& plan, const PlanSpec& spec, PolicyOptions& policy) {
