@@ -28,9 +28,11 @@ const Command kCommands[] = {
      "[--transitions N] [--seed S] [--policy compose|highest|random|global|example] [--tmg X] "
      "[--tlma X] [--weights b,e,s,p] [--blend K] [--beam N] [--min-segment SECONDS] "
      "[--protocol product|paper] [--threads N] "
-     "[--novelty W] [--style-weight W] [--style-aware] [--horizon N] "
-     "[--example FILE.bvh [--example-labels SPEC|label@frame,...]] [--json]",
-     "the paper's evaluation, MG vs LMA MG vs LMA MG*", eval_command},
+     "[--novelty W] [--style-weight W] [--style-aware] [--horizon N] [--novelty-memory SECONDS] "
+     "[--example FILE.bvh [--example-labels SPEC|label@frame,...]] [--plan PLAN.json] [--json]",
+     "the paper's evaluation, MG vs LMA MG vs LMA MG*; --plan runs a plan file (the command line "
+     "wins) and scores its plan_adherence",
+     eval_command},
     {"graph", "graph LIB.ksa [--tmg X] [--tlma X] [--weights b,e,s,p] [--json]",
      "MG, LMA MG and LMA MG* edges (transitions kept after pruning to the largest strongly "
      "connected component), SCC frames, open and rebuild times",
@@ -39,7 +41,7 @@ const Command kCommands[] = {
      "synth LIB.ksa [--method mg|lmamg|lmamg27] [--policy compose|highest|random|example|global] "
      "[--example FILE.bvh] [--lookahead N] [--beam N] [--min-segment SECONDS] "
      "[--transitions N | --seconds S] [--seed S] "
-     "[--novelty W] [--style-weight W] [--style-aware] [--horizon N] "
+     "[--novelty W] [--style-weight W] [--style-aware] [--horizon N] [--novelty-memory SECONDS] "
      "[--tmg X] [--tlma X] [--weights b,e,s,p] [--blend K] [-o OUT.json|OUT.bvh|OUT.glb] "
      "[--no-mesh] [--units-per-metre U] [--project PROJECT.json] [--name NAME] [--plan PLAN.json]",
      "compose a dance (at least one of -o and --project); a plan's seed, length, policy and blend "
