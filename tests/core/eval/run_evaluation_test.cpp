@@ -252,3 +252,39 @@ TEST_CASE("evaluation protocols: the paper's walks within clips and forgets, the
   CHECK(fallbacks_a == 2);  // the third transition of each run goes back to the start clip
   CHECK(fallbacks_b == 0);
 }
+
+TEST_CASE("run_evaluation of a plan: dances of a number of frames from its start clip, scored") {
+  // A plan starting in clip 1 (label a) with no schedule: the start's own style, label a. Each
+  // run plays clip 1 from its start frame f (51 … 171, where a 30-frame segment may start) to
+  // 200, clip 2 (b) from 51 to 200, then clip 0 (a) from 51 and, for f ≥ 131, clip 1 again: 400
+  // frames in all (a last segment under 30 frames is dropped and clip 0 plays on instead), of
+  // which only clip 2's 150 lack the label: 250 / 400 = 0.625.
+  const CycleLibrary lib;
+  ComposePlan plan;
+  EvaluationInput in = lib.input();
+  in.policy.plan = &plan;
+  in.policy.start_clip = 1;
+  in.frames = 400;
+  Result<Evaluation> made = run_evaluation(in);
+  REQUIRE_MESSAGE(made.ok(), (made.ok() ? "" : made.error().message));
+  const Evaluation& ev = *made;
+  for (const StartFrame& s : ev.starts) {
+    CHECK(s.clip == 1);
+    CHECK(s.frame >= 51);
+    CHECK(s.frame <= 171);
+  }
+  for (int m = 0; m < ev.method_count; ++m) {
+    const MethodEvaluation& e = ev.methods[m];
+    REQUIRE(e.adherence.size() == 2);
+    for (size_t r = 0; r < 2; ++r) {
+      CHECK(e.runs[r].frame_count() == 400);
+      CHECK(e.adherence[r].frames == 400);
+      CHECK(e.adherence[r].scored == 400);
+      CHECK(e.adherence[r].on_label == 250);
+    }
+  }
+  // Without a plan nothing is scored.
+  Result<Evaluation> free_walk = run_evaluation(lib.input());
+  REQUIRE(free_walk.ok());
+  CHECK(free_walk->methods[0].adherence.empty());
+}
