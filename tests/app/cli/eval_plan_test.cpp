@@ -11,6 +11,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "tests/app/cli/synth_fixtures.h"
 #include "tests/test_support.h"
 
 using namespace ks;
@@ -20,14 +21,8 @@ namespace {
 using ks::test::contains;
 
 // The CMU library (01_01, 01_03, Boxing_Toes), analysed once per test process.
-const std::string& plan_cmu_library() {
-  static const std::string ksa = [] {
-    const std::string path = test::temp_path("eval_plan_cmu.ksa");
-    test::CommandResult r = test::run_cli({"analyze", KS_CMU_BVH, "-o", path});
-    REQUIRE_MESSAGE(r.exit_code == 0, r.err);
-    return path;
-  }();
-  return ksa;
+std::string plan_cmu_library() {
+  return test::analysed("eval_plan_cmu.ksa", {KS_CMU_BVH});
 }
 
 // A file holding `text`, in the temporary folder.
