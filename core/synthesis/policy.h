@@ -57,9 +57,10 @@
 // plays, holds a (clip, frame) the dance played at most novelty_memory dance frames before the
 // frame the transition leaves from is avoided as a transition into a recent clip is: highest
 // takes the best transition that neither rule avoids (searching later frames for one as above),
-// random draws only among those, and when every candidate of the kept run is avoided the
-// fallbacks above apply (the latest frame with any candidate, counted as a recent fallback).
-// Skipping a better transition that only the memory avoids is counted (novelty_skips). It keeps
+// random draws only among those, and when there is none the fallbacks above apply (the latest
+// frame of the kept run with one; when every candidate is avoided, the latest frame with any,
+// counted as a recent fallback).
+// highest counts the better transitions it skipped for the memory alone (novelty_skips). It keeps
 // the walk from cutting back into a phrase it has just played, which the anti-cycle rule (by
 // clip) cannot see on a library of few clips or with in-clip transitions.
 //
