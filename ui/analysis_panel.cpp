@@ -159,8 +159,9 @@ void summary(const CachedAnalysis& result, const AnalysisTimings* timings) {
   }
   const std::string copies =
       mirrored > 0 ? ", " + std::to_string(mirrored) + " of them mirrored copies" : "";
-  ImGui::TextWrapped("%d clip%s%s, %s frames (%s)", static_cast<int>(result.clips.size()),
+  ImGui::TextWrapped("%d clip%s%s, %s frame%s (%s)", static_cast<int>(result.clips.size()),
                      result.clips.size() == 1 ? "" : "s", copies.c_str(), grouped(frames).c_str(),
+                     frames == 1 ? "" : "s",
                      duration_text(static_cast<double>(frames) / kFramesPerSecond).c_str());
   hover_tip("The clips the analysis used; a dance is made from these.");
   ImGui::Text("%s candidate transitions",

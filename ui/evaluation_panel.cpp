@@ -1,12 +1,14 @@
 #include "ui/evaluation_panel.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
 #include "ui/panel_placement.h"
+#include "ui/plain_words.h"
 #include "ui/widgets.h"
 
 namespace ks::ui {
@@ -14,6 +16,35 @@ namespace {
 
 const ImVec4 kPaperColour(0.65f, 0.65f, 0.70f, 1.0f);
 constexpr const char* kMethodNames[3] = {"MG", "LMA MG", "LMA MG*"};
+
+// What each column of the results is, shown on its header.
+constexpr std::array<const char*, 5> kColumnTips{{
+    "",
+    "MG, the Motion Graph: cuts wherever two poses look alike.",
+    "LMA MG, the LMA Motion Graph: cuts only where the poses look alike and the movement keeps "
+    "its character (body, effort, shape and space after Laban).",
+    "LMA MG*: the LMA Motion Graph without Space, so how the dancer travels through the room "
+    "does not count towards the style (the paper's ablation).",
+    "Paper: the figures the paper behind Kinesphere's method reports for its own data set (MG / "
+    "LMA MG), to compare with; they are not computed here.",
+}};
+
+// The names of the result rows, each said once.
+constexpr std::array<const char*, 5> kRowNames{
+    {"Cost of a cut", "Cuts within a style", "Links within a style", "Links in the graph",
+     "Style drift"}};
+
+// The table's header row, each column name with its explanation on hover.
+void header_row() {
+  ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
+  for (int column = 0; column < static_cast<int>(kColumnTips.size()); ++column) {
+    if (!ImGui::TableSetColumnIndex(column)) continue;
+    ImGui::TableHeader(ImGui::TableGetColumnName(column));
+    if (*kColumnTips[static_cast<size_t>(column)] != '\0') {
+      hover_tip(kColumnTips[static_cast<size_t>(column)]);
+    }
+  }
+}
 
 // One row of the results table: a name with its tooltip, a cell per method, the paper's value.
 template <typename Cell>
@@ -44,26 +75,26 @@ void results_table(const EvaluationFigures& f) {
   ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthStretch);
   for (const char* name : kMethodNames) ImGui::TableSetupColumn(name);
   ImGui::TableSetupColumn("Paper");
-  ImGui::TableHeadersRow();
-  result_row("Cost of a cut",
+  header_row();
+  result_row(kRowNames[0],
              "How far apart, in style, the two clips of a cut are, averaged over the cuts the "
              "dances take (0: always the same style; with the 0/1 distances, the share of cuts "
              "that change style). Lower keeps the dance in character. In brackets: how much it "
              "varies from one run to the next.",
              f, "0.35 / 0.24 / 0.26",
              [](const MethodFigures& m) { ImGui::Text("%.3f (%.3f)", m.cost, m.cost_sd); });
-  result_row("Cuts within a style",
+  result_row(kRowNames[1],
              "How often a cut lands in a clip of the same style, over the cuts the dances take.", f,
              "-", [](const MethodFigures& m) { ImGui::Text("%.1f %%", 100 * m.same_label_share); });
-  result_row("Links within a style",
+  result_row(kRowNames[2],
              "Of all the links the graph offers between two different clips, how many join two "
              "clips of the same style: what any dance made from the graph can choose from.",
              f, "14 / 31 %",
              [](const MethodFigures& m) { ImGui::Text("%.1f %%", 100 * m.edge_same_label_share); });
-  result_row("Links", "How many transitions the graph keeps: the choices a dance has.", f,
+  result_row(kRowNames[3], "How many transitions the graph keeps: the choices a dance has.", f,
              "3544 / 579",
              [](const MethodFigures& m) { ImGui::Text("%lld", static_cast<long long>(m.edges)); });
-  result_row("Style drift",
+  result_row(kRowNames[4],
              "How far, in feel, the dance wanders from the way it started (0: it stays the same; "
              "1: as far as it gets). Needs no labels.",
              f, "-", [](const MethodFigures& m) { ImGui::Text("%.3f", m.drift); });
@@ -151,6 +182,13 @@ void figures_section(const EvaluationFigures& f, bool stale) {
   label_notes(f);
 }
 
+// Ends with the clips too short to analyse, when there are some.
+std::string short_clips_note(const EvaluationView& view) {
+  const int left_out = view.loaded_clips - view.clip_count;
+  if (left_out <= 0) return "";
+  return " (" + count_of(left_out, "more clip") + " too short to analyse)";
+}
+
 // The label rule, the button that fills in the dataset-1 rule, and what the rule as typed gives.
 void label_rule_inputs(EvaluationSettings& settings, const EvaluationView& view,
                        EvaluationAction& action) {
@@ -169,8 +207,12 @@ void label_rule_inputs(EvaluationSettings& settings, const EvaluationView& view,
   if (!view.rule_message.empty()) {
     wrapped_text(kErrorColour, view.rule_message);
   } else if (view.labelled_clips >= 0) {
-    ImGui::TextDisabled("%d of %d clips labelled, %d style%s", view.labelled_clips, view.clip_count,
-                        view.label_count, view.label_count == 1 ? "" : "s");
+    ImGui::TextDisabled("%s", labelled_text(view).c_str());
+    if (view.loaded_clips > view.clip_count) {
+      hover_tip(
+          "Counted over the analysed clips, which the evaluation uses: clips shorter than one "
+          "movement window (35 frames) are left out of the analysis.");
+    }
   }
 }
 
@@ -224,6 +266,24 @@ void run_controls(const EvaluationSettings& settings, const EvaluationView& view
 }
 
 }  // namespace
+
+std::string labelled_text(const EvaluationView& view) {
+  return std::to_string(view.labelled_clips) + " of " + count_of(view.clip_count, "analysed clip") +
+         " labelled, " + count_of(view.label_count, "style") + short_clips_note(view);
+}
+
+std::vector<std::string> evaluation_row_names() {
+  return {kRowNames.begin(), kRowNames.end()};
+}
+
+std::vector<std::string> evaluation_column_tips() {
+  std::vector<std::string> tips;
+  for (size_t k = 0; k < kColumnTips.size(); ++k) {
+    const char* name = k == 0 ? "" : k == 4 ? "Paper" : kMethodNames[k - 1];
+    tips.push_back(std::string(name) + ": " + kColumnTips[k]);
+  }
+  return tips;
+}
 
 EvaluationAction draw_evaluation_panel(EvaluationSettings& settings, const EvaluationView& view,
                                        const Rect& rect, bool relayout) {

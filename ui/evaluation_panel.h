@@ -9,6 +9,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/eval/evaluation.h"
 #include "ui/panel_layout.h"
@@ -48,8 +49,10 @@ struct EvaluationView {
   int labelled_clips = -1;
   /// Distinct labels the rule as typed gives (valid with labelled_clips).
   int label_count = 0;
-  /// Analysed clips.
+  /// Analysed clips: those the evaluation uses and the counts are of.
   int clip_count = 0;
+  /// Loaded clips (more than clip_count when some are too short to analyse).
+  int loaded_clips = 0;
   /// Name of the walking rule the runs use, for the legend (e.g. "highest").
   std::string_view policy;
 };
@@ -63,6 +66,17 @@ struct EvaluationAction {
   /// The label rule changed (typed, or filled by the dataset button): relabel the library.
   bool labels_changed = false;
 };
+
+/// What the panel says of the label rule as typed, e.g. "170 of 170 analysed clips labelled,
+/// 15 styles (4 more clips too short to analyse)".
+std::string labelled_text(const EvaluationView& view);
+
+/// The names of the results table's rows, in order.
+std::vector<std::string> evaluation_row_names();
+
+/// Each column of the results table as "name: what it is" (the first, the row names, has no
+/// name).
+std::vector<std::string> evaluation_column_tips();
 
 /// Draws the panel at `rect` (see place_next_panel). Returns what the user asked for.
 EvaluationAction draw_evaluation_panel(EvaluationSettings& settings, const EvaluationView& view,

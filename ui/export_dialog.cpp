@@ -3,6 +3,10 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
+
+#include "core/motion/clip.h"
+#include "ui/plain_words.h"
 
 #include "ui/widgets.h"
 
@@ -16,6 +20,7 @@ void ExportDialog::open(const std::string& path, bool gltf, int frame_count, int
   settings_.path = path;
   settings_.gltf = gltf;
   frame_count_ = std::max(frame_count, 1);
+  dance_fps_ = std::max(fps, 1);
   settings_.first = 0;
   settings_.last = frame_count_ - 1;
   if (settings_.fps <= 0) settings_.fps = fps;
@@ -31,6 +36,13 @@ void ExportDialog::finish(bool ok, const std::string& message) {
   } else {
     error_ = message;
   }
+}
+
+std::string ExportDialog::selection_text() const {
+  const int frames = settings_.last - settings_.first + 1;
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, ", %.2f s of the dance", play_seconds(frames, dance_fps_));
+  return count_of(frames, "frame") + seconds;
 }
 
 std::optional<ExportSettings> ExportDialog::draw() {
@@ -65,8 +77,7 @@ std::optional<ExportSettings> ExportDialog::draw() {
     settings_.first = 0;
     settings_.last = last_frame;
   }
-  ImGui::TextDisabled("%d frames, %.2f s of the dance", settings_.last - settings_.first + 1,
-                      (settings_.last - settings_.first + 1) / 30.0);
+  ImGui::TextDisabled("%s", selection_text().c_str());
   ImGui::SetNextItemWidth(240.0f);
   if (ImGui::InputInt("Frame rate (fps)", &settings_.fps)) {
     settings_.fps = std::clamp(settings_.fps, 1, 240);

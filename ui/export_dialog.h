@@ -23,10 +23,14 @@ class ExportDialog {
   /// Tells the dialog how the export it asked for went: on success it closes, on failure it
   /// stays open showing `message`.
   void finish(bool ok, const std::string& message);
+  /// What the selected frames are, e.g. "778 frames, 25.93 s of the dance" (the length at the
+  /// dance's own rate, as the timeline shows it).
+  std::string selection_text() const;
 
  private:
   ExportSettings settings_;
   int frame_count_ = 0;
+  int dance_fps_ = 30;
   std::string error_;
   bool open_ = false;
   bool opening_ = false;

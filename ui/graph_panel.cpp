@@ -5,10 +5,12 @@
 #include <cfloat>
 #include <cinttypes>
 #include <cstdio>
+#include <initializer_list>
 #include <string>
 
 #include <imgui.h>
 
+#include "ui/item_probe.h"
 #include "ui/panel_placement.h"
 #include "ui/widgets.h"
 
@@ -21,6 +23,7 @@ bool slider(const char* label, double& value, double lo, double hi, const char* 
   ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 5.5f);
   const bool moved =
       ImGui::SliderFloat(label, &v, static_cast<float>(lo), static_cast<float>(hi), "%.3f");
+  note_item(label);
   hover_tip(tip);
   if (moved) value = std::clamp(static_cast<double>(v), lo, hi);
   return moved;
@@ -38,7 +41,7 @@ const std::array<MethodText, 3> kMethods{{
     {GraphMethod::lmamg, "LMA Motion Graph (style)",
      "Cut only where the poses look alike and the movement keeps its character (body, effort, "
      "shape and space after Laban), so the dance stays in one style."},
-    {GraphMethod::lmamg27, "LMA MG* (no Space)",
+    {GraphMethod::lmamg27, "LMA MG* (style without Space)",
      "As the LMA Motion Graph, but without the Space component: how the dancer travels through "
      "the room does not count towards the style."},
 }};
@@ -76,14 +79,40 @@ void stats_row(const char* name, const char* tip, const std::string& mg, const s
   ImGui::TextUnformatted(lma.c_str());
 }
 
+constexpr const char* kMgColumnTip =
+    "MG, the Motion Graph: cuts wherever two poses look alike, whatever their character.";
+constexpr const char* kLmaColumnTip =
+    "LMA MG, the LMA Motion Graph: cuts only where the poses look alike and the movement keeps "
+    "its character (body, effort, shape and space after Laban).";
+constexpr const char* kLmaStarColumnTip =
+    "LMA MG*, the LMA Motion Graph without Space: as LMA MG, but how the dancer travels "
+    "through the room does not count towards the style.";
+
+// The table's header row, each column name with its explanation on hover.
+void header_row_with_tips(std::initializer_list<const char*> tips) {
+  ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
+  int column = 0;
+  for (const char* tip : tips) {
+    if (!ImGui::TableSetColumnIndex(column)) continue;
+    ImGui::TableHeader(ImGui::TableGetColumnName(column));
+    if (*tip != '\0') hover_tip(tip);
+    ++column;
+  }
+}
+
 std::string count(int64_t n) {
   return std::to_string(n);
 }
 
 void stats_table(const GraphView& view, GraphMethod lma_method) {
-  if (view.mg == nullptr || view.lma == nullptr) return;
+  if (view.mg == nullptr) return;
   const GraphStats& mg = *view.mg;
-  const GraphStats& lma = *view.lma;
+  // Without the LMA graph (every style weight at 0 while the Motion Graph is walked) its
+  // column shows dashes.
+  const GraphStats none;
+  const GraphStats& lma = view.lma != nullptr ? *view.lma : none;
+  const bool has_lma = view.lma != nullptr;
+  const auto lma_count = [&](int64_t n) { return has_lma ? count(n) : std::string("-"); };
   const ImGuiTableFlags flags =
       ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp;
   if (!ImGui::BeginTable("graph stats", 3, flags)) return;
@@ -91,35 +120,41 @@ void stats_table(const GraphView& view, GraphMethod lma_method) {
   ImGui::TableSetupColumn("MG", ImGuiTableColumnFlags_WidthStretch, 1.0f);
   ImGui::TableSetupColumn(lma_method == GraphMethod::lmamg27 ? "LMA MG*" : "LMA MG",
                           ImGuiTableColumnFlags_WidthStretch, 1.0f);
-  ImGui::TableHeadersRow();
+  header_row_with_tips({"", kMgColumnTip, lma_method == GraphMethod::lmamg27
+                                              ? kLmaStarColumnTip
+                                              : kLmaColumnTip});
   stats_row("Cuts kept",
             "Places where the dance can cut from one moment to another, after leaving out those "
             "that would lead into a dead end.",
-            count(mg.transitions_kept), count(lma.transitions_kept));
+            count(mg.transitions_kept), lma_count(lma.transitions_kept));
   stats_row("Cuts passing", "Places that pass the thresholds, before dead ends are removed.",
-            count(mg.passing), count(lma.passing));
+            count(mg.passing), lma_count(lma.passing));
   stats_row("Dead-end cuts",
             "Cuts that pass the thresholds but lead where the dance could never "
             "get out again, so they are left out.",
-            count(mg.transitions_removed), count(lma.transitions_removed));
+            count(mg.transitions_removed), lma_count(lma.transitions_removed));
   stats_row("Frames usable",
             "How much of the library the dance can reach and leave again: the share of all "
             "frames (with a full movement window) that stay in the graph.",
-            percent(mg.coverage), percent(lma.coverage));
+            percent(mg.coverage), has_lma ? percent(lma.coverage) : std::string("-"));
   stats_row("Frames kept", "Frames in the graph's largest connected part.", count(mg.frames_kept),
-            count(lma.frames_kept));
+            lma_count(lma.frames_kept));
   ImGui::EndTable();
 }
+
+constexpr const char* kPostureTip =
+    "The posture threshold: how alike two poses must be for the dance to cut between them. "
+    "Higher means smoother, less visible cuts, but fewer of them.";
+constexpr const char* kStyleTip =
+    "The style threshold: how alike the character of the two movements must be (the LMA "
+    "graphs only). Higher keeps the dance in one mood and quality.";
 
 // The two thresholds: how alike poses, and (for the LMA graphs) movements, must be to cut.
 bool threshold_sliders(GraphParams& p, const GraphView& view) {
   ImGui::TextDisabled("Where may the dance cut?");
-  bool moved = slider("Posture", p.t_mg, std::clamp(view.posture_floor, 0.0, 1.0), 1.0,
-                      "T_MG: how alike two poses must be for the dance to cut between them. "
-                      "Higher means smoother, less visible cuts, but fewer of them.");
-  moved |= slider("Style", p.t_lma, 0.0, 1.0,
-                  "T_LMA: how alike the character of the two movements must be (the LMA "
-                  "graphs only). Higher keeps the dance in one mood and quality.");
+  bool moved =
+      slider("Posture", p.t_mg, std::clamp(view.posture_floor, 0.0, 1.0), 1.0, kPostureTip);
+  moved |= slider("Style", p.t_lma, 0.0, 1.0, kStyleTip);
   return moved;
 }
 
@@ -186,6 +221,12 @@ void graph_status(const GraphView& view, GraphMethod walked) {
         "How long the last change took to rebuild both graphs: the Motion Graph and the LMA "
         "graph it is compared with.");
     stats_table(view, compared_lma_method(walked));
+    if (!view.lma_note.empty()) {
+      ImGui::TextDisabled("No LMA column: %s", view.lma_note.c_str());
+      hover_tip(
+          "The posture-only Motion Graph does not read the style weights, so it is built and "
+          "can generate; the LMA graph it is compared with needs some weight.");
+    }
     if (view.mixed_skeleton_cuts > 0) {
       ImGui::TextDisabled("%lld cuts across skeletons left out",
                           static_cast<long long>(view.mixed_skeleton_cuts));
@@ -232,16 +273,33 @@ bool dance_controls(GraphSettings& s, const GraphView& view) {
   if (ImGui::InputInt("Seed", &seed)) s.seed = static_cast<uint64_t>(std::max(seed, 0));
   hover_tip("The same seed always gives the same dance; change it for another one.");
   ImGui::SameLine();
-  ImGui::BeginDisabled(!view.ready);
+  const bool can_generate = view.ready && view.cannot_generate.empty();
+  ImGui::BeginDisabled(!can_generate);
   const bool generate = ImGui::Button("Generate", ImVec2(-FLT_MIN, 0.0f));
   ImGui::EndDisabled();
-  hover_tip(
-      "Compose a new dance from the library with these settings. The dance on the timeline "
-      "is replaced (Ctrl+Z brings it back).");
-  return generate;
+  note_item("Generate");
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    ImGui::SetTooltip("%s", !view.cannot_generate.empty()
+                                ? "Generate is off: the settings above leave the graph no cut."
+                                : "Compose a new dance from the library with these settings. The "
+                                  "dance on the timeline is replaced (Ctrl+Z brings it back).");
+  }
+  if (!view.cannot_generate.empty()) {
+    wrapped_text(kErrorColour, "Cannot generate: " + view.cannot_generate + ".");
+  }
+  if (!view.made_with.empty()) ImGui::TextWrapped("%s", view.made_with.c_str());
+  return generate && can_generate;
 }
 
 }  // namespace
+
+std::vector<const char*> graph_panel_tips() {
+  std::vector<const char*> tips = {kPostureTip, kStyleTip, kMgColumnTip, kLmaColumnTip,
+                                   kLmaStarColumnTip};
+  for (const MethodText& m : kMethods) tips.push_back(m.tip);
+  for (const WeightText& w : kWeights) tips.push_back(w.tip);
+  return tips;
+}
 
 GraphMethod compared_lma_method(GraphMethod walked) {
   return walked == GraphMethod::lmamg27 ? GraphMethod::lmamg27 : GraphMethod::lmamg;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "core/graph/motion_graph.h"
 #include "core/synthesis/policy.h"
@@ -36,6 +37,15 @@ struct GraphView {
   int64_t mixed_skeleton_cuts = 0;
   /// Why the graphs could not be built (empty when they could), or nullptr.
   const std::string* message = nullptr;
+  /// Why the LMA column is empty although the walked Motion Graph was built (every style
+  /// weight at 0), or empty.
+  std::string lma_note;
+  /// Why Generate cannot make a dance with the settings as they are (e.g. no cut is left), or
+  /// empty; Generate is disabled while it is not.
+  std::string cannot_generate;
+  /// Which settings the dance on the timeline was made with, where they differ from the
+  /// panel's, or empty.
+  std::string made_with;
   /// Called at once when a threshold, weight or the method moves, before the counts are drawn.
   std::function<void()> rebuild;
 };
@@ -47,6 +57,10 @@ struct GraphRequest {
   /// Generate a new dance with the current settings.
   bool generate = false;
 };
+
+/// The tooltips of the thresholds, the weights, the methods and the table's columns (for
+/// checking that they speak plain words).
+std::vector<const char*> graph_panel_tips();
 
 /// Draws the panel at `rect` (see place_next_panel), editing `settings`.
 GraphRequest draw_graph_panel(GraphSettings& settings, const GraphView& view, const Rect& rect,

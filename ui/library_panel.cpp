@@ -4,7 +4,9 @@
 
 #include <imgui.h>
 
+#include "ui/item_probe.h"
 #include "ui/panel_placement.h"
+#include "ui/plain_words.h"
 #include "ui/widgets.h"
 
 namespace ks::ui {
@@ -15,10 +17,10 @@ void clip_tooltip(const LoadedClip& loaded) {
   ImGui::BeginTooltip();
   ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28.0f);
   ImGui::TextUnformatted(clip.path.c_str());
-  ImGui::Text("Recorded at %.0f frames per second (%d frames).", loaded.source_fps,
-              loaded.source_frames);
-  ImGui::Text("Kinesphere plays and compares every clip at %.0f frames per second (%d frames).",
-              clip.fps, clip.frame_count);
+  ImGui::Text("Recorded at %.0f frames per second (%s).", loaded.source_fps,
+              count_of(loaded.source_frames, "frame").c_str());
+  ImGui::Text("Kinesphere plays and compares every clip at %.0f frames per second (%s).", clip.fps,
+              count_of(clip.frame_count, "frame").c_str());
   ImGui::TextUnformatted("Click to watch this clip.");
   for (const std::string& warning : loaded.warnings) {
     ImGui::TextColored(kErrorColour, "Note: %s", warning.c_str());
@@ -62,7 +64,7 @@ void clip_table(const LibraryListing& listing, int& picked) {
     ImGui::TableNextColumn();
     ImGui::Text("%d", loaded.clip.joint_count());
     ImGui::TableNextColumn();
-    ImGui::Text("%.1f s", loaded.clip.duration());
+    ImGui::Text("%.1f s", play_seconds(loaded.clip.frame_count, loaded.clip.fps));
     if (labelled) {
       ImGui::TableNextColumn();
       const size_t k = static_cast<size_t>(i);
@@ -126,7 +128,12 @@ LibraryAction draw_library_panel_actions(const LibraryListing& listing, const Re
   int& picked = action.picked;
   if (ImGui::Begin("Library")) {
     if (listing.clips.empty()) {
-      ImGui::TextWrapped("No clips yet.");
+      ImGui::TextWrapped("No clips yet. Add BVH files or folders of them to build the library:");
+      if (ImGui::Button("Add clips...")) action.add_clips = true;
+      note_item("library.Add clips");
+      hover_tip("The same as File > Add clips...: pick BVH files or folders to analyse.");
+      if (ImGui::Button("Add the CMU demo clips")) action.add_demo = true;
+      hover_tip("The four CMU motion capture samples that come with assimp, to try things out.");
     } else {
       clip_table(listing, picked);
     }

@@ -41,6 +41,10 @@ struct LibraryAction {
   int picked = -1;
   /// Index (into LibraryListing::failed) of the file whose joints the user wants to fix, or -1.
   int fix_failed = -1;
+  /// The empty library's "Add clips..." was pressed: open the file dialog for clips.
+  bool add_clips = false;
+  /// The empty library's button for the demo clips was pressed.
+  bool add_demo = false;
 };
 
 /// Draws the library panel at `rect` (see place_next_panel). Returns what the user asked for.

@@ -7,6 +7,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include "ui/item_probe.h"
 #include "ui/widgets.h"
 
 namespace ks::ui {
@@ -29,10 +30,16 @@ MainMenuRequest draw_main_menu(const MainMenuView& view) {
   if (io.KeyCtrl && !io.WantTextInput && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
     if (pressed(GLFW_KEY_S)) (io.KeyShift ? r.save_as : r.save) = true;
     if (pressed(GLFW_KEY_O) && !io.KeyShift) r.open = true;
+    if (pressed(GLFW_KEY_N) && !io.KeyShift && !view.busy) r.new_project = true;
+    if (pressed(GLFW_KEY_Q) && !io.KeyShift) r.quit = true;
   }
   if (!ImGui::BeginMainMenuBar()) return r;
+  const ImVec2 file_at = ImGui::GetCursorScreenPos();
+  note_point("menu.File", file_at.x + ImGui::CalcTextSize("File").x * 0.5f,
+             file_at.y + ImGui::GetFrameHeight() * 0.5f);
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("New project", nullptr, false, !view.busy)) r.new_project = true;
+    if (ImGui::MenuItem("New project", "Ctrl+N", false, !view.busy)) r.new_project = true;
+    note_item("menu.New project");
     if (ImGui::MenuItem("Open project...", "Ctrl+O", false, !view.busy)) r.open = true;
     if (ImGui::BeginMenu("Recent projects", !view.recent.empty() && !view.busy)) {
       for (const std::string& path : view.recent) {
@@ -44,6 +51,7 @@ MainMenuRequest draw_main_menu(const MainMenuView& view) {
     }
     ImGui::Separator();
     if (ImGui::MenuItem("Save", "Ctrl+S")) r.save = true;
+    note_item("menu.Save");
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) r.save_as = true;
     ImGui::Separator();
     if (ImGui::MenuItem("Add clips...", nullptr, false, !view.busy)) r.add_clips = true;
@@ -51,7 +59,8 @@ MainMenuRequest draw_main_menu(const MainMenuView& view) {
     if (ImGui::MenuItem("Export glTF...", nullptr, false, view.can_export)) r.export_gltf = true;
     if (ImGui::MenuItem("Export BVH...", nullptr, false, view.can_export)) r.export_bvh = true;
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit")) r.quit = true;
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) r.quit = true;
+    note_item("menu.Quit");
     ImGui::EndMenu();
   }
   if (view.status != nullptr && !view.status->empty()) {

@@ -24,7 +24,7 @@ struct MainMenuView {
 
 /// What the user asked for this frame.
 struct MainMenuRequest {
-  /// File > New project.
+  /// File > New project (or Ctrl+N).
   bool new_project = false;
   /// File > Open project... (or Ctrl+O).
   bool open = false;
@@ -40,7 +40,7 @@ struct MainMenuRequest {
   bool export_gltf = false;
   /// File > Export BVH...
   bool export_bvh = false;
-  /// File > Quit.
+  /// File > Quit (or Ctrl+Q).
   bool quit = false;
 };
 

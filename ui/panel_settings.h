@@ -74,6 +74,9 @@ struct EvaluationSettings {
   int transitions = 1000;
   /// Whether the window starts folded to its title bar (it covers part of the stage).
   bool folded_at_start = true;
+
+  /// Whether every field is equal.
+  bool operator==(const EvaluationSettings&) const = default;
 };
 
 // --- export -----------------------------------------------------------------------------------

@@ -3,7 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/motion/clip.h"
+
 namespace ks::ui {
+
+double Transport::length() const {
+  return play_seconds(frame_count_, fps_);
+}
 
 void Transport::load(int frame_count, double fps) {
   frame_count_ = std::max(frame_count, 0);

@@ -39,6 +39,8 @@ class Transport {
   double time() const { return fps_ > 0.0 ? frame() / fps_ : 0.0; }
   /// Duration of the clip in seconds (first to last frame).
   double duration() const { return frame_count_ > 1 ? (frame_count_ - 1) / fps_ : 0.0; }
+  /// How long the clip plays, frame_count / fps (see ks::play_seconds): the length shown.
+  double length() const;
   /// How far along the clip the shown frame is, from 0 to 1.
   float phase() const;
   /// True while playing.

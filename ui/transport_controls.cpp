@@ -58,7 +58,7 @@ void draw_transport_controls(Transport& transport, std::string_view title) {
   ImGui::SameLine();
   const std::string name(title);
   ImGui::Text("%s   %.2f s / %.2f s  (frame %d)", name.empty() ? "(nothing loaded)" : name.c_str(),
-              transport.time(), transport.duration(), transport.frame());
+              transport.time(), transport.length(), transport.frame());
 }
 
 }  // namespace ks::ui

@@ -15,6 +15,7 @@
 #include "app/cli/synth_plan.h"
 #include "core/base/atomic_file.h"
 #include "core/io/project_file.h"
+#include "core/motion/clip.h"
 #include "core/synthesis/skeleton_groups.h"
 #include "core/workflow/example_motion.h"
 #include "core/workflow/library_view.h"
@@ -268,7 +269,8 @@ void print_synth(const SynthOptions& o, const SynthReport& r) {
   const PolicyOptions& policy = o.dance.policy;
   std::printf("%s: %zu segments, %zu transitions, %lld frames (%.2f s), %s, %s, seed %llu\n",
               o.output ? o.output->c_str() : o.project->c_str(), r.segments, r.transitions,
-              static_cast<long long>(r.frames), r.frames / 30.0, graph_method_name(o.params.method),
+              static_cast<long long>(r.frames), play_seconds(r.frames, 30.0),
+              graph_method_name(o.params.method),
               policy_name(policy.kind), static_cast<unsigned long long>(policy.seed));
   // A small library cannot hold a long dance without replays: say so, and why.
   if (r.long_replays > 0) {
@@ -276,7 +278,8 @@ void print_synth(const SynthOptions& o, const SynthReport& r) {
         "note: %lld cuts replay a span of more than %.0f s played within %.0f s: the graph keeps "
         "only %.1f s of motion for a %.1f s dance\n",
         static_cast<long long>(r.long_replays), policy.compose.long_replay_seconds,
-        policy.compose.long_replay_window_seconds, r.graph_frames / 30.0, r.frames / 30.0);
+        policy.compose.long_replay_window_seconds, play_seconds(r.graph_frames, 30.0),
+        play_seconds(r.frames, 30.0));
   }
   for (const std::string& name : r.late_targets) {
     std::printf("note: the style target %s was not reached within the first quarter of its time\n",

@@ -16,6 +16,7 @@
 #include "app/desktop/gl_window.h"
 #include "app/desktop/imgui_setup.h"
 #include "app/desktop/screenshot.h"
+#include "ui/item_probe.h"
 #include "ui/main_menu.h"
 #include "ui/timeline_panel.h"
 
@@ -27,7 +28,10 @@ const float kBackground[3] = {0.13f, 0.14f, 0.16f};
 }  // namespace
 
 DesktopApp::DesktopApp(GLFWwindow* window, Stage stage, const DesktopOptions& options)
-    : window_(window), stage_(std::move(stage)), options_(options) {}
+    : window_(window),
+      stage_(std::move(stage)),
+      options_(options),
+      state_report_(options.state_out.value_or("")) {}
 
 DesktopApp::~DesktopApp() {
   stop_imgui();
@@ -46,6 +50,8 @@ void DesktopApp::start() {
   glfwGetWindowSize(window_, &width, &height);
   layout_ = ui::default_layout(static_cast<float>(width), static_cast<float>(height), ui_scale_);
   project_.load_recent();
+  project_.set_autosave_seconds(options_.autosave_seconds);
+  ui::enable_item_probe(state_report_.enabled());
   if (options_.project) {
     project_.open_project(*options_.project);
   } else {
@@ -65,7 +71,13 @@ int DesktopApp::run() {
   }
   double last_time = glfwGetTime();
   int rendered = 0;
-  while (!glfwWindowShouldClose(window_)) {
+  while (true) {
+    // The close button of a session with unsaved changes asks first (a scripted close of
+    // --frames does not).
+    if (glfwWindowShouldClose(window_)) {
+      if (options_.close_after_frames || project_.may_close()) break;
+      glfwSetWindowShouldClose(window_, GLFW_FALSE);
+    }
     glfwPollEvents();
     // Clips join only while no dance is being prepared from the library (which reads it).
     if (library_.has_waiting() && !dance_.preparing()) dance_.add_clips(library_.take_waiting());
@@ -78,6 +90,7 @@ int DesktopApp::run() {
     if (options_.sweep_sliders) telemetry_.sweep_sliders(dance_);
     draw_frame(seconds);
     telemetry_.record_frame(thread_cpu_ms() - frame_start, dance_.showing_dance());
+    write_state();
     if (options_.screenshot && ++rendered >= options_.frames) {
       library_.stop_analysis();
       std::fputs(telemetry_.report().c_str(), stderr);
@@ -92,6 +105,32 @@ int DesktopApp::run() {
   library_.stop_analysis();
   std::fputs(telemetry_.report().c_str(), stderr);
   return 0;
+}
+
+// What --state-out reports, once per frame (written only when it changed).
+void DesktopApp::write_state() {
+  if (!state_report_.enabled()) return;
+  ObservedState s;
+  s.title = window_title(project_.path(), project_.dirty());
+  s.status = project_.status();
+  s.status_failed = project_.status_failed();
+  if (project_.unsaved_prompt() != DropStep::none) s.prompt = project_.unsaved_prompt_text();
+  s.project = project_.path();
+  s.clips = static_cast<int>(library_.library().clips().size());
+  const ui::GraphView graph = dance_.graph_view();
+  s.graphs = graph.ready;
+  s.can_generate = graph.ready && graph.cannot_generate.empty();
+  s.graph_message = graph.message != nullptr && !graph.message->empty() ? *graph.message
+                                                                        : graph.cannot_generate;
+  s.made_with = graph.made_with;
+  if (const Clip* dance = dance_.composer().dance()) {
+    s.dance_cuts = static_cast<int>(dance_.composer().composition().transitions.size());
+    s.dance_frames = dance->frame_count;
+  }
+  s.items = ui::take_noted_items();
+  if (Status written = state_report_.write(s); !written) {
+    std::fprintf(stderr, "kinesphere: %s\n", written.error().message.c_str());
+  }
 }
 
 void DesktopApp::show(const Clip& clip, bool from_start) {

@@ -18,6 +18,7 @@
 #include "ui/library_panel.h"
 #include "ui/main_menu.h"
 #include "ui/timeline_panel.h"
+#include "ui/unsaved_prompt.h"
 
 namespace ks::desktop {
 namespace {
@@ -69,7 +70,7 @@ void DesktopApp::draw_heatmap() {
 // Folded over the left half of the 3D view by default (the similarity map takes the right).
 void DesktopApp::draw_evaluation() {
   const ui::EvaluationView view = evaluation_.view(
-      dance_.composer().has_library(), static_cast<int>(library_.library().clips().size()));
+      dance_.composer().analysis(), static_cast<int>(library_.library().clips().size()));
   const ui::Rect& v = layout_.viewport;
   const ui::Rect rect{v.x, v.y, 0.5f * v.width, 0.6f * v.height};
   const ui::EvaluationAction action =
@@ -90,6 +91,8 @@ void DesktopApp::draw_library() {
                                       evaluation_.clip_labels(), joints_.fixable()},
                                      layout_.library, relayout_);
   if (asked.picked >= 0) dance_.select(asked.picked);
+  if (asked.add_clips) file_dialog_.open(project_.ask_for_file(FilePurpose::add_clips));
+  if (asked.add_demo) dance_.add_clips({kDefaultLibrary});
   if (asked.fix_failed >= 0) {
     const std::string& path = library.failed()[static_cast<size_t>(asked.fix_failed)].path;
     if (Status opened = joints_.open(path); !opened) {
@@ -120,7 +123,27 @@ void DesktopApp::draw_project_menu() {
   if (std::optional<FilePurpose> purpose = project_.handle_menu(asked, can_export)) {
     file_dialog_.open(project_.ask_for_file(*purpose));
   }
-  if (asked.quit) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+  draw_file_dialogs();
+  if (project_.unsaved_prompt() != DropStep::none) {
+    const ui::UnsavedAnswer answer = ui::draw_unsaved_prompt(project_.unsaved_prompt_text());
+    if (std::optional<FilePurpose> purpose = project_.answer_unsaved_prompt(answer)) {
+      file_dialog_.open(project_.ask_for_file(*purpose));
+    }
+  }
+  if (project_.quitting()) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+  if (!project_.autosave_offer().empty()) {
+    const ui::AutosaveAnswer answer = ui::draw_autosave_offer(project_.autosave_offer());
+    if (answer != ui::AutosaveAnswer::none) {
+      project_.answer_autosave_offer(answer == ui::AutosaveAnswer::restore);
+    }
+  }
+  if (std::optional<std::string> title = project_.end_frame(glfwGetTime())) {
+    glfwSetWindowTitle(window_, title->c_str());
+  }
+}
+
+// The file dialog and the export dialog it may lead to.
+void DesktopApp::draw_file_dialogs() {
   if (std::optional<std::string> path = file_dialog_.draw()) {
     const FileChoice choice = project_.chose_file(*path);
     if (choice.export_dance) {
@@ -131,15 +154,6 @@ void DesktopApp::draw_project_menu() {
   if (std::optional<ui::ExportSettings> e = export_dialog_.draw()) {
     const Status saved = project_.export_dance(*e);
     export_dialog_.finish(saved.ok(), saved ? "" : saved.error().message);
-  }
-  if (!project_.autosave_offer().empty()) {
-    const ui::AutosaveAnswer answer = ui::draw_autosave_offer(project_.autosave_offer());
-    if (answer != ui::AutosaveAnswer::none) {
-      project_.answer_autosave_offer(answer == ui::AutosaveAnswer::restore);
-    }
-  }
-  if (std::optional<std::string> title = project_.end_frame(glfwGetTime())) {
-    glfwSetWindowTitle(window_, title->c_str());
   }
 }
 

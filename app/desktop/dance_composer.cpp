@@ -66,11 +66,21 @@ Status DanceComposer::rebuild(const GraphParams& params) {
   lma.method = ui::compared_lma_method(params.method);
   // The Motion Graph reads only T_MG: the style sliders leave it as it is.
   const bool mg_current = built_ && mg_.params.t_mg == params.t_mg;
+  walked_mg_ = params.method == GraphMethod::mg;
   Status built = mg_current ? Status(Ok{}) : builder_.build(mg, mg_);
-  if (built) built = builder_.build(lma, lma_);
+  lma_error_.clear();
+  if (built) {
+    Status lma_built = builder_.build(lma, lma_);
+    // The posture-only method walks the Motion Graph, which reads no style weight: weights it
+    // ignores never keep it from generating, only the LMA column goes.
+    if (!lma_built && walked_mg_) {
+      lma_error_ = lma_built.error().message;
+    } else {
+      built = lma_built;
+    }
+  }
   rebuild_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   built_ = static_cast<bool>(built);
-  walked_mg_ = params.method == GraphMethod::mg;
   ++graph_version_;
   return built;
 }
@@ -80,8 +90,19 @@ const Composition& DanceComposer::composition() const {
   return editor_ ? editor_->composition() : kEmpty;
 }
 
+std::string DanceComposer::generate_problem() const {
+  if (!built_) return "the graphs are not built";
+  const GraphStats& s = walked().stats;
+  if (s.transitions_kept > 0) return "";
+  const char* graph = walked_mg_ ? "the Motion Graph" : "the LMA graph";
+  return std::string("with these settings ") + graph + " keeps no cut (" +
+         std::to_string(s.passing) + " pass the thresholds, " +
+         (s.frames_kept > 0 ? "none of them leads back" : "0 % of frames usable") +
+         "): lower Posture" + (walked_mg_ ? "" : " or Style") + " first";
+}
+
 Status DanceComposer::generate(const PolicyOptions& options, int transitions) {
-  if (!built_) return Error{"the graphs are not built"};
+  if (std::string problem = generate_problem(); !problem.empty()) return Error{problem};
   DanceDurationOptions duration;
   duration.policy = options;
   duration.transitions = transitions;

@@ -56,10 +56,16 @@ class DanceComposer {
 
   /// Rebuilds the Motion Graph (only when T_MG changed) and the LMA graph compared with it
   /// (ui::compared_lma_method of params.method) from the sliders; the dance walks the graph of
-  /// params.method. The dance is left as it is.
+  /// params.method. Fails when the walked graph cannot be built; when only the compared LMA
+  /// graph cannot (the posture-only method with every style weight at 0), it succeeds without
+  /// it and lma_error() says why. The dance is left as it is.
   Status rebuild(const GraphParams& params);
-  /// True once a rebuild succeeded.
+  /// True once a rebuild built the graph the dance walks.
   bool has_graphs() const { return built_; }
+  /// True when the last rebuild also built the LMA graph compared with the Motion Graph.
+  bool has_lma() const { return built_ && lma_error_.empty(); }
+  /// Why the last rebuild left the compared LMA graph out, or empty.
+  const std::string& lma_error() const { return lma_error_; }
   /// Milliseconds the last rebuild of both graphs took (a reference, so a panel can read it
   /// after a rebuild it triggered).
   const double& rebuild_ms() const { return rebuild_ms_; }
@@ -72,6 +78,9 @@ class DanceComposer {
   /// Increases with every rebuild.
   int graph_version() const { return graph_version_; }
 
+  /// Why no dance can be generated on the graphs as built, before trying: no graph yet, or
+  /// the walked graph keeps no cut (the thresholds leave nothing usable). Empty when it can.
+  std::string generate_problem() const;
   /// Replaces the dance with a new one of `transitions` cuts (one undo step).
   Status generate(const PolicyOptions& options, int transitions);
   /// Keeps the dance up to dance frame `frame` and composes the rest anew, `transitions` cuts in
@@ -123,6 +132,7 @@ class DanceComposer {
   MotionGraph mg_, lma_;
   bool walked_mg_ = false;
   bool built_ = false;
+  std::string lma_error_;
   double rebuild_ms_ = 0.0;
   int graph_version_ = 0;
   std::optional<CompositionEditor> editor_;

@@ -80,6 +80,7 @@ bool DanceController::adopt_analysis() {
   const std::shared_ptr<const CachedAnalysis>& result = library_.job().result();
   if (result && result.get() != adopted_ && !preparing_.valid()) {
     adopted_ = result.get();
+    preparing_with_ = settings_;
     const GraphParams params = settings_.params;
     const PolicyOptions policy = policy_options();
     const int transitions = settings_.transitions;
@@ -107,6 +108,8 @@ void DanceController::take_over(PreparedComposer ready) {
     std::fprintf(stderr, "kinesphere: %s\n", graph_message_.c_str());
     return;
   }
+  recipes_.clear();
+  recipes_.remember(composer_->composition(), preparing_with_);  // the worker's first dance
   restore_pending_dance();  // an opened project's dance, with its history
   clip_names_.clear();
   for (const LibraryClip& clip : composer_->analysis()->clips) clip_names_.push_back(clip.name);
@@ -135,7 +138,7 @@ void DanceController::take_over(PreparedComposer ready) {
   std::fprintf(
       stderr, "kinesphere: composed a dance of %zu transitions, %.1f s%s%s\n",
       composer_->composition().transitions.size(),
-      static_cast<double>(composer_->composition().frame_count()) / 30.0,
+      play_seconds(composer_->composition().frame_count(), 30.0),
       composer_->dance() ? "" : "; it cannot be played: ", composer_->bake_error().c_str());
 }
 
@@ -191,7 +194,10 @@ void DanceController::generate_dance() {
   dance_message_ = made ? ""
                         : "Could not compose a dance: " + made.error().message +
                               " (try lower Posture or Style thresholds in the Graph panel)";
-  if (made) showing_dance_ = true;
+  if (made) {
+    showing_dance_ = true;
+    recipes_.remember(composer_->composition(), settings_);
+  }
   shown_dance_version_ = -1;  // a new dance starts from its beginning, framed anew
 }
 
@@ -237,7 +243,10 @@ void DanceController::apply(const ui::TimelineRequest& request, int cut) {
                                        policy_options());
   }
   if (!done) dance_message_ = done.error().message;
-  if (done && (request.regenerate || request.pick >= 0)) dance_message_.clear();
+  if (done && (request.regenerate || request.pick >= 0)) {
+    dance_message_.clear();
+    recipes_.remember(composer_->composition(), settings_);
+  }
 }
 
 ui::GraphView DanceController::graph_view() {
@@ -253,12 +262,18 @@ ui::GraphView DanceController::graph_view() {
     graph.posture_floor = composer_->analysis()->recipe.min_posture;
   }
   graph.message = &graph_message_;
-  if (composer_->has_library()) graph.rebuild = [this] { rebuild_graphs(); };
+  if (composer_->has_library()) {
+    graph.rebuild = [this] { rebuild_graphs(); };
+    graph.lma_note = composer_->lma_error();
+    if (composer_->has_graphs()) graph.cannot_generate = composer_->generate_problem();
+  }
+  const Composition& dance = composer_->composition();
+  graph.made_with = made_with_text(dance, recipes_.find(dance), settings_);
   return graph;
 }
 
 void DanceController::after_graph_panel(const ui::GraphRequest& asked) {
-  if (asked.generate && composer_->has_graphs()) generate_dance();
+  if (asked.generate && composer_->generate_problem().empty()) generate_dance();
   sync_dance();
 }
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/desktop/dance_composer.h"
+#include "app/desktop/dance_recipes.h"
 #include "core/base/result.h"
 #include "core/io/project_file.h"
 #include "ui/graph_panel.h"
@@ -127,6 +128,8 @@ class DanceController {
   std::span<const std::string> clip_names() const { return clip_names_; }
   /// Why the dance could not be made or played, or empty.
   const std::string& dance_message() const { return dance_message_; }
+  /// The settings each dance of the session was made with.
+  const DanceRecipes& recipes() const { return recipes_; }
 
  private:
   PolicyOptions policy_options() const;
@@ -141,6 +144,8 @@ class DanceController {
   std::unique_ptr<DanceComposer> composer_ = std::make_unique<DanceComposer>();
   const CachedAnalysis* adopted_ = nullptr;  // the analysis the composer was given
   ui::GraphSettings settings_;
+  DanceRecipes recipes_;
+  ui::GraphSettings preparing_with_;  // the settings a composer being made ready was given
   std::optional<ProjectComposition> pending_;
   std::string graph_message_;
   std::string dance_message_;

@@ -17,6 +17,7 @@
 #include "app/desktop/project_controller.h"
 #include "app/desktop/recent_projects.h"
 #include "app/desktop/stage.h"
+#include "app/desktop/state_report.h"
 #include "app/desktop/telemetry.h"
 #include "render/camera.h"
 #include "render/rgba_texture.h"
@@ -69,6 +70,8 @@ class DesktopApp final : public ClipViewport {
   void draw_evaluation();
   void draw_joint_fix();
   void draw_project_menu();
+  void draw_file_dialogs();
+  void write_state();
 
   GLFWwindow* window_;
   Stage stage_;
@@ -94,8 +97,13 @@ class DesktopApp final : public ClipViewport {
   DanceController dance_{library_, *this};
   HeatmapController heatmap_;
   EvaluationController evaluation_;
-  ProjectController project_{library_, dance_, heatmap_, recent_projects_file(),
+  ProjectController project_{library_,
+                             dance_,
+                             evaluation_,
+                             heatmap_,
+                             recent_projects_file(),
                              options_.screenshot.has_value()};
+  StateReport state_report_;  // --state-out
 };
 
 }  // namespace ks::desktop

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <string_view>
 
 namespace ks::desktop {
@@ -27,7 +28,8 @@ bool is_project_file(std::string_view arg) {
 
 const char* usage() {
   return "usage: kinesphere [PROJECT.json | INPUT...] [--screenshot OUT.png] [--frames N]\n"
-         "                  [--window WxH] [--sweep-sliders]\n"
+         "                  [--window WxH] [--sweep-sliders] [--state-out FILE]\n"
+         "                  [--autosave-seconds S]\n"
          "  PROJECT.json       a project to open (its library, sliders and dances)\n"
          "  INPUT              BVH files or folders (searched for *.bvh); default: the CMU\n"
          "                     samples in /usr/share/assimp/models/BVH\n"
@@ -37,7 +39,10 @@ const char* usage() {
          "                     --screenshot, close the window after N frames\n"
          "  --window WxH       window size in screen coordinates (default 1280x720)\n"
          "  --sweep-sliders    move the Posture and Style sliders every frame and report how\n"
-         "                     long the graph rebuilds took\n";
+         "                     long the graph rebuilds took\n"
+         "  --state-out FILE   write what the window shows (title, messages, prompt, dance,\n"
+         "                     where some controls are) to FILE as JSON whenever it changes\n"
+         "  --autosave-seconds S  autosave a changed session every S seconds (default 30)\n";
 }
 
 Result<DesktopOptions> parse_options(int argc, const char* const* argv) {
@@ -51,6 +56,21 @@ Result<DesktopOptions> parse_options(int argc, const char* const* argv) {
       options.help = true;
     } else if (arg == "--sweep-sliders") {
       options.sweep_sliders = true;
+    } else if (arg == "--state-out") {
+      const char* path = value();
+      if (path == nullptr) return Error{"--state-out needs a file name"};
+      options.state_out = path;
+    } else if (arg == "--autosave-seconds") {
+      const char* text = value();
+      double seconds = 0.0;
+      const std::string_view t = text == nullptr ? "" : text;
+      const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), seconds);
+      if (t.empty() || ec != std::errc() || end != t.data() + t.size() || !std::isfinite(seconds) ||
+          seconds < 0.0) {
+        return Error{"--autosave-seconds: expected a number of seconds of at least 0, got '" +
+                     std::string(t) + "'"};
+      }
+      options.autosave_seconds = seconds;
     } else if (arg == "--screenshot") {
       const char* path = value();
       if (path == nullptr) return Error{"--screenshot needs a file name"};

@@ -1,6 +1,7 @@
 #pragma once
 // The command line of the desktop program: kinesphere [PROJECT.json | INPUT...]
-// [--screenshot OUT.png] [--frames N] [--window WxH].
+// [--screenshot OUT.png] [--frames N] [--window WxH] [--sweep-sliders] [--state-out FILE]
+// [--autosave-seconds S].
 
 #include <optional>
 #include <string>
@@ -32,6 +33,12 @@ struct DesktopOptions {
   /// Moves the Posture and Style sliders every frame, as a drag does, and reports how long the
   /// rebuilds took (for measuring; see docs/PERFORMANCE.md).
   bool sweep_sliders = false;
+  /// When set, the program writes what it shows (title, messages, prompt, dance, where some
+  /// controls are) to this JSON file whenever it changes, for tests that drive it with real
+  /// input (app/desktop/state_report.h).
+  std::optional<std::string> state_out;
+  /// Seconds between autosaves of a changed session.
+  double autosave_seconds = 30.0;
   /// True when the user asked for the usage text.
   bool help = false;
 };

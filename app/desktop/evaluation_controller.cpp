@@ -3,6 +3,7 @@
 #include <set>
 
 #include "app/desktop/clip_library.h"
+#include "app/desktop/file_paths.h"
 
 namespace ks::desktop {
 namespace {
@@ -29,12 +30,18 @@ void EvaluationController::refresh(const ClipLibrary& library) {
   if (labelled_for_clips_ != library.clips().size()) relabel(library);
 }
 
+void EvaluationController::set_settings(ui::EvaluationSettings settings) {
+  settings_ = std::move(settings);
+  labelled_for_clips_ = static_cast<size_t>(-1);  // the next refresh labels anew
+}
+
 void EvaluationController::relabel(const ClipLibrary& library) {
   labelled_for_clips_ = library.clips().size();
   clip_labels_.clear();
+  label_of_file_.clear();
   rule_message_.clear();
-  labelled_clips_ = -1;
-  label_count_ = 0;
+  labelled_ = false;
+  ++label_generation_;
   const std::string& rule = settings_.label_rule;
   if (rule.empty() || rule == "regex:") return;  // nothing typed yet
   Result<std::vector<std::string>> names = clip_label_names(rule, library.paths());
@@ -43,14 +50,10 @@ void EvaluationController::relabel(const ClipLibrary& library) {
     return;
   }
   clip_labels_ = std::move(names).value();
-  std::set<std::string> distinct;
-  labelled_clips_ = 0;
-  for (const std::string& name : clip_labels_) {
-    if (name.empty()) continue;
-    ++labelled_clips_;
-    distinct.insert(name);
+  for (size_t k = 0; k < clip_labels_.size() && k < library.paths().size(); ++k) {
+    label_of_file_.emplace(same_file_key(library.paths()[k]), clip_labels_[k]);
   }
-  label_count_ = static_cast<int>(distinct.size());
+  labelled_ = true;
 }
 
 void EvaluationController::start(std::shared_ptr<const CachedAnalysis> analysis,
@@ -70,10 +73,32 @@ void EvaluationController::start(std::shared_ptr<const CachedAnalysis> analysis,
   job_.start(std::move(request).value());
 }
 
-ui::EvaluationView EvaluationController::view(bool analysed, int clip_count) {
+// The evaluation labels the analysed clips (mirrored copies with their file's label): counted
+// once per analysis and rule, as finding a file's label resolves its path.
+void EvaluationController::count_labels(const CachedAnalysis& analysis) {
+  if (counted_for_ == &analysis && counted_key_ == analysis.key &&
+      counted_size_ == analysis.clips.size() && counted_generation_ == label_generation_) {
+    return;
+  }
+  counted_for_ = &analysis;
+  counted_key_ = analysis.key;
+  counted_size_ = analysis.clips.size();
+  counted_generation_ = label_generation_;
+  std::set<std::string> distinct;
+  counted_labelled_ = 0;
+  for (const LibraryClip& clip : analysis.clips) {
+    const auto it = label_of_file_.find(same_file_key(clip.path));
+    if (it == label_of_file_.end() || it->second.empty()) continue;
+    ++counted_labelled_;
+    distinct.insert(it->second);
+  }
+  counted_styles_ = static_cast<int>(distinct.size());
+}
+
+ui::EvaluationView EvaluationController::view(const CachedAnalysis* analysis, int loaded_clips) {
   job_.poll();
   ui::EvaluationView view;
-  if (analysed) {
+  if (analysis != nullptr) {
     view.status = status_of(job_.state());
     view.progress = job_.progress();
     view.figures = job_.result();
@@ -84,9 +109,13 @@ ui::EvaluationView EvaluationController::view(bool analysed, int clip_count) {
     }
   }
   view.rule_message = rule_message_;
-  view.labelled_clips = labelled_clips_;
-  view.label_count = label_count_;
-  view.clip_count = clip_count;
+  view.loaded_clips = loaded_clips;
+  if (analysis != nullptr) {
+    count_labels(*analysis);
+    view.clip_count = static_cast<int>(analysis->clips.size());
+    view.labelled_clips = labelled_ ? counted_labelled_ : -1;
+    view.label_count = counted_styles_;
+  }
   view.policy = policy_name(PolicyKind::highest);
   return view;
 }

@@ -5,6 +5,7 @@
 // weights, and what the panel shows of both.
 
 #include <cstddef>
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -34,26 +35,41 @@ class EvaluationController {
   /// Stops the running evaluation, if any.
   void cancel() { job_.cancel(); }
 
-  /// What the panel shows this frame (polls the job); `analysed` tells whether an analysed
-  /// library exists, `clip_count` how many clips the library has.
-  ui::EvaluationView view(bool analysed, int clip_count);
+  /// What the panel shows this frame (polls the job). `analysis` is the library's analysis, or
+  /// nullptr before there is one; the labelled clips are counted over its clips (those the
+  /// evaluation uses: clips too short to analyse are not among them), of `loaded_clips`.
+  ui::EvaluationView view(const CachedAnalysis* analysis, int loaded_clips);
 
   /// The panel's settings.
   ui::EvaluationSettings& settings() { return settings_; }
+  /// The panel's settings.
+  const ui::EvaluationSettings& settings() const { return settings_; }
+  /// Replaces the settings (an opened or a new project); the clips are labelled again.
+  void set_settings(ui::EvaluationSettings settings);
   /// The label of every loaded clip in library order ("" for none); empty without a rule.
   std::span<const std::string> clip_labels() const { return clip_labels_; }
   /// The background job.
   EvaluationJob& job() { return job_; }
 
  private:
+  void count_labels(const CachedAnalysis& analysis);
+
   EvaluationJob job_;
   ui::EvaluationSettings settings_;
   std::string message_;                   // why the last request could not be made
   std::string rule_message_;              // what is wrong with the label rule as typed
   std::vector<std::string> clip_labels_;  // library order; empty without a rule
-  size_t labelled_for_clips_ = 0;         // the clip count clip_labels_ was made for
-  int labelled_clips_ = -1;
-  int label_count_ = 0;
+  std::map<std::string, std::string> label_of_file_;  // by same_file_key of the path
+  size_t labelled_for_clips_ = 0;                      // the clip count clip_labels_ was made for
+  bool labelled_ = false;                              // a rule parsed
+  int label_generation_ = 0;                           // counts the relabels
+  // The labelled analysed clips and their styles, of counted_for_ at counted_generation_.
+  const CachedAnalysis* counted_for_ = nullptr;
+  uint64_t counted_key_ = 0;
+  size_t counted_size_ = 0;
+  int counted_generation_ = -1;
+  int counted_labelled_ = 0;
+  int counted_styles_ = 0;
 };
 
 }  // namespace ks::desktop

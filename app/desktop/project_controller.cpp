@@ -5,6 +5,7 @@
 
 #include "app/desktop/dance_controller.h"
 #include "app/desktop/desktop_options.h"
+#include "app/desktop/evaluation_controller.h"
 #include "app/desktop/heatmap_controller.h"
 #include "app/desktop/library_controller.h"
 #include "app/desktop/recent_projects.h"
@@ -19,10 +20,11 @@ std::string absolute_normal(const std::string& path) {
 }  // namespace
 
 ProjectController::ProjectController(LibraryController& library, DanceController& dance,
-                                     HeatmapController& heatmap, std::string recent_file,
-                                     bool leave_user_files)
+                                     EvaluationController& evaluation, HeatmapController& heatmap,
+                                     std::string recent_file, bool leave_user_files)
     : library_(library),
       dance_(dance),
+      evaluation_(evaluation),
       heatmap_(heatmap),
       recent_file_(std::move(recent_file)),
       leave_user_files_(leave_user_files) {}
@@ -31,14 +33,15 @@ void ProjectController::load_recent() {
   recent_ = load_recent_projects(recent_file_);
 }
 
-void ProjectController::set_status(const std::string& message, bool failed) {
-  show_status(message, failed);
+void ProjectController::set_status(const std::string& message, bool failed, Cause cause) {
+  show_status(message, failed, cause);
   std::fprintf(stderr, "kinesphere: %s\n", message.c_str());
 }
 
-void ProjectController::show_status(const std::string& message, bool failed) {
+void ProjectController::show_status(const std::string& message, bool failed, Cause cause) {
   status_ = message;
   status_failed_ = failed;
+  status_cause_ = cause;
 }
 
 SessionState ProjectController::session_state() const {
@@ -48,6 +51,7 @@ SessionState ProjectController::session_state() const {
   s.mirror = library_.mirror();
   s.graph = dance_.settings();
   s.blend = project_.blend;
+  s.evaluation = evaluation_.settings();
   const CompositionEditor* editor = dance_.composer().editor();
   if (editor != nullptr && !editor->composition().empty()) {
     s.dance = ProjectComposition{dance_name_, editor->composition(), editor->undo_history(),
@@ -69,7 +73,7 @@ void ProjectController::remember_recent(const std::string& path) {
 void ProjectController::write_project(const std::string& path) {
   const Project project = project_from_session(session_state(), project_);
   if (Status saved = save_project(project, path); !saved) {
-    set_status(saved.error().message, true);
+    set_status(saved.error().message, true, Cause::save);
     return;
   }
   project_ = project;
@@ -78,7 +82,7 @@ void ProjectController::write_project(const std::string& path) {
   std::error_code ec;
   std::filesystem::remove(autosave_path(path_), ec);  // older than the save now
   remember_recent(path_);
-  set_status("Saved " + path_, false);
+  set_status("Saved " + path_, false, Cause::save);
 }
 
 // Forgets the library, the analysis adopted from it and the dance, before another is loaded.
@@ -95,9 +99,15 @@ void ProjectController::new_project() {
   path_.clear();
   dance_name_ = kDefaultDanceName;
   dance_.settings() = ui::GraphSettings{};
+  evaluation_.set_settings(ui::EvaluationSettings{});
   library_.set_mirror(false);
-  dance_.add_clips({kDefaultLibrary});
   settle_ = Settle::saved;
+  status_.clear();
+}
+
+void ProjectController::new_demo_project() {
+  new_project();
+  dance_.add_clips({kDefaultLibrary});
 }
 
 void ProjectController::open_project(const std::string& path, bool offer_autosave) {
@@ -121,6 +131,8 @@ void ProjectController::apply_project(const Project& project, const std::string&
   reset_session();
   SessionState s = session_from_project(project);
   dance_.settings() = s.graph;
+  s.evaluation.folded_at_start = evaluation_.settings().folded_at_start;
+  evaluation_.set_settings(s.evaluation);
   project_ = project;
   path_ = absolute_normal(path);
   dance_name_ = s.dance ? s.dance->name : kDefaultDanceName;
@@ -151,23 +163,26 @@ void ProjectController::answer_autosave_offer(bool restore) {
 }
 
 void ProjectController::autosave(double now) {
-  if (leave_user_files_ || !tracker_.autosave_due(now)) return;
+  if (leave_user_files_ || !tracker_.autosave_due(now, autosave_seconds_)) return;
   tracker_.mark_autosaved(now);
   const std::string path = autosave_path(path_);
   if (path.empty()) return;
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
   if (Status s = save_project(project_from_session(session_state(), project_), path); !s) {
-    set_status("Autosave failed: " + s.error().message, true);
-  } else {
-    std::fprintf(stderr, "kinesphere: autosaved to %s\n", path.c_str());
+    tracker_.mark_autosave_failed(now);
+    set_status("Autosave failed: " + s.error().message, true, Cause::autosave);
+    return;
   }
+  std::fprintf(stderr, "kinesphere: autosaved to %s\n", path.c_str());
+  // Its cause is gone: the failure leaves the menu bar.
+  if (status_failed_ && status_cause_ == Cause::autosave) status_.clear();
 }
 
 std::optional<std::string> ProjectController::end_frame(double now) {
   // Unsaved changes: what the title shows and what the autosave writes.
   tracker_.observe(&dance_.composer(), dance_.composer().dance_version(), dance_.settings(),
-                   library_.mirror());
+                   library_.mirror(), evaluation_.settings());
   if (settle_ != Settle::none && !dance_.preparing() && dance_.pending() == std::nullopt) {
     if (settle_ == Settle::saved) tracker_.mark_saved();
     if (settle_ == Settle::changed) tracker_.mark_changed();

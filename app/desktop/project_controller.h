@@ -2,9 +2,10 @@
 // Projects and files in the desktop program, without any drawing: the File menu's requests
 // (new, open, save, save as, recent, add clips, export), what the file dialog is opened for and
 // what its choice does, the project last opened or saved, the dance restored from it, unsaved
-// changes and the window title, the autosave every 30 seconds (and the offer to restore a newer
-// one), the recent list, and the message shown in the menu bar. What a project holds of the
-// session is in project_session.
+// changes and the window title, the prompt to save them before a step that would drop them,
+// the autosave every 30 seconds (and the offer to restore a newer one), the recent list, and
+// the message shown in the menu bar (a failure goes once its cause is gone). What a project
+// holds of the session is in project_session.
 
 #include <optional>
 #include <string>
@@ -16,10 +17,12 @@
 #include "ui/file_dialog.h"
 #include "ui/main_menu.h"
 #include "ui/panel_settings.h"
+#include "ui/unsaved_prompt.h"
 
 namespace ks::desktop {
 
 class DanceController;
+class EvaluationController;
 class HeatmapController;
 class LibraryController;
 
@@ -34,28 +37,53 @@ struct FileChoice {
   bool gltf = false;
 };
 
+/// A step that drops the session, and so waits for the unsaved-changes prompt when it is dirty.
+enum class DropStep { none, new_project, open_project, quit };
+
 /// The project of the session and the File menu.
 class ProjectController {
  public:
-  /// Opens and saves the session of `library` and `dance` (and stops `heatmap` when the
-  /// library is replaced). The recent list is kept in `recent_file` (empty: not saved). With
-  /// `leave_user_files` (the screenshot mode) nothing is autosaved, no autosave is offered and
-  /// the recent list is not written.
-  ProjectController(LibraryController& library, DanceController& dance, HeatmapController& heatmap,
+  /// Opens and saves the session of `library`, `dance` and `evaluation` (and stops `heatmap`
+  /// when the library is replaced). The recent list is kept in `recent_file` (empty: not saved).
+  /// With `leave_user_files` (the screenshot mode) nothing is autosaved, no autosave is offered,
+  /// nothing is asked before dropping the session and the recent list is not written.
+  ProjectController(LibraryController& library, DanceController& dance,
+                    EvaluationController& evaluation, HeatmapController& heatmap,
                     std::string recent_file, bool leave_user_files);
 
   /// Reads the recent list.
   void load_recent();
-  /// Starts a new, unsaved project of the default library.
+  /// Starts a new, unsaved, empty project: no clips (the library panel offers to add some), the
+  /// default settings. Drops the session at once: see ask_to_drop.
   void new_project();
+  /// Starts a new project with the CMU demo clips (what the program opens without arguments).
+  void new_demo_project();
   /// Opens a project; when its autosave is newer (and `offer_autosave`), the user is asked
   /// first which one to open (see autosave_offer).
   void open_project(const std::string& path, bool offer_autosave = true);
   /// Saves the session as the project at `path` and makes it the project's file.
   void write_project(const std::string& path);
   /// Writes the autosave when one is due at time `now` (seconds; infinity: whenever the session
-  /// changed since the last autosave or save).
+  /// changed since the last autosave or save). A failure shows in the menu bar until an
+  /// autosave or a save succeeds; the autosave is tried again after the interval.
   void autosave(double now);
+  /// Seconds between autosaves of a changed session (kAutosaveSeconds unless set).
+  void set_autosave_seconds(double seconds) { autosave_seconds_ = seconds; }
+
+  /// Does `step` (opening `path` for open_project) now when nothing is unsaved; else writes the
+  /// autosave first and asks the user (unsaved_prompt) before it. Returns true when done now.
+  bool ask_to_drop(DropStep step, const std::string& path = "");
+  /// The step waiting for the user's answer to the unsaved-changes prompt, or none.
+  DropStep unsaved_prompt() const { return prompt_step_; }
+  /// What the prompt says the step is, e.g. "starting a new project".
+  std::string unsaved_prompt_text() const;
+  /// The user's answer: save (then go on; an unsaved project asks where first, returned as
+  /// the dialog to open), discard (go on) or cancel (stay).
+  std::optional<FilePurpose> answer_unsaved_prompt(ui::UnsavedAnswer answer);
+  /// True once a quit went ahead: the program closes its window.
+  bool quitting() const { return quitting_; }
+  /// The window's close button was pressed: true when it may close now (else the prompt is up).
+  bool may_close();
 
   /// The project whose newer autosave the user is asked about, or empty.
   const std::string& autosave_offer() const { return autosave_offer_; }
@@ -81,10 +109,12 @@ class ProjectController {
   /// is ready, autosaves when due at time `now`, and returns the window title when it changed.
   std::optional<std::string> end_frame(double now);
 
+  /// What a message in the menu bar is about: a failure goes when its cause succeeds again.
+  enum class Cause { other, save, autosave, export_dance };
   /// Shows `message` in the menu bar and prints it on stderr.
-  void set_status(const std::string& message, bool failed);
+  void set_status(const std::string& message, bool failed, Cause cause = Cause::other);
   /// Shows `message` in the menu bar only.
-  void show_status(const std::string& message, bool failed);
+  void show_status(const std::string& message, bool failed, Cause cause = Cause::other);
 
   /// The project's file (absolute), or empty while unsaved.
   const std::string& path() const { return path_; }
@@ -94,11 +124,17 @@ class ProjectController {
   const std::vector<std::string>& recent() const { return recent_; }
   /// What a project of the session holds now.
   SessionState session_state() const;
+  /// The message in the menu bar, or empty.
+  const std::string& status() const { return status_; }
+  /// True when the message in the menu bar reports a failure.
+  bool status_failed() const { return status_failed_; }
 
  private:
   enum class Settle { none, saved, changed };  // how an opened session counts once it is ready
 
   void reset_session();
+  void do_step(DropStep step, const std::string& path);
+  bool save_for_step();
   void apply_project(const Project& project, const std::string& path, bool from_autosave);
   void remember_recent(const std::string& path);
   std::string folder() const;
@@ -106,6 +142,7 @@ class ProjectController {
 
   LibraryController& library_;
   DanceController& dance_;
+  EvaluationController& evaluation_;
   HeatmapController& heatmap_;
   std::string recent_file_;
   bool leave_user_files_;
@@ -119,6 +156,12 @@ class ProjectController {
   std::string autosave_offer_;
   std::string status_;  // the last save or export message, in the menu bar
   bool status_failed_ = false;
+  Cause status_cause_ = Cause::other;
+  double autosave_seconds_ = kAutosaveSeconds;
+  DropStep prompt_step_ = DropStep::none;  // waiting for the unsaved-changes prompt
+  std::string prompt_path_;                // the project prompt_step_ opens
+  DropStep after_save_as_ = DropStep::none;  // goes on once Save As has saved
+  bool quitting_ = false;
   std::string title_;
 };
 

@@ -25,6 +25,12 @@ Project project_from_session(const SessionState& state, const Project& base) {
   p.policy.seed = state.graph.seed;
   p.policy.guide = nullptr;  // a project keeps options, never the guide
   p.blend = state.blend;
+  p.label_rule = state.evaluation.label_rule;
+  p.evaluation.distances =
+      state.evaluation.distances_path.empty() ? "" : absolute_path(state.evaluation.distances_path);
+  p.evaluation.runs = state.evaluation.runs;
+  p.evaluation.transitions = state.evaluation.transitions;
+  p.dance_cuts = state.graph.transitions;
   if (state.dance) {
     if (ProjectComposition* entry = p.find(state.dance->name)) {
       *entry = *state.dance;
@@ -44,15 +50,20 @@ SessionState session_from_project(const Project& project, const std::string& dan
   s.graph.policy = project.policy.kind;
   s.graph.seed = project.policy.seed;
   s.blend = project.blend;
+  s.evaluation.label_rule = project.label_rule;
+  s.evaluation.distances_path = project.evaluation.distances;
+  s.evaluation.runs = project.evaluation.runs;
+  s.evaluation.transitions = project.evaluation.transitions;
   const ProjectComposition* entry = project.find(dance_name);
   if (entry == nullptr && !project.compositions.empty()) entry = &project.compositions.front();
   if (entry != nullptr) {
     s.dance = *entry;
-    if (!entry->composition.transitions.empty()) {
+    if (project.dance_cuts == 0 && !entry->composition.transitions.empty()) {
       s.graph.transitions =
           std::clamp(static_cast<int>(entry->composition.transitions.size()), 1, 200);
     }
   }
+  if (project.dance_cuts > 0) s.graph.transitions = project.dance_cuts;
   return s;
 }
 
@@ -84,9 +95,13 @@ bool autosave_is_newer(const std::string& project_path) {
 }
 
 void ChangeTracker::observe(const void* composer, int dance_version, const ui::GraphSettings& graph,
-                            bool mirror) {
-  const bool changed = seen_ && (composer != composer_ || dance_version != dance_version_ ||
-                                 graph != graph_ || mirror != mirror_);
+                            bool mirror, const ui::EvaluationSettings& evaluation) {
+  ui::EvaluationSettings kept = evaluation;
+  kept.folded_at_start = false;  // the window's, not the project's
+  const bool changed =
+      seen_ && (composer != composer_ || dance_version != dance_version_ || graph != graph_ ||
+                mirror != mirror_ || kept != evaluation_);
+  evaluation_ = kept;
   composer_ = composer;
   dance_version_ = dance_version;
   graph_ = graph;
@@ -111,6 +126,11 @@ bool ChangeTracker::autosave_due(double now, double interval) const {
 
 void ChangeTracker::mark_autosaved(double now) {
   autosave_pending_ = false;
+  last_autosave_ = now;
+}
+
+void ChangeTracker::mark_autosave_failed(double now) {
+  autosave_pending_ = true;
   last_autosave_ = now;
 }
 

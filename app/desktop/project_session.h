@@ -30,22 +30,26 @@ struct SessionState {
   std::string analysis;
   /// Whether the analysis adds a left/right mirrored copy of every clip.
   bool mirror = false;
-  /// The graph panel: sliders, method, policy, seed and the dance's number of cuts.
+  /// The graph panel: sliders, method, policy, seed and the next dance's number of cuts.
   ui::GraphSettings graph;
+  /// The evaluation panel: the label rule, the distances, runs and cuts (not whether it starts
+  /// folded, which is the window's).
+  ui::EvaluationSettings evaluation;
   /// Blend window of baked dances.
   BlendOptions blend;
   /// The dance being edited, with its history (see CompositionEditor), when there is one.
   std::optional<ProjectComposition> dance;
 };
 
-/// The project of `state`. Fields the program does not edit (joint map, label rule, example,
-/// the policy's intervals, other compositions) are kept from `base`, the project last opened
+/// The project of `state`. Fields the program does not edit (joint map, example, the policy's
+/// intervals, other compositions) are kept from `base`, the project last opened
 /// or saved (an empty Project for a new one), and so is its analysis file while the library is
 /// the same. Paths are made absolute.
 Project project_from_session(const SessionState& state, const Project& base);
 
 /// The session a project describes. The dance is the composition called `dance_name`, else the
-/// project's first one; the number of cuts of new dances follows it.
+/// project's first one; the number of cuts of new dances is the project's, or (older files) the
+/// dance's.
 SessionState session_from_project(const Project& project,
                                   const std::string& dance_name = kDefaultDanceName);
 
@@ -72,24 +76,27 @@ class ChangeTracker {
   /// Reports the state of this frame: `composer` identifies the composer (a new one is a new
   /// library), `dance_version` its dance, `mirror` the analysis's mirror option.
   void observe(const void* composer, int dance_version, const ui::GraphSettings& graph,
-               bool mirror);
+               bool mirror, const ui::EvaluationSettings& evaluation = {});
   /// The session as observed last is saved (or was just opened): nothing is unsaved.
   void mark_saved();
   /// Marks a change that observe() cannot see (e.g. clips added).
   void mark_changed();
   /// True when something changed since mark_saved().
   bool dirty() const { return dirty_; }
-  /// True when the session changed since the last autosave (or save) and the last autosave is
-  /// at least `interval` seconds old at time `now`.
+  /// True when the session changed since the last autosave (or save) and the last autosave (or
+  /// the failed try) is at least `interval` seconds old at time `now`.
   bool autosave_due(double now, double interval = kAutosaveSeconds) const;
   /// An autosave was written at time `now`.
   void mark_autosaved(double now);
+  /// An autosave failed at time `now`: it is tried again `interval` seconds later.
+  void mark_autosave_failed(double now);
 
  private:
   const void* composer_ = nullptr;
   int dance_version_ = -1;
   ui::GraphSettings graph_;
   bool mirror_ = false;
+  ui::EvaluationSettings evaluation_;
   bool seen_ = false;
   bool dirty_ = false;
   bool autosave_pending_ = false;

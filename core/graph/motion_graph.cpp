@@ -38,7 +38,7 @@ Result<GraphMethod> parse_graph_method(const std::string& name) {
   return Error{"unknown graph method '" + name + "' (expected mg, lmamg or lmamg27)"};
 }
 
-Status validate_graph_params(const GraphParams& p) {
+Status validate_graph_ranges(const GraphParams& p) {
   if (!in_unit_interval(p.t_mg)) return Error{"graph: T_MG must be a number in [0, 1]"};
   if (!in_unit_interval(p.t_lma)) return Error{"graph: T_LMA must be a number in [0, 1]"};
   for (double x : p.weights.w) {
@@ -50,6 +50,11 @@ Status validate_graph_params(const GraphParams& p) {
       p.method != GraphMethod::lmamg27) {
     return Error{"graph: unknown method"};
   }
+  return Ok{};
+}
+
+Status validate_graph_params(const GraphParams& p) {
+  if (Status s = validate_graph_ranges(p); !s) return s;
   const std::array<double, kStyleComponentCount>& w = used_style_weights(p).w;
   const double used = w[0] + w[1] + w[2] + w[3];
   if (p.method != GraphMethod::mg && !(used > 0.0)) {

@@ -67,8 +67,13 @@ struct GraphParams {
 /// 27-feature ablation drops it and renormalises the rest).
 StyleWeights used_style_weights(const GraphParams& params);
 
-/// Checks the parameters: thresholds finite and in [0, 1], weights finite and non-negative,
-/// and for the LMA methods a positive sum of the weights the method uses.
+/// Checks that the parameters can be stored: thresholds finite and in [0, 1], weights finite
+/// and non-negative, a known method. All weights at 0 is a valid setting to keep (a project
+/// saves it); only building an LMA graph from it fails.
+Status validate_graph_ranges(const GraphParams& params);
+
+/// Checks that a graph can be built from the parameters: validate_graph_ranges, and for the LMA
+/// methods a positive sum of the weights the method uses.
 Status validate_graph_params(const GraphParams& params);
 
 /// What a rebuild kept and removed.

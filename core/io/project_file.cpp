@@ -197,7 +197,7 @@ GraphParams read_graph(const json& j, const std::string& ptr) {
     if (w.contains("space"))
       g.weights[StyleComponent::space] = read_number(w["space"], child(wp, "space"), 0, kMax);
   }
-  if (Status s = validate_graph_params(g); !s) throw FieldError{ptr, s.error().message};
+  if (Status s = validate_graph_ranges(g); !s) throw FieldError{ptr, s.error().message};
   return g;
 }
 
@@ -257,10 +257,25 @@ BlendOptions read_blend(const json& b) {
   return o;
 }
 
+ProjectEvaluation read_evaluation(const json& j, const fs::path& folder) {
+  require_object(j, "/evaluation", {"distances", "runs", "transitions"});
+  ProjectEvaluation e;
+  if (j.contains("distances") && !j["distances"].is_null())
+    e.distances = read_path(j["distances"], "/evaluation/distances", folder);
+  if (j.contains("runs"))
+    e.runs = static_cast<int>(read_integer(j["runs"], "/evaluation/runs", 1, 1000));
+  if (j.contains("transitions")) {
+    e.transitions =
+        static_cast<int>(read_integer(j["transitions"], "/evaluation/transitions", 1, 1000000));
+  }
+  return e;
+}
+
 Project read_project(const json& root, const fs::path& folder) {
   require_object(root, "",
                  {"format", "version", "library", "analysis", "analysis_options", "joint_map",
-                  "label_rule", "graph", "policy", "blend", "compositions"});
+                  "label_rule", "graph", "policy", "blend", "evaluation", "dance_cuts",
+                  "compositions"});
   if (!root.contains("version")) throw FieldError{"/version", "missing (not a project file?)"};
   const json& v = root["version"];
   if (!v.is_number_integer() || v.get<int64_t>() < 1)
@@ -309,6 +324,9 @@ Project read_project(const json& root, const fs::path& folder) {
     if (!e.is_null()) p.example = read_path(e, "/policy/example", folder);
   }
   if (root.contains("blend")) p.blend = read_blend(root["blend"]);
+  if (root.contains("evaluation")) p.evaluation = read_evaluation(root["evaluation"], folder);
+  if (root.contains("dance_cuts"))
+    p.dance_cuts = static_cast<int>(read_integer(root["dance_cuts"], "/dance_cuts", 0, 200));
   if (root.contains("compositions")) {
     const json& a = require_array(root["compositions"], "/compositions");
     for (size_t k = 0; k < a.size(); ++k) {
@@ -406,6 +424,13 @@ ordered_json project_json(const Project& p, const fs::path& folder) {
             {"example", p.example.empty() ? ordered_json(nullptr)
                                           : ordered_json(to_disk(p.example, folder))}}},
           {"blend", blend_json(p.blend)},
+          {"evaluation",
+           {{"distances", p.evaluation.distances.empty()
+                              ? ordered_json(nullptr)
+                              : ordered_json(to_disk(p.evaluation.distances, folder))},
+            {"runs", p.evaluation.runs},
+            {"transitions", p.evaluation.transitions}}},
+          {"dance_cuts", p.dance_cuts},
           {"compositions", std::move(compositions)}};
 }
 

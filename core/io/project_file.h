@@ -29,8 +29,21 @@
 namespace ks {
 
 /// Format version written by this build; files with a higher version are refused. Version 2
-/// added the analysis options; version 1 files are read as having none.
-inline constexpr int kProjectFormatVersion = 2;
+/// added the analysis options, version 3 the evaluation's settings and the cuts of the next
+/// dance; older files are read as having the defaults.
+inline constexpr int kProjectFormatVersion = 3;
+
+/// The evaluation's settings besides the label rule, as the desktop program's panel holds them.
+struct ProjectEvaluation {
+  /// Label distance CSV (absolute in memory); empty for 0 (same style) / 1 (different).
+  std::string distances;
+  /// Dances each graph makes, 1 … 1000.
+  int runs = 3;
+  /// Cuts of each of those dances, 1 … 1000000.
+  int transitions = 1000;
+  /// Whether every field is equal.
+  bool operator==(const ProjectEvaluation&) const = default;
+};
 
 /// A named dance with its editing history.
 struct ProjectComposition {
@@ -65,6 +78,11 @@ struct Project {
   std::string example;
   /// Blend windows of baked dances (the dance's and single cuts').
   BlendOptions blend;
+  /// The evaluation's distances, runs and cuts.
+  ProjectEvaluation evaluation;
+  /// Cuts of the next dance the desktop program generates, 1 … 200; 0 (older files): as many as
+  /// the project's dance has.
+  int dance_cuts = 0;
   /// The named dances.
   std::vector<ProjectComposition> compositions;
 

@@ -1,6 +1,7 @@
 #pragma once
 // Clip: a skeleton and its animation as local joint translations and rotations per frame.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -35,9 +36,17 @@ struct Clip {
   const Quat& rotation(int frame, int joint) const {
     return rotations[static_cast<size_t>(frame) * skeleton.joints.size() + joint];
   }
-  /// Duration in seconds from the first to the last frame.
+  /// Duration in seconds from the first to the last frame (the span resampling covers; for
+  /// the length shown to a user, see play_seconds).
   double duration() const { return frame_count > 1 ? (frame_count - 1) / fps : 0.0; }
 };
+
+/// How long `frames` frames play at `fps`, in seconds: frames / fps, each frame lasting 1 / fps
+/// (0 for no frame or no rate). The one length the timeline, the export dialog and
+/// kinesphere-cli print, so a dance of 778 frames is 25.93 s everywhere.
+inline double play_seconds(int64_t frames, double fps) {
+  return frames > 0 && fps > 0.0 ? static_cast<double>(frames) / fps : 0.0;
+}
 
 /// Multiplies every length of the clip (offsets, end sites, translations) by `factor`.
 void scale_clip(Clip& clip, double factor);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/desktop/dance_controller.h"
+#include "app/desktop/evaluation_controller.h"
 #include "app/desktop/heatmap_controller.h"
 #include "app/desktop/joint_fix_controller.h"
 #include "app/desktop/library_controller.h"
@@ -39,7 +40,7 @@ class RecordingViewport final : public desktop::ClipViewport {
 struct Controllers {
   /// Project files: the recent list is kept in `recent_file`.
   explicit Controllers(const std::string& recent_file = "")
-      : project(library, dance, heatmap, recent_file, false) {}
+      : project(library, dance, evaluation, heatmap, recent_file, false) {}
 
   /// The viewport.
   RecordingViewport viewport;
@@ -51,6 +52,8 @@ struct Controllers {
   desktop::DanceController dance{library, viewport};
   /// The similarity map.
   desktop::HeatmapController heatmap;
+  /// The labels and the evaluation.
+  desktop::EvaluationController evaluation;
   /// The project.
   desktop::ProjectController project;
 

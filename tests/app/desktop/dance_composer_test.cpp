@@ -101,9 +101,56 @@ TEST_CASE("a rebuild builds the Motion Graph and the LMA graph and times it") {
   REQUIRE(c.rebuild(p).ok());
   CHECK(&c.walked() == &c.mg());
   CHECK(c.lma().params.method == ks::GraphMethod::lmamg);
+  CHECK(c.has_lma());
+  p.method = ks::GraphMethod::lmamg;
   p.weights.w = {0.0, 0.0, 0.0, 0.0};  // the LMA graph needs some weight
   CHECK_FALSE(c.rebuild(p).ok());
   CHECK_FALSE(c.has_graphs());
+}
+
+TEST_CASE("the posture-only method ignores the style weights: all at 0, it still generates") {
+  // Issue 14, point 2: with the weights at 0 and Graph set to "Motion Graph (posture)", the red
+  // message stayed and Generate stayed disabled.
+  const std::unique_ptr<DanceComposer> composer = composer_fixture().ready();
+  DanceComposer& c = *composer;
+  ks::GraphParams p;
+  p.method = ks::GraphMethod::mg;
+  p.weights.w = {0.0, 0.0, 0.0, 0.0};
+  REQUIRE(c.rebuild(p).ok());
+  CHECK(c.has_graphs());
+  CHECK(&c.walked() == &c.mg());
+  CHECK_FALSE(c.has_lma());  // only the compared LMA column goes
+  CHECK(c.lma_error().find("all zero") != std::string::npos);
+  CHECK(c.generate_problem().empty());
+  REQUIRE(c.generate({}, 3).ok());
+  CHECK(c.composition().transitions.size() == 3);
+
+  // Back to the LMA method with the weights still at 0: that one cannot be built.
+  p.method = ks::GraphMethod::lmamg;
+  CHECK_FALSE(c.rebuild(p).ok());
+  CHECK_FALSE(c.has_graphs());
+  CHECK_FALSE(c.generate_problem().empty());
+}
+
+TEST_CASE("settings that leave the walked graph no cut are flagged before Generate") {
+  // Issue 14, point 9: Style 1.0 left LMA MG with 0 cuts, yet Generate stayed enabled until it
+  // failed.
+  const std::unique_ptr<DanceComposer> composer = composer_fixture().ready();
+  DanceComposer& c = *composer;
+  CHECK(c.generate_problem().empty());
+  ks::GraphParams p;
+  p.t_lma = 1.0;  // S >= 1 holds for no candidate between different moments
+  REQUIRE(c.rebuild(p).ok());
+  REQUIRE(c.lma().stats.transitions_kept == 0);
+  const std::string problem = c.generate_problem();
+  CHECK(problem.find("keeps no cut") != std::string::npos);
+  CHECK(problem.find("Style") != std::string::npos);
+  const ks::Status made = c.generate({}, 3);
+  REQUIRE_FALSE(made.ok());
+  CHECK(made.error().message == problem);  // Generate says the same, had it been pressed
+  p.t_lma = 0.0;
+  REQUIRE(c.rebuild(p).ok());
+  CHECK(c.generate_problem().empty());
 }
 
 TEST_CASE("generate, regenerate from the playhead, take an alternative, undo and redo") {

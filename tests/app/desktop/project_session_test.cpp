@@ -104,16 +104,18 @@ TEST_CASE("a CMU dance with its undo and redo history survives state -> project 
   state.graph.policy = ks::PolicyKind::random;
   state.graph.seed = 9;
   state.blend.window = 12;
+  state.evaluation.label_rule = "regex:(\\d+)_";
+  state.graph.transitions = 7;
   state.dance = ks::ProjectComposition{"duet", editor->composition(), editor->undo_history(),
                                        editor->redo_history()};
 
   // Fields the program does not edit are kept from the project it was opened from.
   ks::Project base;
-  base.label_rule = "regex:(\\d+)_";
+  base.label_rule = "regex:old";
   base.policy.min_interval = 70;
   base.compositions.push_back({"other", {}, {}, {}});
   const ks::Project project = project_from_session(state, base);
-  CHECK(project.label_rule == base.label_rule);
+  CHECK(project.label_rule == "regex:(\\d+)_");  // the session's rule, not the base's
   CHECK(project.analysis.empty());  // neither the session nor the base has one
   CHECK(project.policy.min_interval == 70);
   CHECK(project.policy.kind == ks::PolicyKind::random);
@@ -132,7 +134,11 @@ TEST_CASE("a CMU dance with its undo and redo history survives state -> project 
   CHECK(back.graph.params.weights[ks::StyleComponent::effort] == 2.0);
   CHECK(back.graph.policy == ks::PolicyKind::random);
   CHECK(back.graph.seed == 9);
-  CHECK(back.graph.transitions == static_cast<int>(editor->composition().transitions.size()));
+  CHECK(back.graph.transitions == 7);  // the Cuts slider, not the dance's 4 cuts
+  ks::Project older = *loaded;
+  older.dance_cuts = 0;  // a version 2 file: the slider follows the dance
+  CHECK(session_from_project(older, "duet").graph.transitions ==
+        static_cast<int>(editor->composition().transitions.size()));
   CHECK(back.blend.window == 12);
   REQUIRE(back.dance.has_value());
   CHECK(back.dance->name == "duet");

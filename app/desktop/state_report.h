@@ -1,0 +1,65 @@
+#pragma once
+// What the desktop program shows that a test driving it with real input waits on
+// (kinesphere --state-out FILE): the window title, the menu bar's message, the prompt waiting
+// for an answer, the library, the graphs and the dance, and where a few controls are drawn
+// (ui/item_probe). The file is rewritten atomically whenever any of it changes, so a reader
+// sees one whole state or the one before.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/base/result.h"
+#include "ui/item_probe.h"
+
+namespace ks::desktop {
+
+/// One frame's observable state.
+struct ObservedState {
+  /// The window title (a "*" marks unsaved changes).
+  std::string title;
+  /// The menu bar's message, or empty.
+  std::string status;
+  /// True when the message reports a failure (drawn in red).
+  bool status_failed = false;
+  /// What the unsaved-changes prompt asks about ("quitting", ...), or empty when it is not up.
+  std::string prompt;
+  /// The project's file, or empty while unsaved.
+  std::string project;
+  /// Clips in the library.
+  int clips = 0;
+  /// True once the graphs of the analysed library are built.
+  bool graphs = false;
+  /// True when Generate can make a dance now.
+  bool can_generate = false;
+  /// The graph panel's message (why there are no graphs, or why Generate is off), or empty.
+  std::string graph_message;
+  /// Cuts of the dance on the timeline, or -1 when there is none.
+  int dance_cuts = -1;
+  /// Frames of the dance on the timeline (0 when there is none).
+  int64_t dance_frames = 0;
+  /// What the graph panel says the dance was made with, or empty.
+  std::string made_with;
+  /// Where the noted controls were drawn this frame.
+  std::vector<ui::NotedItem> items;
+};
+
+/// The state as one JSON object, keys in the order of ObservedState.
+std::string state_json(const ObservedState& state);
+
+/// Writes the state to a file when it changed.
+class StateReport {
+ public:
+  /// Reports to `path`; an empty path reports nothing.
+  explicit StateReport(std::string path = "") : path_(std::move(path)) {}
+  /// True when there is a file to report to.
+  bool enabled() const { return !path_.empty(); }
+  /// Writes `state` atomically when its JSON differs from the last written.
+  Status write(const ObservedState& state);
+
+ private:
+  std::string path_;
+  std::string written_;
+};
+
+}  // namespace ks::desktop
