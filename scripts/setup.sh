@@ -8,7 +8,7 @@ PACKAGES="
   libglfw3-dev libimgui-dev libglm-dev libeigen3-dev
   libtinygltf-dev nlohmann-json3-dev doctest-dev python3-glad
   assimp-testmodels assimp-utils
-  xvfb xauth libgl1-mesa-dri
+  xvfb xauth libgl1-mesa-dri xdotool
   clang libclang-rt-14-dev
 "
 SUDO=""

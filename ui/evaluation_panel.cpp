@@ -30,9 +30,9 @@ constexpr std::array<const char*, 5> kColumnTips{{
 }};
 
 // The names of the result rows, each said once.
-constexpr std::array<const char*, 5> kRowNames{
-    {"Cost of a cut", "Cuts within a style", "Links within a style", "Links in the graph",
-     "Style drift"}};
+constexpr std::array<const char*, 5> kRowNames{{"Cost of a cut", "Cuts within a style",
+                                                "Links within a style", "Links in the graph",
+                                                "Style drift"}};
 
 // The table's header row, each column name with its explanation on hover.
 void header_row() {

@@ -120,9 +120,8 @@ void stats_table(const GraphView& view, GraphMethod lma_method) {
   ImGui::TableSetupColumn("MG", ImGuiTableColumnFlags_WidthStretch, 1.0f);
   ImGui::TableSetupColumn(lma_method == GraphMethod::lmamg27 ? "LMA MG*" : "LMA MG",
                           ImGuiTableColumnFlags_WidthStretch, 1.0f);
-  header_row_with_tips({"", kMgColumnTip, lma_method == GraphMethod::lmamg27
-                                              ? kLmaStarColumnTip
-                                              : kLmaColumnTip});
+  header_row_with_tips(
+      {"", kMgColumnTip, lma_method == GraphMethod::lmamg27 ? kLmaStarColumnTip : kLmaColumnTip});
   stats_row("Cuts kept",
             "Places where the dance can cut from one moment to another, after leaving out those "
             "that would lead into a dead end.",
@@ -266,6 +265,7 @@ void policy_combo(GraphSettings& s) {
 bool dance_controls(GraphSettings& s, const GraphView& view) {
   ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 5.5f);
   ImGui::SliderInt("Cuts", &s.transitions, 1, 60);
+  note_item("Cuts");
   s.transitions = std::clamp(s.transitions, 1, 200);
   hover_tip("How many cuts the generated dance has; about three seconds are danced between two.");
   int seed = static_cast<int>(std::min<uint64_t>(s.seed, 1u << 30));

@@ -270,8 +270,8 @@ void print_synth(const SynthOptions& o, const SynthReport& r) {
   std::printf("%s: %zu segments, %zu transitions, %lld frames (%.2f s), %s, %s, seed %llu\n",
               o.output ? o.output->c_str() : o.project->c_str(), r.segments, r.transitions,
               static_cast<long long>(r.frames), play_seconds(r.frames, 30.0),
-              graph_method_name(o.params.method),
-              policy_name(policy.kind), static_cast<unsigned long long>(policy.seed));
+              graph_method_name(o.params.method), policy_name(policy.kind),
+              static_cast<unsigned long long>(policy.seed));
   // A small library cannot hold a long dance without replays: say so, and why.
   if (r.long_replays > 0) {
     std::printf(

@@ -140,6 +140,17 @@ void AnalysisJob::cancel() {
   runs_.cancel();
 }
 
+void AnalysisJob::forget() {
+  runs_.cancel();
+  taken_over_ = true;  // whatever the cancelled run ends with is not taken over
+  result_.reset();
+  result_inputs_.clear();
+  from_cache_ = false;
+  timings_.reset();
+  cache_file_.clear();
+  cache_note_.clear();
+}
+
 bool AnalysisJob::take_over() {
   if (taken_over_ || runs_.state() == AnalysisState::running) return false;
   taken_over_ = true;

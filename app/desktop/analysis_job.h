@@ -69,6 +69,9 @@ class AnalysisJob {
   void start(AnalysisRequest request);
   /// Asks the running run, if any, to stop; it ends soon after (see poll()). Never waits.
   void cancel();
+  /// Cancels the running run, if any, and forgets the last result: the library was emptied, and
+  /// no analysis of it remains. Never waits.
+  void forget();
   /// Joins runs that have ended and, when the current one has, takes over its outcome. Call it
   /// every frame. Returns true when the state changed because a run ended.
   bool poll();

@@ -120,8 +120,8 @@ void DesktopApp::write_state() {
   const ui::GraphView graph = dance_.graph_view();
   s.graphs = graph.ready;
   s.can_generate = graph.ready && graph.cannot_generate.empty();
-  s.graph_message = graph.message != nullptr && !graph.message->empty() ? *graph.message
-                                                                        : graph.cannot_generate;
+  s.graph_message =
+      graph.message != nullptr && !graph.message->empty() ? *graph.message : graph.cannot_generate;
   s.made_with = graph.made_with;
   if (const Clip* dance = dance_.composer().dance()) {
     s.dance_cuts = static_cast<int>(dance_.composer().composition().transitions.size());

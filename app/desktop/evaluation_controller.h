@@ -56,13 +56,13 @@ class EvaluationController {
 
   EvaluationJob job_;
   ui::EvaluationSettings settings_;
-  std::string message_;                   // why the last request could not be made
-  std::string rule_message_;              // what is wrong with the label rule as typed
-  std::vector<std::string> clip_labels_;  // library order; empty without a rule
+  std::string message_;                               // why the last request could not be made
+  std::string rule_message_;                          // what is wrong with the label rule as typed
+  std::vector<std::string> clip_labels_;              // library order; empty without a rule
   std::map<std::string, std::string> label_of_file_;  // by same_file_key of the path
-  size_t labelled_for_clips_ = 0;                      // the clip count clip_labels_ was made for
-  bool labelled_ = false;                              // a rule parsed
-  int label_generation_ = 0;                           // counts the relabels
+  size_t labelled_for_clips_ = 0;                     // the clip count clip_labels_ was made for
+  bool labelled_ = false;                             // a rule parsed
+  int label_generation_ = 0;                          // counts the relabels
   // The labelled analysed clips and their styles, of counted_for_ at counted_generation_.
   const CachedAnalysis* counted_for_ = nullptr;
   uint64_t counted_key_ = 0;

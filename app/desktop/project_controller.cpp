@@ -95,6 +95,7 @@ void ProjectController::reset_session() {
 
 void ProjectController::new_project() {
   reset_session();
+  library_.job().forget();  // no clips: the last analysis is of no library now
   project_ = Project{};
   path_.clear();
   dance_name_ = kDefaultDanceName;

@@ -158,8 +158,8 @@ class ProjectController {
   bool status_failed_ = false;
   Cause status_cause_ = Cause::other;
   double autosave_seconds_ = kAutosaveSeconds;
-  DropStep prompt_step_ = DropStep::none;  // waiting for the unsaved-changes prompt
-  std::string prompt_path_;                // the project prompt_step_ opens
+  DropStep prompt_step_ = DropStep::none;    // waiting for the unsaved-changes prompt
+  std::string prompt_path_;                  // the project prompt_step_ opens
   DropStep after_save_as_ = DropStep::none;  // goes on once Save As has saved
   bool quitting_ = false;
   std::string title_;

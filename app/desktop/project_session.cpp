@@ -98,9 +98,8 @@ void ChangeTracker::observe(const void* composer, int dance_version, const ui::G
                             bool mirror, const ui::EvaluationSettings& evaluation) {
   ui::EvaluationSettings kept = evaluation;
   kept.folded_at_start = false;  // the window's, not the project's
-  const bool changed =
-      seen_ && (composer != composer_ || dance_version != dance_version_ || graph != graph_ ||
-                mirror != mirror_ || kept != evaluation_);
+  const bool changed = seen_ && (composer != composer_ || dance_version != dance_version_ ||
+                                 graph != graph_ || mirror != mirror_ || kept != evaluation_);
   evaluation_ = kept;
   composer_ = composer;
   dance_version_ = dance_version;

@@ -75,8 +75,8 @@ class ChangeTracker {
  public:
   /// Reports the state of this frame: `composer` identifies the composer (a new one is a new
   /// library), `dance_version` its dance, `mirror` the analysis's mirror option.
-  void observe(const void* composer, int dance_version, const ui::GraphSettings& graph,
-               bool mirror, const ui::EvaluationSettings& evaluation = {});
+  void observe(const void* composer, int dance_version, const ui::GraphSettings& graph, bool mirror,
+               const ui::EvaluationSettings& evaluation = {});
   /// The session as observed last is saved (or was just opened): nothing is unsaved.
   void mark_saved();
   /// Marks a change that observe() cannot see (e.g. clips added).

@@ -272,10 +272,10 @@ ProjectEvaluation read_evaluation(const json& j, const fs::path& folder) {
 }
 
 Project read_project(const json& root, const fs::path& folder) {
-  require_object(root, "",
-                 {"format", "version", "library", "analysis", "analysis_options", "joint_map",
-                  "label_rule", "graph", "policy", "blend", "evaluation", "dance_cuts",
-                  "compositions"});
+  require_object(
+      root, "",
+      {"format", "version", "library", "analysis", "analysis_options", "joint_map", "label_rule",
+       "graph", "policy", "blend", "evaluation", "dance_cuts", "compositions"});
   if (!root.contains("version")) throw FieldError{"/version", "missing (not a project file?)"};
   const json& v = root["version"];
   if (!v.is_number_integer() || v.get<int64_t>() < 1)

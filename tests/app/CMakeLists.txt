@@ -24,3 +24,21 @@ add_test(NAME desktop_screenshot COMMAND desktop_screenshot_test)
 # 77: xvfb-run is not installed, so nothing could be drawn (the test says so).
 set_tests_properties(desktop_screenshot PROPERTIES
   RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# Real X input: the program on its own Xvfb server, driven by xdotool (tests/app/x_session.h).
+add_executable(desktop_input_test desktop_input_test.cpp x_session.cpp)
+target_link_libraries(desktop_input_test PRIVATE kinesphere_core doctest::doctest ks_flags)
+target_include_directories(desktop_input_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(desktop_input_test PRIVATE
+  KS_DESKTOP_APP="$<TARGET_FILE:kinesphere>"
+  KS_CLI="$<TARGET_FILE:kinesphere-cli>"
+  KS_APP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  KS_CMU_BVH="/usr/share/assimp/models/BVH"
+  KS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  KS_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+  KS_SHARED_MOCAP="${KS_SHARED_MOCAP}")
+add_dependencies(desktop_input_test kinesphere)
+add_test(NAME desktop_input COMMAND desktop_input_test)
+# 77: Xvfb or xdotool is not installed (the test says so).
+set_tests_properties(desktop_input PROPERTIES
+  RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -116,7 +116,7 @@ TEST_CASE("a CMU dance with its undo and redo history survives state -> project 
   base.compositions.push_back({"other", {}, {}, {}});
   const ks::Project project = project_from_session(state, base);
   CHECK(project.label_rule == "regex:(\\d+)_");  // the session's rule, not the base's
-  CHECK(project.analysis.empty());  // neither the session nor the base has one
+  CHECK(project.analysis.empty());               // neither the session nor the base has one
   CHECK(project.policy.min_interval == 70);
   CHECK(project.policy.kind == ks::PolicyKind::random);
   REQUIRE(project.compositions.size() == 2);

@@ -1,0 +1,182 @@
+// End to end with real X input: the kinesphere program under its own Xvfb server, driven by
+// xdotool as a user drives it (keys, clicks on the controls it draws, typed slider values),
+// checked through what it shows (--state-out, the window title) and the files it writes. The
+// cases are the first hands-on hour's losses of work (issue 14): saving with every style weight
+// at 0, an autosave failure that outlived its cause, and New project or Quit dropping a dance
+// made a second earlier without asking.
+
+#define DOCTEST_CONFIG_IMPLEMENT
+#include <doctest/doctest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/io/project_file.h"
+#include "tests/app/x_session.h"
+#include "tests/test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ks::test::XSession;
+using nlohmann::json;
+
+// Saved analyses shared by the cases, so the CMU clips are analysed once.
+const fs::path kCache = fs::path(KS_APP_TEST_DIR) / "input_cache";
+
+// A fresh folder with p.json: a saved project of two CMU clips and no dance yet.
+fs::path project_folder(const std::string& name) {
+  const fs::path folder = fs::path(KS_APP_TEST_DIR) / name;
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  ks::Project p;
+  p.library = {ks::test::cmu_bvh("01_01.bvh"), ks::test::cmu_bvh("01_03.bvh")};
+  REQUIRE(ks::save_project(p, (folder / "p.json").string()).ok());
+  return folder;
+}
+
+ks::test::XSessionOptions session_options(const fs::path& folder, const std::string& autosave) {
+  return {{(folder / "p.json").string(), "--window", "1280x720", "--autosave-seconds", autosave},
+          folder,
+          kCache};
+}
+
+bool has_dance(const json& s) {
+  return s.value("graphs", false) && s.value("dance_cuts", -1) > 0;
+}
+
+bool starts_with(const json& s, const char* key, const std::string& text) {
+  return s.value(key, std::string()).rfind(text, 0) == 0;
+}
+
+// Cuts of the first dance a project file holds, or -1.
+int saved_cuts(const fs::path& path) {
+  const ks::Result<ks::Project> p = ks::load_project(path.string());
+  if (!p || p->compositions.empty()) return -1;
+  return static_cast<int>(p->compositions.front().composition.transitions.size());
+}
+
+// Sets Cuts to `cuts` and presses Generate: a new dance of that many cuts, unsaved.
+void generate_with_cuts(XSession& s, int cuts) {
+  REQUIRE(s.set_slider("Cuts", std::to_string(cuts)));
+  REQUIRE(s.click("Generate"));
+  REQUIRE(s.wait_for("a generated dance of " + std::to_string(cuts) + " cuts",
+                     [&](const json& j) { return j.value("dance_cuts", -1) == cuts; }));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (!XSession::available()) {
+    std::puts(
+        "skipped: Xvfb or xdotool is not installed (Debian packages xvfb, xdotool; see "
+        "scripts/setup.sh), so no real input can reach the program here");
+    return 77;
+  }
+  doctest::Context context(argc, argv);
+  return context.run();
+}
+
+TEST_CASE(
+    "ctrl-s-with-all-weights-0 saves the dance, and the autosave banner goes with its cause") {
+  // Issue 14, points 1 and 3.
+  KS_REQUIRE_CMU();
+  const fs::path folder = project_folder("input_weights");
+  XSession s(KS_DESKTOP_APP, session_options(folder, "0.5"));
+  REQUIRE_MESSAGE(s.ok(), s.failure());
+  REQUIRE(s.wait_for("the graphs and a first dance", has_dance, 25.0));
+  // A folder where the autosave goes: every autosave fails until it is removed.
+  const fs::path autosave = folder / "p.autosave.json";
+  fs::remove(autosave);
+  fs::create_directories(autosave);
+  REQUIRE(s.set_slider("Body", "0"));  // a change, so an autosave is due
+  REQUIRE(s.wait_for("the failed autosave in the menu bar", [](const json& j) {
+    return j.value("status_failed", false) && starts_with(j, "status", "Autosave failed");
+  }));
+
+  for (const char* weight : {"Effort", "Shape", "Space"}) REQUIRE(s.set_slider(weight, "0"));
+  REQUIRE(s.wait_for("the LMA graph refusing weights that are all 0", [](const json& j) {
+    return ks::test::contains(j.value("graph_message", ""), "all zero");
+  }));
+  CHECK(s.state().value("status_failed", false));  // the autosave still cannot be written
+
+  fs::remove_all(autosave);  // the cause goes: the next autosave succeeds, and so the banner
+  REQUIRE(s.wait_for("the banner gone after a successful autosave",
+                     [](const json& j) { return j.value("status", "x").empty(); }));
+  CHECK(fs::is_regular_file(autosave));
+
+  s.key("ctrl+s");
+  REQUIRE(s.wait_for("the project saved", [](const json& j) {
+    return starts_with(j, "status", "Saved ") && !j.value("status_failed", true);
+  }));
+  const ks::Result<ks::Project> saved = ks::load_project((folder / "p.json").string());
+  REQUIRE_MESSAGE(saved.ok(), (saved.ok() ? "" : saved.error().message));
+  for (double w : saved->graph.weights.w) CHECK(w == 0.0);
+  REQUIRE_FALSE(saved->compositions.empty());
+  CHECK(saved_cuts(folder / "p.json") == s.state().value("dance_cuts", -2));
+  CHECK(s.window_title() == "Kinesphere - p");  // nothing unsaved: no "*"
+
+  s.key("ctrl+q");  // nothing unsaved: no prompt
+  CHECK(s.wait_for_exit() == 0);
+}
+
+TEST_CASE("new-and-quit-ask-first: Cancel stays, Discard starts an empty project, autosaved") {
+  // Issue 14, points 4 and 5.
+  KS_REQUIRE_CMU();
+  const fs::path folder = project_folder("input_prompt");
+  // Only the steps that drop the session autosave within this test.
+  XSession s(KS_DESKTOP_APP, session_options(folder, "600"));
+  REQUIRE_MESSAGE(s.ok(), s.failure());
+  REQUIRE(s.wait_for("the graphs and a first dance", has_dance, 25.0));
+  generate_with_cuts(s, 5);
+  REQUIRE(s.wait_for("the title's unsaved mark",
+                     [](const json& j) { return j.value("title", "").ends_with(" *"); }));
+
+  s.key("ctrl+q");
+  REQUIRE(s.wait_for("the prompt before quitting",
+                     [](const json& j) { return j.value("prompt", "") == "quitting"; }));
+  CHECK(s.running());
+  // The dance generated a moment ago is in the autosave before anything is dropped.
+  CHECK(saved_cuts(folder / "p.autosave.json") == 5);
+  s.key("Escape");  // Cancel
+  REQUIRE(s.wait_for("the prompt closed",
+                     [](const json& j) { return j.value("prompt", "x").empty(); }));
+  CHECK(s.running());
+  CHECK(s.state().value("dance_cuts", -1) == 5);
+
+  REQUIRE(s.click("menu.File"));
+  REQUIRE(s.click("menu.New project"));
+  REQUIRE(s.wait_for("the prompt before a new project", [](const json& j) {
+    return j.value("prompt", "") == "starting a new project";
+  }));
+  REQUIRE(s.click("prompt.Discard"));
+  REQUIRE(s.wait_for("an empty, untitled project", [](const json& j) {
+    return j.value("clips", -1) == 0 && j.value("title", "") == "Kinesphere - untitled" &&
+           j.value("dance_cuts", 0) == -1;
+  }));
+  CHECK(s.window_title() == "Kinesphere - untitled");
+  CHECK(s.state()["items"].contains("library.Add clips"));  // the way to add a library
+  CHECK(saved_cuts(folder / "p.json") == -1);               // the file was left as it was
+
+  s.key("ctrl+q");  // an empty project has nothing unsaved: it quits at once
+  CHECK(s.wait_for_exit() == 0);
+}
+
+TEST_CASE("quit-then-save writes the dance made a moment ago before the program ends") {
+  // Issue 14, point 4: File > Quit on a modified project.
+  KS_REQUIRE_CMU();
+  const fs::path folder = project_folder("input_quit_save");
+  XSession s(KS_DESKTOP_APP, session_options(folder, "600"));
+  REQUIRE_MESSAGE(s.ok(), s.failure());
+  REQUIRE(s.wait_for("the graphs and a first dance", has_dance, 25.0));
+  generate_with_cuts(s, 4);
+  REQUIRE(s.click("menu.File"));
+  REQUIRE(s.click("menu.Quit"));
+  REQUIRE(s.wait_for("the prompt before quitting",
+                     [](const json& j) { return j.value("prompt", "") == "quitting"; }));
+  REQUIRE(s.click("prompt.Save"));
+  CHECK(s.wait_for_exit() == 0);
+  CHECK(saved_cuts(folder / "p.json") == 4);
+}
