@@ -254,7 +254,7 @@ ui::GraphView DanceController::graph_view() {
   graph.ready = composer_->has_graphs();
   if (composer_->has_graphs()) {
     graph.mg = &composer_->mg().stats;
-    graph.lma = &composer_->lma().stats;
+    graph.lma = composer_->has_lma() ? &composer_->lma().stats : nullptr;
     graph.rebuild_ms = &composer_->rebuild_ms();
     graph.mixed_skeleton_cuts = composer_->mixed_skeleton_rows();
   }

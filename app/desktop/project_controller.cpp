@@ -106,11 +106,6 @@ void ProjectController::new_project() {
   status_.clear();
 }
 
-void ProjectController::new_demo_project() {
-  new_project();
-  dance_.add_clips({kDefaultLibrary});
-}
-
 void ProjectController::open_project(const std::string& path, bool offer_autosave) {
   if (offer_autosave && !leave_user_files_ && autosave_is_newer(path)) {
     autosave_offer_ = path;
@@ -177,7 +172,7 @@ void ProjectController::autosave(double now) {
   }
   std::fprintf(stderr, "kinesphere: autosaved to %s\n", path.c_str());
   // Its cause is gone: the failure leaves the menu bar.
-  if (status_failed_ && status_cause_ == Cause::autosave) status_.clear();
+  if (status_failed_ && status_cause_ == Cause::autosave) show_status("", false);
 }
 
 std::optional<std::string> ProjectController::end_frame(double now) {

@@ -56,8 +56,6 @@ class ProjectController {
   /// Starts a new, unsaved, empty project: no clips (the library panel offers to add some), the
   /// default settings. Drops the session at once: see ask_to_drop.
   void new_project();
-  /// Starts a new project with the CMU demo clips (what the program opens without arguments).
-  void new_demo_project();
   /// Opens a project; when its autosave is newer (and `offer_autosave`), the user is asked
   /// first which one to open (see autosave_offer).
   void open_project(const std::string& path, bool offer_autosave = true);

@@ -7,6 +7,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include "core/io/analysed_library.h"
 #include "core/io/project_file.h"
 #include "core/motion/bvh.h"
+#include "core/motion/clip.h"
 #include "core/synthesis/transition_blend.h"
 #include "tests/app/cli/cli_text.h"
 #include "tests/app/cli/synth_fixtures.h"
@@ -260,6 +262,20 @@ TEST_CASE("synth --seconds cuts the dance to that many seconds at 30 fps") {
     CHECK(c.frame_count() == std::llround(seconds * 30));
     CHECK(j["stats"]["transitions"] == c.transitions.size());
   }
+}
+
+TEST_CASE("synth prints a dance's length as frames / 30, the rule the desktop program shows") {
+  // Issue 14, point 10: the timeline, the export dialog and the CLI differed by a frame.
+  KS_REQUIRE_CMU();
+  const std::string ksa = test::cmu_library();
+  const std::string out = test::temp_path("synth_length.json");
+  const test::CommandResult r = test::run_cli({"synth", ksa, "--seconds", "25.93", "-o", out});
+  REQUIRE(r.exit_code == 0);
+  CHECK(test::contains(r.out, "778 frames (25.93 s)"));
+  char shown[32];
+  std::snprintf(shown, sizeof shown, "(%.2f s)", play_seconds(778, 30.0));
+  CHECK(test::contains(r.out, shown));
+  std::filesystem::remove(out);
 }
 
 TEST_CASE("synth: no segment is shorter than --min-segment, one second by default") {

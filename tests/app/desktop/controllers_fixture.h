@@ -2,6 +2,8 @@
 // The desktop program's controllers wired as the program wires them, with a viewport that only
 // records what it was asked to show: for the controller tests, without a window.
 
+#include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -11,8 +13,19 @@
 #include "app/desktop/joint_fix_controller.h"
 #include "app/desktop/library_controller.h"
 #include "app/desktop/project_controller.h"
+#include "tests/test_support.h"
 
 namespace ks::test {
+
+/// A fresh, empty folder for one test (under the test folder), made the cache folder
+/// (XDG_CACHE_HOME) that an unsaved session autosaves into.
+inline std::filesystem::path fresh_folder(const std::string& name) {
+  const std::filesystem::path folder = temp_path(name);
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  ::setenv("XDG_CACHE_HOME", folder.c_str(), 1);
+  return folder;
+}
 
 /// A viewport that records the clips shown and has a playhead the test moves.
 class RecordingViewport final : public desktop::ClipViewport {
@@ -56,6 +69,15 @@ struct Controllers {
   desktop::EvaluationController evaluation;
   /// The project.
   desktop::ProjectController project;
+
+  /// Loads the CMU clips 01_01 and 01_03 with Posture 0.7 and Style 0.5 (thresholds that keep
+  /// cuts between them) and waits for their first dance (see adopt).
+  bool adopt_cmu_pair() {
+    dance.settings().params.t_mg = 0.7;
+    dance.settings().params.t_lma = 0.5;
+    dance.add_clips({cmu_bvh("01_01.bvh"), cmu_bvh("01_03.bvh")});
+    return adopt();
+  }
 
   /// Waits up to `seconds` for the analysis, then for the composer made from it; true once a
   /// composer with the library is taken over.

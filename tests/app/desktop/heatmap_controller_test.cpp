@@ -51,10 +51,7 @@ TEST_CASE("the pictures are drawn again only for another map or other weights") 
 TEST_CASE("a map of two analysed clips becomes ready, with the kept marks of the graph") {
   KS_REQUIRE_CMU();
   ks::test::Controllers c;
-  c.dance.settings().params.t_mg = 0.7;
-  c.dance.settings().params.t_lma = 0.5;
-  c.dance.add_clips({ks::test::cmu_bvh("01_01.bvh"), ks::test::cmu_bvh("01_03.bvh")});
-  REQUIRE(c.adopt());
+  REQUIRE(c.adopt_cmu_pair());
   const ks::StyleWeights weights = ks::guide_weights(c.dance.settings().params);
   c.heatmap.pick_first_clips(static_cast<int>(c.dance.clip_names().size()));
   c.heatmap.start(c.dance.composer(), c.library.library(), weights);

@@ -18,19 +18,7 @@
 
 namespace fs = std::filesystem;
 using ks::desktop::FilePurpose;
-
-namespace {
-
-// A fresh folder for one test, also the cache folder the unsaved session autosaves into.
-fs::path fresh_folder(const std::string& name) {
-  const fs::path folder = ks::test::temp_path(name);
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  ::setenv("XDG_CACHE_HOME", folder.c_str(), 1);
-  return folder;
-}
-
-}  // namespace
+using ks::test::fresh_folder;
 
 TEST_CASE("edits make the session dirty, and the autosave waits 30 seconds after the last one") {
   const fs::path folder = fresh_folder("project_autosave");

@@ -135,10 +135,6 @@ TEST_CASE("a CMU dance with its undo and redo history survives state -> project 
   CHECK(back.graph.policy == ks::PolicyKind::random);
   CHECK(back.graph.seed == 9);
   CHECK(back.graph.transitions == 7);  // the Cuts slider, not the dance's 4 cuts
-  ks::Project older = *loaded;
-  older.dance_cuts = 0;  // a version 2 file: the slider follows the dance
-  CHECK(session_from_project(older, "duet").graph.transitions ==
-        static_cast<int>(editor->composition().transitions.size()));
   CHECK(back.blend.window == 12);
   REQUIRE(back.dance.has_value());
   CHECK(back.dance->name == "duet");
@@ -300,4 +296,15 @@ TEST_CASE("changes since the save: the title's star, and an autosave every so of
   CHECK(window_title("", true) == "Kinesphere - untitled *");
   CHECK(window_title("/work/duet.json", false) == "Kinesphere - duet");
   CHECK(window_title("/work/duet.json", true) == "Kinesphere - duet *");
+}
+
+TEST_CASE("a project without the Cuts of the next dance (version 2) takes them from its dance") {
+  ks::Project older;
+  ks::Composition c;
+  c.segments = {{0, 0, 40}, {1, 10, 50}, {0, 60, 90}};
+  c.transitions.resize(2);
+  older.compositions.push_back({ks::desktop::kDefaultDanceName, c, {}, {}});
+  CHECK(session_from_project(older).graph.transitions == 2);
+  older.dance_cuts = 9;
+  CHECK(session_from_project(older).graph.transitions == 9);
 }

@@ -65,19 +65,22 @@ TEST_CASE("invalid parameters and libraries are rejected with an error") {
   p = {};
   p.t_mg = 1.5;
   CHECK_FALSE(ks::validate_graph_params(p).ok());
+  CHECK_FALSE(ks::validate_graph_ranges(p).ok());
   p = {};
   p.t_lma = -0.1;
   CHECK_FALSE(ks::validate_graph_params(p).ok());
   p = {};
   p.weights[ks::StyleComponent::shape] = -1.0;
   CHECK_FALSE(ks::validate_graph_params(p).ok());
+  CHECK_FALSE(ks::validate_graph_ranges(p).ok());
   p = {};
   p.weights[ks::StyleComponent::body] = std::nan("");
   CHECK_FALSE(ks::validate_graph_params(p).ok());
   p = {};
   p.weights.w = {0.0, 0.0, 0.0, 0.0};
   CHECK_FALSE(ks::validate_graph_params(p).ok());
-  p.method = GraphMethod::mg;  // MG does not use the weights
+  CHECK(ks::validate_graph_ranges(p).ok());  // a setting to keep, only not to build LMA from
+  p.method = GraphMethod::mg;                // MG does not use the weights
   CHECK(ks::validate_graph_params(p).ok());
   p.method = GraphMethod::lmamg27;
   p.weights[ks::StyleComponent::space] =

@@ -81,6 +81,10 @@ Project sample_project(const fs::path& dir) {
   p.example = (dir / "examples" / "walk.bvh").string();
   p.blend.window = 7;
   p.blend.cuts = {{2, 1}, {0, 30}};
+  p.evaluation.distances = (dir / "emotions.csv").string();
+  p.evaluation.runs = 5;
+  p.evaluation.transitions = 250;
+  p.dance_cuts = 17;
   ProjectComposition a{"first dance", dance(3), {Composition{}, dance(1)}, {dance(2, 5)}};
   ProjectComposition b{"second", dance(0), {}, {}};
   p.compositions = {a, b};
@@ -159,6 +163,8 @@ TEST_CASE("every field of a project survives a save and a load") {
   CHECK(q.example == p.example);
   CHECK(q.blend.window == p.blend.window);
   CHECK(q.blend.cuts == p.blend.cuts);
+  CHECK(q.evaluation == p.evaluation);
+  CHECK(q.dance_cuts == 17);
   REQUIRE(q.compositions.size() == 2);
   for (size_t i = 0; i < 2; ++i) {
     const ProjectComposition &a = p.compositions[i], &b = q.compositions[i];
@@ -268,8 +274,11 @@ TEST_CASE("invalid fields are errors naming the file and the JSON pointer") {
   CHECK(error_of(with("/graph/weights/space", -1)).find(f + "/graph/weights/space:") == 0);
   CHECK(error_of(with("/graph/method", "kovar")).find(f + "/graph/method: unknown graph method") ==
         0);
-  nlohmann::json zero = {{"body", 0}, {"effort", 0}, {"shape", 0}, {"space", 0}};
-  CHECK(error_of(with("/graph/weights", zero)).find(f + "/graph: graph: the style weights") == 0);
+  CHECK(error_of(with("/evaluation/runs", 0)).find(f + "/evaluation/runs:") == 0);
+  CHECK(error_of(with("/evaluation/transitions", 1.5)).find(f + "/evaluation/transitions:") == 0);
+  CHECK(error_of(with("/evaluation/colour", 1)) == f + "/evaluation/colour: unknown field");
+  CHECK(error_of(with("/evaluation/distances", "")).find(f + "/evaluation/distances:") == 0);
+  CHECK(error_of(with("/dance_cuts", 201)).find(f + "/dance_cuts:") == 0);
   CHECK(error_of(with("/policy/kind", "greedy")).find(f + "/policy/kind:") == 0);
   CHECK(error_of(with("/policy/seed", -4)).find(f + "/policy/seed:") == 0);
   CHECK(error_of(with("/policy/min_interval", 1.5)).find(f + "/policy/min_interval:") == 0);
@@ -408,4 +417,32 @@ TEST_CASE("kill -9 while saving a project, in a loop, leaves the old or the new 
   CHECK(mid_save > 0);
   CHECK(replaced > 0);
   fs::remove_all(dir);
+}
+
+TEST_CASE("a-project-with-all-style-weights-0 saves and loads: the graph checks them when built") {
+  // Issue 14, point 1: saving refused "the style weights the method uses are all zero".
+  const fs::path dir = fresh_folder("zero_weights");
+  const std::string path = (dir / "zero.json").string();
+  Project p;
+  p.graph.weights.w = {0.0, 0.0, 0.0, 0.0};
+  p.graph.method = GraphMethod::lmamg;
+  REQUIRE(save_project(p, path).ok());
+  Result<Project> r = load_project(path);
+  REQUIRE_MESSAGE(r.ok(), (r.ok() ? "" : r.error().message));
+  CHECK(r->graph.weights.w == std::array<double, 4>{0.0, 0.0, 0.0, 0.0});
+  CHECK_FALSE(ks::validate_graph_params(r->graph).ok());  // building from them still fails
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a version 2 project reads with the evaluation's defaults and Cuts from its dance") {
+  Project p;
+  const std::string text = *encode_project(p, "/p/proj.json");
+  nlohmann::json j = nlohmann::json::parse(text);
+  j["version"] = 2;
+  j.erase("evaluation");
+  j.erase("dance_cuts");
+  Result<Project> older = parse_project(j.dump(), "/p/proj.json");
+  REQUIRE_MESSAGE(older.ok(), (older.ok() ? "" : older.error().message));
+  CHECK(older->evaluation == ks::ProjectEvaluation{});
+  CHECK(older->dance_cuts == 0);
 }
