@@ -1,5 +1,6 @@
 // The desktop program's command line: inputs, --screenshot, --frames (which, without a
-// screenshot, closes the window after that many frames) and --window WxH.
+// screenshot, closes the window after that many frames), --window WxH, --state-out and
+// --autosave-seconds.
 
 #include <doctest/doctest.h>
 
@@ -100,4 +101,24 @@ TEST_CASE("a .json argument is a project to open, alone") {
   const auto mixed = parse({"a.json", "clips/"});
   REQUIRE_FALSE(mixed.ok());
   CHECK(mixed.error().message.find("a.json") != std::string::npos);
+}
+
+TEST_CASE("--state-out names the file of what the window shows, --autosave-seconds the interval") {
+  const auto defaults = parse({});
+  REQUIRE(defaults.ok());
+  CHECK_FALSE(defaults->state_out.has_value());
+  CHECK(defaults->autosave_seconds == 30.0);
+  const auto set = parse({"--state-out", "/tmp/state.json", "--autosave-seconds", "0.5"});
+  REQUIRE(set.ok());
+  CHECK(set->state_out == "/tmp/state.json");
+  CHECK(set->autosave_seconds == 0.5);
+  CHECK(parse({"--autosave-seconds", "0"}).ok());  // whenever something changed
+  for (const char* bad : {"-1", "soon", "1s", "inf", "nan", ""}) {
+    CAPTURE(bad);
+    const auto refused = parse({"--autosave-seconds", bad});
+    REQUIRE_FALSE(refused.ok());
+    CHECK(refused.error().message.rfind("--autosave-seconds:", 0) == 0);
+  }
+  CHECK_FALSE(parse({"--autosave-seconds"}).ok());
+  CHECK_FALSE(parse({"--state-out"}).ok());
 }
