@@ -157,8 +157,9 @@ TEST_CASE("new-and-quit-ask-first: Cancel stays, Discard starts an empty project
            j.value("dance_cuts", 0) == -1;
   }));
   CHECK(s.window_title() == "Kinesphere - untitled");
-  CHECK(s.state()["items"].contains("library.Add clips"));  // the way to add a library
-  CHECK(saved_cuts(folder / "p.json") == -1);               // the file was left as it was
+  CHECK(s.wait_for("the empty library's Add clips button",
+                   [](const json& j) { return j["items"].contains("library.Add clips"); }));
+  CHECK(saved_cuts(folder / "p.json") == -1);  // the file was left as it was
 
   s.key("ctrl+q");  // an empty project has nothing unsaved: it quits at once
   CHECK(s.wait_for_exit() == 0);
@@ -179,4 +180,5 @@ TEST_CASE("quit-then-save writes the dance made a moment ago before the program 
   REQUIRE(s.click("prompt.Save"));
   CHECK(s.wait_for_exit() == 0);
   CHECK(saved_cuts(folder / "p.json") == 4);
+  CHECK_MESSAGE(ks::test::contains(s.log(), "Saved "), s.log());
 }

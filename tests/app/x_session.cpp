@@ -13,8 +13,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 extern char** environ;
 
@@ -31,9 +33,10 @@ std::string quoted(const std::string& s) {
 }
 
 // Lets the program draw a frame or two, so that ImGui sees a move before a press and a press
-// before a release (it reads input once per frame).
+// before a release (it reads input once per frame; llvmpipe on a busy machine draws a frame in
+// up to ~100 ms).
 void pause_a_frame() {
-  std::this_thread::sleep_for(std::chrono::milliseconds(120));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
 }
 
 double seconds_since(Clock::time_point start) {
@@ -228,14 +231,38 @@ bool XSession::type(const std::string& text) {
   return sent;
 }
 
+// Where the program drew `item`, once it has stayed there for a frame (a popup's first frame
+// measures it off its final place); false when it has not within 5 s.
+bool XSession::settled_place(const std::string& item, int& x, int& y) {
+  int last_x = -1, last_y = -1;
+  const Clock::time_point start = Clock::now();
+  while (seconds_since(start) < 5.0) {
+    const nlohmann::json items = state().value("items", nlohmann::json::object());
+    int now_x = -1, now_y = -1;
+    if (items.contains(item)) {
+      now_x = static_cast<int>(items[item][0].get<double>());
+      now_y = static_cast<int>(items[item][1].get<double>());
+    }
+    if (now_x >= 0 && now_x == last_x && now_y == last_y) {
+      x = now_x;
+      y = now_y;
+      return true;
+    }
+    last_x = now_x;
+    last_y = now_y;
+    pause_a_frame();
+  }
+  return false;
+}
+
 bool XSession::click(const std::string& item, bool ctrl) {
-  const nlohmann::json items = state().value("items", nlohmann::json::object());
-  if (!items.contains(item)) {
-    FAIL_CHECK("the program has not drawn '" << item << "' (noted: " << items.dump() << ")");
+  int x = 0, y = 0;
+  if (!settled_place(item, x, y)) {
+    FAIL_CHECK("the program has not drawn '" << item << "' in one place within 5 s (noted: "
+                                             << state().value("items", nlohmann::json()).dump()
+                                             << ")");
     return false;
   }
-  const int x = static_cast<int>(items[item][0].get<double>());
-  const int y = static_cast<int>(items[item][1].get<double>());
   bool sent =
       xdotool("mousemove --window " + window_ + " " + std::to_string(x) + " " + std::to_string(y));
   pause_a_frame();

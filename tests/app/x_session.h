@@ -63,8 +63,8 @@ class XSession {
   /// Types `text` as keystrokes into the focused field.
   bool type(const std::string& text);
   /// Moves the mouse to the control the program noted as `item` (see ui/item_probe.h) and
-  /// clicks it, holding Ctrl with `ctrl` (which turns an ImGui slider into a text field).
-  /// Fails the test when the program has not noted the item.
+  /// clicks it, holding Ctrl with `ctrl` (which turns an ImGui slider into a text field). Waits
+  /// until the item stays in one place for a frame; fails the test when it does not within 5 s.
   bool click(const std::string& item, bool ctrl = false);
   /// Ctrl+clicks slider `item`, selects its text and types `value` with Return.
   bool set_slider(const std::string& item, const std::string& value);
@@ -78,6 +78,7 @@ class XSession {
 
  private:
   bool xdotool(const std::string& arguments) const;
+  bool settled_place(const std::string& item, int& x, int& y);
   bool start_server();
   bool start_program(const std::string& program);
 
