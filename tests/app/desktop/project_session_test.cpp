@@ -104,17 +104,19 @@ TEST_CASE("a CMU dance with its undo and redo history survives state -> project 
   state.graph.policy = ks::PolicyKind::random;
   state.graph.seed = 9;
   state.blend.window = 12;
+  state.evaluation.label_rule = "regex:(\\d+)_";
+  state.graph.transitions = 7;
   state.dance = ks::ProjectComposition{"duet", editor->composition(), editor->undo_history(),
                                        editor->redo_history()};
 
   // Fields the program does not edit are kept from the project it was opened from.
   ks::Project base;
-  base.label_rule = "regex:(\\d+)_";
+  base.label_rule = "regex:old";
   base.policy.min_interval = 70;
   base.compositions.push_back({"other", {}, {}, {}});
   const ks::Project project = project_from_session(state, base);
-  CHECK(project.label_rule == base.label_rule);
-  CHECK(project.analysis.empty());  // neither the session nor the base has one
+  CHECK(project.label_rule == "regex:(\\d+)_");  // the session's rule, not the base's
+  CHECK(project.analysis.empty());               // neither the session nor the base has one
   CHECK(project.policy.min_interval == 70);
   CHECK(project.policy.kind == ks::PolicyKind::random);
   REQUIRE(project.compositions.size() == 2);
@@ -132,7 +134,7 @@ TEST_CASE("a CMU dance with its undo and redo history survives state -> project 
   CHECK(back.graph.params.weights[ks::StyleComponent::effort] == 2.0);
   CHECK(back.graph.policy == ks::PolicyKind::random);
   CHECK(back.graph.seed == 9);
-  CHECK(back.graph.transitions == static_cast<int>(editor->composition().transitions.size()));
+  CHECK(back.graph.transitions == 7);  // the Cuts slider, not the dance's 4 cuts
   CHECK(back.blend.window == 12);
   REQUIRE(back.dance.has_value());
   CHECK(back.dance->name == "duet");
@@ -294,4 +296,15 @@ TEST_CASE("changes since the save: the title's star, and an autosave every so of
   CHECK(window_title("", true) == "Kinesphere - untitled *");
   CHECK(window_title("/work/duet.json", false) == "Kinesphere - duet");
   CHECK(window_title("/work/duet.json", true) == "Kinesphere - duet *");
+}
+
+TEST_CASE("a project without the Cuts of the next dance (version 2) takes them from its dance") {
+  ks::Project older;
+  ks::Composition c;
+  c.segments = {{0, 0, 40}, {1, 10, 50}, {0, 60, 90}};
+  c.transitions.resize(2);
+  older.compositions.push_back({ks::desktop::kDefaultDanceName, c, {}, {}});
+  CHECK(session_from_project(older).graph.transitions == 2);
+  older.dance_cuts = 9;
+  CHECK(session_from_project(older).graph.transitions == 9);
 }
