@@ -4,9 +4,11 @@
 #include <string>
 
 #include "app/cli/command_table.h"
+#include "core/base/atomic_file.h"
 
 int main(int argc, char** argv) {
   using ks::cli::print_usage;
+  ks::report_file_size_limit_as_error();  // a save past `ulimit -f` fails with a message
   if (argc < 2) {
     print_usage(stderr);
     return 2;

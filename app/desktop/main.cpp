@@ -5,8 +5,10 @@
 
 #include "app/desktop/app.h"
 #include "app/desktop/desktop_options.h"
+#include "core/base/atomic_file.h"
 
 int main(int argc, char** argv) {
+  ks::report_file_size_limit_as_error();  // a save past `ulimit -f` fails with a message
   const auto options = ks::desktop::parse_options(argc, argv);
   if (!options) {
     std::fprintf(stderr, "kinesphere: %s\n%s", options.error().message.c_str(),

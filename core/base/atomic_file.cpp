@@ -2,11 +2,11 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 
@@ -14,17 +14,78 @@ namespace ks {
 
 namespace {
 
-Error system_error(const std::string& path, const char* what) {
-  return Error{path + ": " + what + ": " + std::strerror(errno)};
+// The folder a file at `path` is written in ("." for a bare name).
+std::string folder_of(const std::string& path) {
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  return folder.empty() ? "." : folder;
 }
 
-// Removes temporary files "<name>.tmp-<pid>-<n>" beside `path` that a save killed midway left
-// behind: only those whose process no longer exists, so a save in flight elsewhere is kept.
-void remove_stale_temporaries(const std::string& path) {
+// Why a save into `folder` failed with `err`, in words a user can act on.
+std::string why(int err, const std::string& folder) {
+  switch (err) {
+    case ENOSPC:
+      return "the disk is full";
+    case EDQUOT:
+      return "the disk quota is used up";
+    case EFBIG:
+      return "the file would be larger than this process may write (ulimit -f)";
+    case EROFS:
+      return "the folder " + folder + " is on a read-only file system";
+    case EACCES:
+    case EPERM:
+      return "no permission to write in the folder " + folder;
+    case ENOENT: {  // also what a file system that takes no new files (/proc) says
+      std::error_code ec;
+      if (!std::filesystem::is_directory(folder, ec))
+        return "the folder " + folder + " does not exist";
+      return "the folder " + folder + " takes no new files";
+    }
+    case ENOTDIR:
+      return "the folder " + folder + " is not a folder";
+    default:
+      return std::strerror(err);
+  }
+}
+
+// The one-line error of a save of `path` that failed with `err`. `kept`: a file was there
+// before, and it still is, as it was.
+Error save_error(const std::string& path, int err, bool kept) {
+  return Error{path + ": cannot save: " + why(err, folder_of(path)) +
+               (kept ? " (the file on disk is unchanged)" : "")};
+}
+
+// Writes all of `bytes` to `fd`; 0, or the errno of the write that failed.
+int write_all(int fd, std::string_view bytes) {
+  size_t written = 0;
+  while (written < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return errno;
+    if (n == 0) return EIO;
+    written += static_cast<size_t>(n);
+  }
+  return 0;
+}
+
+// Writes `bytes` to the new file `temp` and flushes it to disk; 0, or the errno that stopped it.
+// The file is removed when anything failed.
+int write_temporary(const std::string& temp, std::string_view bytes) {
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return errno;
+  int err = write_all(fd, bytes);
+  if (err == 0 && ::fsync(fd) != 0) err = errno;
+  if (::close(fd) != 0 && err == 0) err = errno;
+  if (err != 0) ::unlink(temp.c_str());
+  return err;
+}
+
+}  // namespace
+
+void remove_abandoned_temporaries(const std::string& path) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   const std::string prefix = target.filename().string() + ".tmp-";
-  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  const fs::path folder = folder_of(path);
   std::error_code ec;
   for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
@@ -42,48 +103,46 @@ void remove_stale_temporaries(const std::string& path) {
   }
 }
 
-}  // namespace
+Status check_can_save(const std::string& path) {
+  struct stat target {};
+  const bool existed = ::stat(path.c_str(), &target) == 0;
+  if (existed && S_ISDIR(target.st_mode)) return Error{path + ": cannot save: it is a folder"};
+  const std::string folder = folder_of(path);
+  struct stat in {};
+  if (::stat(folder.c_str(), &in) != 0) return save_error(path, errno, false);
+  if (!S_ISDIR(in.st_mode)) return save_error(path, ENOTDIR, false);
+  if (::access(folder.c_str(), W_OK) != 0) return save_error(path, errno, existed);
+  return Ok{};
+}
 
 Status write_file_atomically(const std::string& path, std::string_view bytes) {
-  remove_stale_temporaries(path);
+  struct stat before {};
+  const bool existed = ::stat(path.c_str(), &before) == 0;
+  if (existed && S_ISDIR(before.st_mode)) return Error{path + ": cannot save: it is a folder"};
+  remove_abandoned_temporaries(path);
   // Unique per save, so two saves of one path from one process never share a temporary file.
   static std::atomic<unsigned> counter{0};
   const std::string temp =
       path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return system_error(temp, "cannot create");
-  size_t written = 0;
-  while (written < bytes.size()) {
-    ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      Error e = system_error(temp, "write failed");
-      ::close(fd);
-      ::unlink(temp.c_str());
-      return e;
-    }
-    written += static_cast<size_t>(n);
-  }
-  const bool synced = ::fsync(fd) == 0;
-  const bool closed = ::close(fd) == 0;
-  if (!synced || !closed) {
-    Error e = system_error(temp, "cannot flush to disk");
-    ::unlink(temp.c_str());
-    return e;
-  }
+  if (const int err = write_temporary(temp, bytes); err != 0) return save_error(path, err, existed);
   if (::rename(temp.c_str(), path.c_str()) != 0) {
-    Error e = system_error(path, "cannot replace");
+    const int err = errno;
     ::unlink(temp.c_str());
-    return e;
+    return save_error(path, err, existed);
   }
   // Make the rename itself durable.
-  std::string folder = std::filesystem::path(path).parent_path().string();
-  int dir = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  const int dir = ::open(folder_of(path).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dir >= 0) {
     ::fsync(dir);
     ::close(dir);
   }
   return Ok{};
+}
+
+void report_file_size_limit_as_error() {
+  struct sigaction ignore {};
+  ignore.sa_handler = SIG_IGN;
+  ::sigaction(SIGXFSZ, &ignore, nullptr);
 }
 
 }  // namespace ks
