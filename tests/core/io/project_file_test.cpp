@@ -6,8 +6,6 @@
 #include "core/io/project_file.h"
 
 #include <doctest/doctest.h>
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -17,19 +15,13 @@
 #include <random>
 
 #include "core/base/atomic_file.h"
+#include "tests/fault_support.h"
 #include "tests/test_support.h"
 
 using namespace ks;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path fresh_folder(const std::string& name) {
-  const fs::path dir = test::temp_path("project_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 // A dance of `cuts` + 1 segments alternating between clips 0 and 1, consistent with its cuts.
 Composition dance(int cuts, int offset = 0) {
@@ -130,7 +122,7 @@ std::string with(const std::string& pointer, const nlohmann::json& value, bool e
 }  // namespace
 
 TEST_CASE("every field of a project survives a save and a load") {
-  const fs::path dir = fresh_folder("round");
+  const fs::path dir = test::fresh_folder("project_round");
   const std::string path = (dir / "proj.json").string();
   const Project p = sample_project(dir);
   REQUIRE(save_project(p, path).ok());
@@ -178,7 +170,7 @@ TEST_CASE("every field of a project survives a save and a load") {
 }
 
 TEST_CASE("paths inside the project folder are stored relative and follow a moved folder") {
-  const fs::path dir = fresh_folder("relative");
+  const fs::path dir = test::fresh_folder("project_relative");
   const std::string path = (dir / "proj.json").string();
   Project p = sample_project(dir);
   p.label_rule = "csv:" + (dir / "labels.csv").string();
@@ -193,7 +185,7 @@ TEST_CASE("paths inside the project folder are stored relative and follow a move
   CHECK(j["version"] == kProjectFormatVersion);
 
   // The same file in another folder resolves against that folder.
-  const fs::path moved = fresh_folder("relative_moved");
+  const fs::path moved = test::fresh_folder("project_relative_moved");
   const std::string moved_path = (moved / "sub" / "proj.json").string();
   fs::create_directories(moved / "sub");
   fs::copy_file(path, moved_path);
@@ -216,7 +208,7 @@ TEST_CASE("paths inside the project folder are stored relative and follow a move
 }
 
 TEST_CASE("truncated, corrupt and non-JSON files are errors naming the file") {
-  const fs::path dir = fresh_folder("corrupt");
+  const fs::path dir = test::fresh_folder("project_corrupt");
   const std::string path = (dir / "proj.json").string();
   REQUIRE(save_project(sample_project(dir), path).ok());
   const std::string good = test::read_text(path);
@@ -327,15 +319,11 @@ TEST_CASE("project-number-overflow: a number beyond a double's range is an error
 
 // Whether `dir` holds a file besides the project at `path`: a save's temporary file.
 static bool has_other_file(const fs::path& dir, const std::string& path) {
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    if (e.path() != path) return true;
-  }
-  return false;
+  return !test::files_besides(dir, {fs::path(path).filename().string()}).empty();
 }
 
 TEST_CASE("kill -9 while saving a project, in a loop, leaves the old or the new project") {
-  const fs::path dir = fresh_folder("kill");
+  const fs::path dir = test::fresh_folder("project_kill");
   const std::string path = (dir / "proj.json").string();
   // Projects of about a megabyte (long undo histories), so kills land inside saves.
   auto version = [&](int v) {
@@ -360,34 +348,23 @@ TEST_CASE("kill -9 while saving a project, in a loop, leaves the old or the new 
     for (const auto& e : fs::directory_iterator(dir)) {
       if (e.path() != path) fs::remove(e.path());
     }
-    const pid_t child = ::fork();
-    REQUIRE(child >= 0);
-    if (child == 0) {
+    const pid_t child = test::start_child([&] {
       for (unsigned k = 0;; ++k)  // until killed; a failed save exits, which the parent sees
-        if (!save_project(k % 2 == 0 ? a : b, path)) ::_exit(3);
-    }
+        if (!save_project(k % 2 == 0 ? a : b, path)) return 3;
+    });
     // Every other kill waits for a save's temporary file, so some kills surely land mid-write;
     // every fourth waits for that file to be renamed, so some surely land after a whole save
     // however loaded the machine; the rest come at random moments.
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-    auto wait_while = [&](bool temporary_file) {
-      while (has_other_file(dir, path) == temporary_file &&
-             std::chrono::steady_clock::now() < deadline) {
-        ::usleep(20);
-      }
-    };
+    auto temporary_file = [&] { return has_other_file(dir, path); };
     if (i % 2 == 1) {
-      wait_while(false);
+      test::wait_until(temporary_file, 10);
     } else if (i % 4 == 0) {
-      wait_while(false);
-      wait_while(true);
+      test::wait_until(temporary_file, 10);
+      test::wait_until([&] { return !temporary_file(); }, 10);
     } else {
       ::usleep(static_cast<useconds_t>(delay(rng)));
     }
-    ::kill(child, SIGKILL);
-    int status = 0;
-    ::waitpid(child, &status, 0);
-    CHECK((WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL));
+    CHECK(test::kill_child(child));
 
     Result<Project> now = load_project(path);
     if (!now) {
