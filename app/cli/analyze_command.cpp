@@ -12,6 +12,7 @@
 #include "app/cli/args.h"
 #include "app/cli/load_options.h"
 #include "app/cli/terminal_progress.h"
+#include "core/base/atomic_file.h"
 #include "core/io/analysis_cache.h"
 #include "core/jobs/thread_pool.h"
 
@@ -98,6 +99,8 @@ Outcome<AnalyzeOptions> parse_analyze_options(const Args& args) {
 }
 
 Outcome<AnalyzeReport> run_analyze(const AnalyzeOptions& o) {
+  // A folder the cache cannot go in is said before the analysis, not after it.
+  if (Status s = check_can_save(o.output); !s) return file_failure(s.error().message);
   if (o.threads > 0) configure_shared_thread_pool(o.threads);
   LibraryAnalysisOptions options = o.analysis;
   // The key is taken before analysing: a file edited during the run leaves a stale cache.

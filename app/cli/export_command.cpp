@@ -13,6 +13,8 @@
 
 #include "app/cli/args.h"
 #include "app/cli/graph_options.h"
+#include "app/cli/reporting.h"
+#include "core/base/atomic_file.h"
 #include "core/io/project_file.h"
 
 namespace ks::cli {
@@ -104,7 +106,8 @@ Outcome<ExportOptions> parse_export_options(const Args& args) {
 }
 
 Outcome<ExportReport> run_export(const ExportOptions& o) {
-  Result<Project> project = load_project(o.project);
+  if (Status s = check_can_save(o.output); !s) return file_failure(s.error().message);
+  Result<Project> project = load_project_reporting(o.project);
   if (!project) return file_failure(project.error().message);
   Outcome<const ProjectComposition*> found = find_composition(o, *project);
   if (const Failure* f = std::get_if<Failure>(&found)) return *f;

@@ -16,6 +16,15 @@ std::optional<LoadedClip> load_clip_reporting(const std::string& path) {
   return std::move(loaded).value();
 }
 
+Result<Project> load_project_reporting(const std::string& path) {
+  Result<Project> loaded = load_project(path);
+  if (loaded) {
+    for (const std::string& w : loaded->outside_paths)
+      std::fprintf(stderr, "warning: %s\n", w.c_str());
+  }
+  return loaded;
+}
+
 int save_reporting(const std::string& path, std::string_view bytes) {
   Status saved = write_file_atomically(path, bytes);
   if (saved) return 0;

@@ -12,6 +12,7 @@
 #include "app/cli/args.h"
 #include "app/cli/compose_flags.h"
 #include "app/cli/graph_options.h"
+#include "app/cli/reporting.h"
 #include "app/cli/synth_plan.h"
 #include "core/base/atomic_file.h"
 #include "core/io/project_file.h"
@@ -212,7 +213,7 @@ Outcome<SynthReport> run_synth(const SynthOptions& o) {
   // A --project that exists must be a valid project (it is updated, never overwritten blindly);
   // said before any work.
   if (o.project && std::filesystem::exists(*o.project)) {
-    if (Result<Project> p = load_project(*o.project); !p) {
+    if (Result<Project> p = load_project_reporting(*o.project); !p) {
       return file_failure(p.error().message + " (not overwritten)");
     }
   }

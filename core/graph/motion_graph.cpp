@@ -55,6 +55,8 @@ Status validate_graph_params(const GraphParams& p) {
   if (p.method != GraphMethod::mg && !(used > 0.0)) {
     return Error{"graph: the style weights the method uses are all zero"};
   }
+  // Each is finite, but their sum, which normalises them, must be too (else every weight is 0).
+  if (!std::isfinite(used)) return Error{"graph: the style weights are too large to add up"};
   return Ok{};
 }
 

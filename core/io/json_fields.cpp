@@ -1,5 +1,6 @@
 #include "core/io/json_fields.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -100,17 +101,42 @@ class ParsePointer {
   std::vector<Level> levels_;
 };
 
-// The pointer of the number that overflows in `text`, found by parsing it again with a
-// callback (about ten times slower than a plain parse, so only once a parse has failed).
-std::string overflow_pointer(std::string_view text) {
+// The pointer of the value at which parsing `text` fails (a number that overflows, a word that
+// is no JSON value), found by parsing it again with a callback (about ten times slower than a
+// plain parse, so only once a parse has failed).
+std::string failure_pointer(std::string_view text) {
   ParsePointer at;
   auto track = [&at](int, json::parse_event_t e, json& parsed) { return at.event(e, parsed); };
   try {
     [[maybe_unused]] const json again = json::parse(text, track);
   } catch (const json::exception&) {
-    // Expected: the same number overflows again, with `at` on it.
+    // Expected: the same value fails again, with `at` on it.
   }
   return at.pointer();
+}
+
+// A word JSON cannot hold that other programs write for a number (NaN, an infinity).
+struct NonFiniteWord {
+  std::string word;  // as written, empty when the text there is something else
+  size_t first = 0;  // offset of its first character
+};
+
+// The word around byte `at` of `text` when it spells NaN or an infinity ("NaN", "-Infinity",
+// "inf", in any case).
+NonFiniteWord non_finite_word(std::string_view text, size_t at) {
+  auto part = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '+';
+  };
+  size_t first = std::min(at, text.size());
+  while (first > 0 && part(text[first - 1])) --first;
+  size_t last = first;
+  while (last < text.size() && part(text[last])) ++last;
+  std::string bare;
+  for (char c : text.substr(first, last - first))
+    if (c != '-' && c != '+')
+      bare += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (bare != "nan" && bare != "inf" && bare != "infinity") return {};
+  return {std::string(text.substr(first, last - first)), first};
 }
 
 }  // namespace
@@ -123,12 +149,17 @@ Result<json> parse_checked_json(std::string_view text) {
   try {
     return json::parse(text);
   } catch (const json::parse_error& e) {
-    const std::string where = e.byte > text.size() || text.empty()
-                                  ? "end of file"
-                                  : "line " + line_of(text, e.byte == 0 ? 0 : e.byte - 1);
+    const size_t byte = e.byte == 0 ? 0 : e.byte - 1;
+    const std::string where =
+        e.byte > text.size() || text.empty() ? "end of file" : "line " + line_of(text, byte);
+    if (const NonFiniteWord w = non_finite_word(text, byte); !w.word.empty()) {
+      return field_error(failure_pointer(text), "expected a number, got " + w.word +
+                                                    " (not a number JSON can hold) at line " +
+                                                    line_of(text, w.first));
+    }
     return Error{"not valid JSON (truncated or corrupt?) at " + where};
   } catch (const json::out_of_range&) {
-    return field_error(overflow_pointer(text), "a number too large to read");
+    return field_error(failure_pointer(text), "a number too large to read");
   }
 }
 

@@ -25,8 +25,10 @@ namespace ks {
 inline constexpr int kMaxJsonDepth = 64;
 
 /// Parses `text`. Errors: "not valid JSON (truncated or corrupt?) at line L:C" (or "at end of
-/// file"), "nested deeper than 64 levels at line L:C", and "POINTER: a number too large to read"
-/// for a number beyond the range of a double (which nlohmann throws without a position).
+/// file"), "nested deeper than 64 levels at line L:C", "POINTER: a number too large to read"
+/// for a number beyond the range of a double (which nlohmann throws without a position), and
+/// "POINTER: expected a number, got NaN (not a number JSON can hold) at line L:C" for NaN or an
+/// infinity written as a word, as some programs do.
 Result<nlohmann::json> parse_checked_json(std::string_view text);
 
 // ---- Pointers ---------------------------------------------------------------------------------

@@ -94,10 +94,25 @@ std::string resolve(const std::string& stored, const fs::path& folder) {
   return (p.is_absolute() ? p : folder / p).lexically_normal().string();
 }
 
-std::string read_path(const json& j, const std::string& ptr, const fs::path& folder) {
+// A path a project stores, resolved; a relative one leading out of `folder` is noted in
+// `outside` as "POINTER: STORED leads out of the project's folder, to RESOLVED".
+std::string resolve_noting(const std::string& stored, const fs::path& folder,
+                           const std::string& ptr, std::vector<std::string>& outside) {
+  const std::string resolved = resolve(stored, folder);
+  if (fs::path(stored).is_relative()) {
+    const fs::path rel = fs::path(resolved).lexically_relative(folder);
+    if (rel.empty() || *rel.begin() == "..")
+      outside.push_back(
+          field_error(ptr, stored + " leads out of the project's folder, to " + resolved).message);
+  }
+  return resolved;
+}
+
+std::string read_path(const json& j, const std::string& ptr, const fs::path& folder,
+                      std::vector<std::string>& outside) {
   const std::string s = read_string(j, ptr);
   if (s.empty()) throw FieldError{ptr, "expected a path, got an empty string"};
-  return resolve(s, folder);
+  return resolve_noting(s, folder, ptr, outside);
 }
 
 // Clip indices are checked against the analysis when a dance is used; here every clip is
@@ -276,10 +291,10 @@ Project read_project(const json& root, const fs::path& folder) {
   if (root.contains("library")) {
     const json& a = require_array(root["library"], "/library");
     for (size_t k = 0; k < a.size(); ++k)
-      p.library.push_back(read_path(a[k], child("/library", k), folder));
+      p.library.push_back(read_path(a[k], child("/library", k), folder, p.outside_paths));
   }
   if (root.contains("analysis") && !root["analysis"].is_null())
-    p.analysis = read_path(root["analysis"], "/analysis", folder);
+    p.analysis = read_path(root["analysis"], "/analysis", folder, p.outside_paths);
   if (root.contains("analysis_options")) {
     const json& a = root["analysis_options"];
     require_object(a, "/analysis_options", {"mirror"});
@@ -300,13 +315,14 @@ Project read_project(const json& root, const fs::path& folder) {
   if (root.contains("label_rule")) {
     p.label_rule = read_string(root["label_rule"], "/label_rule");
     if (p.label_rule.rfind("csv:", 0) == 0 && p.label_rule.size() > 4)
-      p.label_rule = "csv:" + resolve(p.label_rule.substr(4), folder);
+      p.label_rule =
+          "csv:" + resolve_noting(p.label_rule.substr(4), folder, "/label_rule", p.outside_paths);
   }
   if (root.contains("graph")) p.graph = read_graph(root["graph"], "/graph");
   if (root.contains("policy")) {
     p.policy = read_policy(root["policy"], "/policy");
     const json& e = root["policy"].value("example", json());
-    if (!e.is_null()) p.example = read_path(e, "/policy/example", folder);
+    if (!e.is_null()) p.example = read_path(e, "/policy/example", folder, p.outside_paths);
   }
   if (root.contains("blend")) p.blend = read_blend(root["blend"]);
   if (root.contains("compositions")) {
@@ -415,7 +431,9 @@ Result<Project> parse_project(std::string_view text, const std::string& path) {
   Result<json> root = parse_checked_json(text);
   if (!root) return Error{path + ": " + root.error().message};
   try {
-    return read_project(*root, folder_of(path));
+    Project p = read_project(*root, folder_of(path));
+    for (std::string& line : p.outside_paths) line = path + ": " + line;
+    return p;
   } catch (const FieldError& e) {
     return Error{path + ": " + e.message};
   }

@@ -67,6 +67,12 @@ struct Project {
   BlendOptions blend;
   /// The named dances.
   std::vector<ProjectComposition> compositions;
+  /// One line for each path the file gives relative to its folder whose ".." leads out of it
+  /// ("p.json: /library/0: ../x.bvh leads out of the project's folder, to /data/x.bvh"). Such a
+  /// path is read like any other, but a front end shows these lines: a project from someone else
+  /// may read files its user does not expect. Set on reading, never saved (this program stores a
+  /// path outside the folder as an absolute one).
+  std::vector<std::string> outside_paths;
 
   /// The composition called `name`, or nullptr.
   const ProjectComposition* find(const std::string& name) const;

@@ -40,9 +40,14 @@ Status validate_composition(const Composition& c, std::span<const int32_t> frame
   for (size_t k = 0; k < c.segments.size(); ++k) {
     const CompositionSegment& s = c.segments[k];
     const std::string where = "composition: segment " + std::to_string(k);
-    if (s.clip < 0 || s.clip >= clips) return Error{where + " names an unknown clip"};
+    if (s.clip < 0 || s.clip >= clips) {
+      return Error{where + " names clip " + std::to_string(s.clip) + ", but there are " +
+                   std::to_string(clips) + " clips"};
+    }
     if (s.first < 0 || s.last < s.first || s.last >= frame_counts[s.clip]) {
-      return Error{where + " has frames outside its clip or ends before it starts"};
+      return Error{where + " has frames " + std::to_string(s.first) + " to " +
+                   std::to_string(s.last) + ", outside clip " + std::to_string(s.clip) + "'s " +
+                   std::to_string(frame_counts[s.clip]) + " frames or ending before it starts"};
     }
   }
   for (size_t k = 0; k < c.transitions.size(); ++k) {

@@ -5,6 +5,7 @@
 // and says why in one line.
 
 #include <doctest/doctest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
