@@ -1,6 +1,5 @@
 #include "core/io/analysed_library.h"
 
-#include <filesystem>
 #include <map>
 #include <optional>
 
@@ -30,22 +29,7 @@ Result<AnalysedLibrary> open_analysed_library(const std::string& path,
                                               const OpenLibraryOptions& options) {
   Result<CachedAnalysis> cached = load_analysis(path);
   if (!cached) return cached.error();
-  if (!is_fresh(*cached)) {
-    std::string message = path +
-                          ": stale analysis: its BVH files or folders changed since it was made "
-                          "(run analyze again)";
-    // A relative input is read from the working folder: from another folder it is missing and
-    // the cache looks stale although nothing changed.
-    for (const std::string& input : cached->recipe.inputs) {
-      if (std::filesystem::path(input).is_relative() && !std::filesystem::exists(input)) {
-        message += "; its input " + input +
-                   " is relative to the folder analyze ran in: run from there, or analyse "
-                   "with absolute paths";
-        break;
-      }
-    }
-    return Error{message};
-  }
+  if (!is_fresh(*cached)) return stale_analysis_error(path, cached->recipe);
   AnalysedLibrary out;
   out.path = path;
   out.analysis = std::move(*cached);

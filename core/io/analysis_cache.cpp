@@ -1,5 +1,7 @@
 #include "core/io/analysis_cache.h"
 
+#include <filesystem>
+
 #include <sstream>
 
 #include "core/base/atomic_file.h"
@@ -215,13 +217,29 @@ bool is_fresh(const CachedAnalysis& cached) {
   return analysis_key(cached.recipe) == cached.key;
 }
 
+Error stale_analysis_error(const std::string& path, const AnalysisRecipe& recipe) {
+  std::string message = path +
+                        ": stale analysis: its BVH files or folders changed since it was made "
+                        "(run analyze again)";
+  for (const std::string& input : recipe.inputs) {
+    std::error_code ec;
+    if (std::filesystem::exists(input, ec)) continue;
+    // A relative input is read from the working folder: from another folder it is missing and
+    // the cache looks stale although nothing changed.
+    if (std::filesystem::path(input).is_relative()) {
+      return Error{message + "; its input " + input +
+                   " is relative to the folder analyze ran in: run from there, or analyse with "
+                   "absolute paths"};
+    }
+    return Error{message + "; its input " + input + " is gone (moved, renamed or deleted?)"};
+  }
+  return Error{message};
+}
+
 Result<CachedAnalysis> load_fresh_analysis(const std::string& path) {
   Result<CachedAnalysis> cached = load_analysis(path);
   if (!cached) return cached;
-  if (!is_fresh(*cached))
-    return Error{
-        path +
-        ": stale analysis: its BVH files or folders changed since it was made (run analyze again)"};
+  if (!is_fresh(*cached)) return stale_analysis_error(path, cached->recipe);
   return cached;
 }
 

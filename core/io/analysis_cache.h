@@ -89,7 +89,13 @@ Result<CachedAnalysis> load_analysis(const std::string& path);
 /// True when the files the cache was made from are unchanged (its key matches its recipe now).
 bool is_fresh(const CachedAnalysis& cached);
 
-/// load_analysis, then an Error when the cache is stale ("re-run the analysis").
+/// The error of the stale cache at `path`: "PATH: stale analysis: its BVH files or folders
+/// changed since it was made (run analyze again)", and why, when an input is missing: "; its
+/// input X is gone (moved, renamed or deleted?)", or for a relative input, that it is read
+/// relative to the folder the analysis ran in.
+Error stale_analysis_error(const std::string& path, const AnalysisRecipe& recipe);
+
+/// load_analysis, then an Error when the cache is stale (stale_analysis_error).
 Result<CachedAnalysis> load_fresh_analysis(const std::string& path);
 
 }  // namespace ks

@@ -120,10 +120,13 @@ TEST_CASE("a cache whose input file changed is stale and refused") {
   CHECK(r.error().message.find(ksa) != std::string::npos);
   CHECK(r.error().message.find("stale") != std::string::npos);
 
-  fs::remove(clip);  // a vanished input is stale too
+  fs::remove(clip);  // a vanished input is stale too, and named
   r = open_analysed_library(ksa);
   REQUIRE(!r);
-  CHECK(r.error().message.find(ksa) != std::string::npos);
+  CHECK(r.error().message == ksa +
+                                 ": stale analysis: its BVH files or folders changed since it "
+                                 "was made (run analyze again); its input " +
+                                 clip + " is gone (moved, renamed or deleted?)");
   fs::remove_all(dir);
 }
 
