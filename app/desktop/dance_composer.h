@@ -140,6 +140,9 @@ struct PreparedComposer {
   std::string error;
   /// The slider values the graphs were built with.
   GraphParams built_with;
+  /// Why an opened project's dance may not be restored: the stale message of the analysis it
+  /// was made with, or empty (see DanceController::set_pending).
+  std::string pending_stale;
 };
 
 /// Everything a new analysis needs before the dance can play: matches the loaded clips to it

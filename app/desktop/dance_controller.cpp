@@ -6,10 +6,25 @@
 #include <cstdio>
 
 #include "app/desktop/library_controller.h"
+#include "core/io/analysis_cache.h"
 #include "core/synthesis/transition_blend.h"
 #include "ui/timeline_geometry.h"
 
 namespace ks::desktop {
+
+namespace {
+
+// The stale message of the analysis `made_with` a dance was made with, when its files changed
+// since; else empty, also when it cannot be read (a cleared cache: the dance is then only
+// checked against the new analysis).
+std::string stale_reason(const std::string& made_with) {
+  if (made_with.empty()) return "";
+  Result<CachedAnalysis> old = load_analysis(made_with);
+  if (!old || is_fresh(*old)) return "";
+  return stale_analysis_error(made_with, old->recipe).message;
+}
+
+}  // namespace
 
 DanceController::DanceController(LibraryController& library, ClipViewport& viewport)
     : library_(library), viewport_(viewport) {}
@@ -83,11 +98,16 @@ bool DanceController::adopt_analysis() {
     const GraphParams params = settings_.params;
     const PolicyOptions policy = policy_options();
     const int transitions = settings_.transitions;
+    const std::string made_with = pending_ ? pending_made_with_ : std::string();
     // The library is not changed while this runs (dropped files wait, see preparing()).
-    preparing_ = std::async(std::launch::async, [this, result, params, policy, transitions] {
-      const ClipLibrary& clips = library_.library();
-      return prepare_composer(result, clips.clips(), clips.paths(), params, policy, transitions);
-    });
+    preparing_ =
+        std::async(std::launch::async, [this, result, params, policy, transitions, made_with] {
+          const ClipLibrary& clips = library_.library();
+          PreparedComposer ready =
+              prepare_composer(result, clips.clips(), clips.paths(), params, policy, transitions);
+          ready.pending_stale = stale_reason(made_with);  // reads every input: off the UI thread
+          return ready;
+        });
   }
   if (!preparing_.valid() ||
       preparing_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
@@ -107,7 +127,7 @@ void DanceController::take_over(PreparedComposer ready) {
     std::fprintf(stderr, "kinesphere: %s\n", graph_message_.c_str());
     return;
   }
-  restore_pending_dance();  // an opened project's dance, with its history
+  restore_pending_dance(ready.pending_stale);  // an opened project's dance, with its history
   clip_names_.clear();
   for (const LibraryClip& clip : composer_->analysis()->clips) clip_names_.push_back(clip.name);
   colours_ = ui::clip_colours(clip_names_);
@@ -139,11 +159,16 @@ void DanceController::take_over(PreparedComposer ready) {
       composer_->dance() ? "" : "; it cannot be played: ", composer_->bake_error().c_str());
 }
 
-void DanceController::restore_pending_dance() {
+void DanceController::restore_pending_dance(const std::string& stale) {
   if (!pending_) return;
   ProjectComposition d = std::move(*pending_);
   pending_.reset();
   if (d.composition.empty()) return;
+  if (!stale.empty()) {  // the project file keeps the dance; it is just not played here
+    dance_message_ = "The project's dance was not restored: " + stale;
+    std::fprintf(stderr, "kinesphere: %s\n", dance_message_.c_str());
+    return;
+  }
   const size_t undo = d.history.size(), redo = d.redo.size();
   if (Status s =
           composer_->restore(std::move(d.composition), std::move(d.history), std::move(d.redo));

@@ -87,7 +87,13 @@ class DanceController {
   /// Forgets the composer, the dance and what plays (the library is being replaced).
   void reset();
   /// The dance of an opened project, restored with its history once its analysis is ready.
-  void set_pending(std::optional<ProjectComposition> dance) { pending_ = std::move(dance); }
+  /// `made_with`, when given, is the analysis (.ksa) the dance was made with: while its files
+  /// changed since (stale), the dance is not restored (its clip indices may name other clips)
+  /// and dance_message() says why.
+  void set_pending(std::optional<ProjectComposition> dance, std::string made_with = {}) {
+    pending_ = std::move(dance);
+    pending_made_with_ = std::move(made_with);
+  }
   /// See set_pending; empty once restored.
   const std::optional<ProjectComposition>& pending() const { return pending_; }
 
@@ -131,7 +137,7 @@ class DanceController {
  private:
   PolicyOptions policy_options() const;
   void take_over(PreparedComposer ready);
-  void restore_pending_dance();
+  void restore_pending_dance(const std::string& stale);
   const std::vector<ui::TransitionAlternative>& alternatives(int cut);
   void show_single(std::vector<std::string> names, std::vector<ui::TimelineSegment> segments,
                    std::vector<int64_t> starts, const Clip& clip);
@@ -142,6 +148,7 @@ class DanceController {
   const CachedAnalysis* adopted_ = nullptr;  // the analysis the composer was given
   ui::GraphSettings settings_;
   std::optional<ProjectComposition> pending_;
+  std::string pending_made_with_;
   std::string graph_message_;
   std::string dance_message_;
   int current_ = -1;                  // library clip shown, or -1

@@ -16,6 +16,19 @@ std::string absolute_normal(const std::string& path) {
   return std::filesystem::absolute(path).lexically_normal().string();
 }
 
+// What the menu bar says of a project naming paths outside its folder (Project::outside_paths):
+// the first, and how many more; every line goes to stderr. Empty when there are none.
+std::string outside_paths_note(const std::vector<std::string>& lines) {
+  if (lines.empty()) return "";
+  for (const std::string& line : lines)
+    std::fprintf(stderr, "kinesphere: warning: %s\n", line.c_str());
+  std::string note = "This project names " + std::to_string(lines.size()) +
+                     (lines.size() == 1 ? " path" : " paths") + " outside its folder: " + lines[0];
+  if (lines.size() > 1)
+    note += " (and " + std::to_string(lines.size() - 1) + " more, listed on stderr)";
+  return note;
+}
+
 }  // namespace
 
 ProjectController::ProjectController(LibraryController& library, DanceController& dance,
@@ -111,6 +124,8 @@ void ProjectController::open_project(const std::string& path, bool offer_autosav
     return;
   }
   apply_project(*loaded, path, false);
+  if (const std::string note = outside_paths_note(loaded->outside_paths); !note.empty())
+    show_status(note, false);
 }
 
 // Makes `project` the session (its library is analysed, or its saved analysis loaded; the dance
@@ -124,7 +139,7 @@ void ProjectController::apply_project(const Project& project, const std::string&
   project_ = project;
   path_ = absolute_normal(path);
   dance_name_ = s.dance ? s.dance->name : kDefaultDanceName;
-  dance_.set_pending(std::move(s.dance));
+  dance_.set_pending(std::move(s.dance), s.analysis);
   library_.set_mirror(s.mirror);  // before the clips join, which starts the analysis
   std::fprintf(stderr, "kinesphere: opened project %s (%zu library inputs%s)\n", path_.c_str(),
                s.library.size(), from_autosave ? ", from its autosave" : "");
