@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "app/desktop/analysis_cache_location.h"
+#include "core/base/atomic_file.h"
 
 namespace ks::desktop {
 
@@ -51,8 +52,10 @@ namespace {
 std::unique_ptr<CachedAnalysis> load_saved(const std::string& file, uint64_t key,
                                            std::string& note) {
   Result<CachedAnalysis> cached = load_analysis(file);
-  if (cached && cached->key == key)
+  if (cached && cached->key == key) {
+    remove_abandoned_temporaries(file);  // of saves killed midway; the next save is far off
     return std::make_unique<CachedAnalysis>(std::move(cached).value());
+  }
   const std::string why =
       cached ? file + ": made from other files or settings" : cached.error().message;
   note = "The saved analysis could not be used (" + why + "); it was made again.";

@@ -54,9 +54,8 @@ KillTally kill_while_saving(const std::vector<std::string>& args, const std::str
     } else {
       ::usleep(static_cast<useconds_t>(delay(rng) * 1e6));
     }
-    const bool saving = temporary();
     if (test::kill_child(child)) ++t.killed;
-    if (saving) ++t.mid_save;
+    if (temporary()) ++t.mid_save;  // a save killed midway leaves its temporary file
     const std::string now = test::read_text(out);
     if (now != before && now != after) ++t.torn;
     if (next.empty()) continue;
