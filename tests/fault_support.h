@@ -165,6 +165,16 @@ class ScopedTmpfs {
   void make_read_only() {
     REQUIRE(::mount("tmpfs", dir_.c_str(), "tmpfs", MS_REMOUNT | MS_RDONLY, nullptr) == 0);
   }
+  /// Fills the tmpfs up: its free space is taken by one file, `name`.
+  void fill(const std::string& name) {
+    const std::string block(1024, 'x');
+    const int fd = ::open((dir_ / name).c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    REQUIRE(fd >= 0);
+    while (::write(fd, block.data(), block.size()) > 0) {
+    }
+    REQUIRE(errno == ENOSPC);
+    ::close(fd);
+  }
 
  private:
   std::filesystem::path dir_;
