@@ -107,6 +107,23 @@ void check_refused(const Status& s, const std::string& path, const std::string& 
   CHECK(test::files_besides(fs::path(path).parent_path(), {fs::path(path).filename()}).empty());
 }
 
+// Saves the small version of each file on a tmpfs of `kib` KiB, then the large one onto the
+// full disk or, `read_only`, after the tmpfs was made read-only; checks each is refused.
+void check_on_tmpfs(const std::string& tag, int kib, bool read_only) {
+  for (const SavedFile& f : saved_files()) {
+    CAPTURE(f.name);
+    test::ScopedTmpfs disk(tag + f.name, kib);
+    KS_REQUIRE_MOUNT(disk);
+    const std::string path = (disk.dir() / f.name).string();
+    const std::string old = save_old(f, path);
+    if (read_only) disk.make_read_only();
+    const std::string why =
+        read_only ? "the folder " + disk.dir().string() + " is on a read-only file system"
+                  : "the disk is full";
+    check_refused(f.save_large(path), path, why, old);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("past the file size limit, a project, a cache and exports keep the file saved before") {
@@ -130,28 +147,12 @@ TEST_CASE("past the file size limit, a project, a cache and exports keep the fil
 
 TEST_CASE("on a full disk, a project, a cache and exports keep the file saved before") {
   KS_REQUIRE_CMU();
-  for (const SavedFile& f : saved_files()) {
-    CAPTURE(f.name);
-    test::ScopedTmpfs disk("full_" + f.name, 48);
-    KS_REQUIRE_MOUNT(disk);
-    const std::string path = (disk.dir() / f.name).string();
-    const std::string old = save_old(f, path);
-    check_refused(f.save_large(path), path, "the disk is full", old);
-  }
+  check_on_tmpfs("full_", 48, false);
 }
 
 TEST_CASE("into a read-only folder, a project, a cache and exports keep the file saved before") {
   KS_REQUIRE_CMU();
-  for (const SavedFile& f : saved_files()) {
-    CAPTURE(f.name);
-    test::ScopedTmpfs disk("ro_" + f.name, 64);
-    KS_REQUIRE_MOUNT(disk);
-    const std::string path = (disk.dir() / f.name).string();
-    const std::string old = save_old(f, path);
-    disk.make_read_only();
-    check_refused(f.save_large(path), path,
-                  "the folder " + disk.dir().string() + " is on a read-only file system", old);
-  }
+  check_on_tmpfs("ro_", 64, true);
 }
 
 TEST_CASE("into a missing folder, under a file or over a folder, every save says which") {
