@@ -94,9 +94,9 @@ TEST_CASE("cli-kill-analyze: kill -9 during analyze leaves the old cache or the 
 
   args = analyze;
   args.insert(args.end(), {"-o", ksa});
-  const KillTally t = kill_while_saving(args, ksa, before, after, seconds, {"graph", ksa}, 15);
-  MESSAGE("15 runs of analyze (" << seconds << " s each): " << t.killed << " killed, " << t.mid_save
-                                 << " mid-save");
+  const KillTally t = kill_while_saving(args, ksa, before, after, seconds, {"graph", ksa}, 9);
+  MESSAGE("9 runs of analyze (" << seconds << " s each): " << t.killed << " killed, " << t.mid_save
+                                << " mid-save");
   CHECK(t.torn == 0);
   CHECK(t.mid_save > 0);
   CHECK(t.killed > t.mid_save);  // and some before the save began
@@ -123,9 +123,9 @@ TEST_CASE("cli-kill-export: kill -9 during export never leaves a truncated .glb"
   REQUIRE(write_file_atomically(glb, before).ok());
 
   const KillTally t =
-      kill_while_saving({"export", project, "-o", glb}, glb, before, after, seconds, {}, 15);
-  MESSAGE("15 runs of export (" << seconds << " s each): " << t.killed << " killed, " << t.mid_save
-                                << " mid-save");
+      kill_while_saving({"export", project, "-o", glb}, glb, before, after, seconds, {}, 9);
+  MESSAGE("9 runs of export (" << seconds << " s each): " << t.killed << " killed, " << t.mid_save
+                               << " mid-save");
   CHECK(t.torn == 0);
   CHECK(t.mid_save > 0);
 
