@@ -40,8 +40,9 @@ struct AnalysedLibrary {
 };
 
 /// Reads a cache, refuses it when stale, and reads its clips when asked. Errors name the file;
-/// a stale cache whose recipe has a relative input missing from the working folder says so (the
-/// inputs are read as given, relative to the folder the analysis ran in).
+/// a stale cache names an input that is gone, or a relative input missing from the working
+/// folder (the inputs are read as given, relative to the folder the analysis ran in); see
+/// stale_analysis_error.
 Result<AnalysedLibrary> open_analysed_library(const std::string& path,
                                               const OpenLibraryOptions& options = {});
 
