@@ -41,11 +41,15 @@ Result<GraphMethod> parse_graph_method(const std::string& name) {
 Status validate_graph_ranges(const GraphParams& p) {
   if (!in_unit_interval(p.t_mg)) return Error{"graph: T_MG must be a number in [0, 1]"};
   if (!in_unit_interval(p.t_lma)) return Error{"graph: T_LMA must be a number in [0, 1]"};
+  double sum = 0.0;
   for (double x : p.weights.w) {
     if (!std::isfinite(x) || x < 0.0) {
       return Error{"graph: style weights must be finite and non-negative"};
     }
+    sum += x;
   }
+  // Each is finite, but their sum, which normalises them, must be too (else every weight is 0).
+  if (!std::isfinite(sum)) return Error{"graph: the style weights are too large to add up"};
   if (p.method != GraphMethod::mg && p.method != GraphMethod::lmamg &&
       p.method != GraphMethod::lmamg27) {
     return Error{"graph: unknown method"};

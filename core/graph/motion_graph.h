@@ -67,8 +67,8 @@ struct GraphParams {
 /// 27-feature ablation drops it and renormalises the rest).
 StyleWeights used_style_weights(const GraphParams& params);
 
-/// Checks that the parameters can be stored: thresholds finite and in [0, 1], weights finite
-/// and non-negative, a known method. All weights at 0 is a valid setting to keep (a project
+/// Checks that the parameters can be stored: thresholds finite and in [0, 1], weights finite,
+/// non-negative and with a finite sum, a known method. All weights at 0 is a valid setting to keep (a project
 /// saves it); only building an LMA graph from it fails.
 Status validate_graph_ranges(const GraphParams& params);
 

@@ -13,16 +13,15 @@
 #include "app/desktop/joint_fix_controller.h"
 #include "app/desktop/library_controller.h"
 #include "app/desktop/project_controller.h"
+#include "tests/fault_support.h"
 #include "tests/test_support.h"
 
 namespace ks::test {
 
-/// A fresh, empty folder for one test (under the test folder), made the cache folder
-/// (XDG_CACHE_HOME) that an unsaved session autosaves into.
-inline std::filesystem::path fresh_folder(const std::string& name) {
-  const std::filesystem::path folder = temp_path(name);
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
+/// A fresh, empty folder for one test (fresh_folder), made the cache folder (XDG_CACHE_HOME)
+/// that an unsaved session autosaves into.
+inline std::filesystem::path fresh_cache_folder(const std::string& name) {
+  const std::filesystem::path folder = fresh_folder(name);
   ::setenv("XDG_CACHE_HOME", folder.c_str(), 1);
   return folder;
 }

@@ -18,10 +18,10 @@
 
 namespace fs = std::filesystem;
 using ks::desktop::FilePurpose;
-using ks::test::fresh_folder;
+using ks::test::fresh_cache_folder;
 
 TEST_CASE("edits make the session dirty, and the autosave waits 30 seconds after the last one") {
-  const fs::path folder = fresh_folder("project_autosave");
+  const fs::path folder = fresh_cache_folder("project_autosave");
   ks::test::Controllers c((folder / "recent.json").string());
   ks::desktop::ProjectController& project = c.project;
   CHECK(project.end_frame(0.0) == "Kinesphere - untitled");
@@ -59,7 +59,7 @@ TEST_CASE("edits make the session dirty, and the autosave waits 30 seconds after
 }
 
 TEST_CASE("saving clears the dirty flag and puts the project first in the recent list") {
-  const fs::path folder = fresh_folder("project_save");
+  const fs::path folder = fresh_cache_folder("project_save");
   const std::string recent_file = (folder / "recent.json").string();
   ks::test::Controllers c(recent_file);
   ks::desktop::ProjectController& project = c.project;
@@ -94,7 +94,7 @@ TEST_CASE("saving clears the dirty flag and puts the project first in the recent
 }
 
 TEST_CASE("the menu's file requests, clips added from the dialog, and exporting without a dance") {
-  const fs::path folder = fresh_folder("project_menu");
+  const fs::path folder = fresh_cache_folder("project_menu");
   ks::test::Controllers c;
   ks::desktop::ProjectController& project = c.project;
   project.end_frame(0.0);
@@ -121,7 +121,7 @@ TEST_CASE("the menu's file requests, clips added from the dialog, and exporting 
 
 TEST_CASE("a project with mirrored copies opens with them, keeps them, and a new one has none") {
   KS_REQUIRE_CMU();
-  const fs::path folder = fresh_folder("project_mirror");
+  const fs::path folder = fresh_cache_folder("project_mirror");
   ks::test::Controllers c((folder / "recent.json").string());
   ks::Project p;
   p.library = {ks::test::cmu_bvh("01_01.bvh")};

@@ -16,7 +16,7 @@
 namespace fs = std::filesystem;
 using ks::desktop::DropStep;
 using ks::desktop::FilePurpose;
-using ks::test::fresh_folder;
+using ks::test::fresh_cache_folder;
 using ks::ui::UnsavedAnswer;
 
 namespace {
@@ -35,7 +35,7 @@ void saved_then_changed(ks::test::Controllers& c, const fs::path& path, double n
 TEST_CASE("saving-with-all-weights-0 succeeds: the settings are checked where they are used") {
   // Issue 14, point 1: Ctrl+S and autosave failed with "graph: the style weights the method
   // uses are all zero".
-  const fs::path folder = fresh_folder("keeps_zero_weights");
+  const fs::path folder = fresh_cache_folder("keeps_zero_weights");
   ks::test::Controllers c;
   c.dance.settings().params.weights.w = {0.0, 0.0, 0.0, 0.0};
   c.project.end_frame(0.0);
@@ -55,7 +55,7 @@ TEST_CASE("saving-with-all-weights-0 succeeds: the settings are checked where th
 
 TEST_CASE("an-autosave-failure leaves the menu bar once a later autosave succeeds") {
   // Issue 14, point 3: "Autosave failed ..." stayed after later autosaves had succeeded.
-  const fs::path folder = fresh_folder("keeps_autosave_banner");
+  const fs::path folder = fresh_cache_folder("keeps_autosave_banner");
   ks::test::Controllers c;
   c.project.set_autosave_seconds(1.0);
   saved_then_changed(c, folder / "p.json", 0.0);
@@ -85,7 +85,7 @@ TEST_CASE("an-autosave-failure leaves the menu bar once a later autosave succeed
 
 TEST_CASE("new-project-on-a-modified-project asks Save, Discard or Cancel, autosaving first") {
   // Issue 14, point 4: New project acted at once; a dance made a second earlier was lost.
-  const fs::path folder = fresh_folder("keeps_prompt_new");
+  const fs::path folder = fresh_cache_folder("keeps_prompt_new");
   ks::test::Controllers c;
   const fs::path path = folder / "p.json";
   saved_then_changed(c, path, 0.0);
@@ -123,7 +123,7 @@ TEST_CASE("new-project-on-a-modified-project asks Save, Discard or Cancel, autos
 
 TEST_CASE("quit-on-a-modified-project asks first, and an untitled one is saved where asked") {
   // Issue 14, point 4: File > Quit (and the window's close button).
-  const fs::path folder = fresh_folder("keeps_prompt_quit");
+  const fs::path folder = fresh_cache_folder("keeps_prompt_quit");
   ks::test::Controllers c;
   c.project.end_frame(0.0);
   CHECK(c.project.may_close());  // nothing unsaved: at once
@@ -159,7 +159,7 @@ TEST_CASE("quit-on-a-modified-project asks first, and an untitled one is saved w
 TEST_CASE("new-project-is-empty: no clips, no analysis, the default settings") {
   // Issue 14, point 5: File > New project reloaded the CMU demo clips.
   KS_REQUIRE_CMU();
-  fresh_folder("keeps_new_empty");
+  fresh_cache_folder("keeps_new_empty");
   ks::test::Controllers c;
   c.dance.add_clips({ks::test::cmu_bvh("01_01.bvh")});
   REQUIRE(c.adopt());

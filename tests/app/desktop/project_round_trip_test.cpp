@@ -61,7 +61,7 @@ void set_everything(ks::test::Controllers& c, const fs::path& distances) {
 
 TEST_CASE("save-and-reopen-keeps-every-piece-of-user-state, the label rule and its column too") {
   KS_REQUIRE_CMU();
-  const fs::path folder = ks::test::fresh_folder("round_trip_user_state");
+  const fs::path folder = ks::test::fresh_cache_folder("round_trip_user_state");
   const fs::path first = folder / "first.json", second = folder / "second.json";
   const fs::path distances = folder / "distances.csv";
   REQUIRE(ks::save_project(starting_project(), first.string()).ok());
