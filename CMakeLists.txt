@@ -51,6 +51,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TINYGLTF REQUIRED IMPORTED_TARGET tinygltf)
+# Audio: decoding (WAV, FLAC, OGG/Vorbis, MP3) and tempo and beat tracking, for core/audio.
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+pkg_check_modules(AUBIO REQUIRED IMPORTED_TARGET aubio)
 
 add_subdirectory(core)
 if(KS_BUILD_APP)

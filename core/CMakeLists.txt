@@ -12,13 +12,15 @@ ks_core_module(base PUBLIC ks_flags)
 target_include_directories(ks_base PUBLIC ${CMAKE_SOURCE_DIR})
 ks_core_module(jobs PUBLIC ks_base Threads::Threads)
 ks_core_module(motion PUBLIC ks_base Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+# Beside motion on its layer: decoding and beats need only base; libsndfile and aubio stay inside.
+ks_core_module(audio PUBLIC ks_base PRIVATE PkgConfig::SNDFILE PkgConfig::AUBIO)
 ks_core_module(analysis PUBLIC ks_motion ks_jobs)
 ks_core_module(graph PUBLIC ks_analysis)
 ks_core_module(synthesis PUBLIC ks_graph)
 ks_core_module(eval PUBLIC ks_synthesis)
 # transition_json.h writes JSON values for the front ends: nlohmann is part of the interface.
 ks_core_module(io PUBLIC ks_synthesis nlohmann_json::nlohmann_json PRIVATE PkgConfig::TINYGLTF)
-ks_core_module(workflow PUBLIC ks_io ks_eval)
+ks_core_module(workflow PUBLIC ks_io ks_eval ks_audio)
 
 # The whole core, for the programs and the end-to-end tests.
 add_library(kinesphere_core INTERFACE)

@@ -1,12 +1,14 @@
 #!/bin/sh
 # Installs every Debian package Kinesphere needs to build, test and run, and the pinned npm
-# packages of the glTF tests. Idempotent: installs only what is missing. Needs root (or sudo).
+# packages of the glTF tests. gunroar-data brings the recorded music the audio tests use (Kenta
+# Cho's game music, BSD licence). Idempotent: installs only what is missing. Needs root (or sudo).
 set -eu
 
 PACKAGES="
   cmake ninja-build g++ pkg-config
   libglfw3-dev libimgui-dev libglm-dev libeigen3-dev
   libtinygltf-dev nlohmann-json3-dev doctest-dev python3-glad
+  libsndfile1-dev libaubio-dev gunroar-data
   assimp-testmodels assimp-utils
   xvfb xauth libgl1-mesa-dri
   clang libclang-rt-14-dev

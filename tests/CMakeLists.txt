@@ -13,6 +13,7 @@ target_compile_definitions(ks_test_main PUBLIC
   KS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   KS_SHARED_MOCAP="${KS_SHARED_MOCAP}"
   KS_CMU_BVH="/usr/share/assimp/models/BVH"
+  KS_MUSIC_TRACK="/usr/share/games/gunroar/sounds/musics/gr1.ogg"
   KS_CLI="$<TARGET_FILE:kinesphere-cli>")
 
 # ks_test_suite(NAME FOLDER LIBRARY...): the executable NAME_tests of FOLDER's *_test.cpp files.
@@ -26,6 +27,8 @@ endfunction()
 ks_test_suite(base core/base ks_base)
 ks_test_suite(jobs core/jobs ks_jobs)
 ks_test_suite(motion core/motion ks_motion)
+# The audio tests also write files of their own with libsndfile (a stereo one, for instance).
+ks_test_suite(audio core/audio ks_audio PkgConfig::SNDFILE)
 # The heatmap's tests also mark its candidates with a built graph (core/graph/heatmap_kept).
 ks_test_suite(analysis core/analysis ks_analysis ks_graph)
 ks_test_suite(graph core/graph ks_graph)

@@ -23,6 +23,10 @@ inline std::string shared_mocap(const std::string& rel) {
 inline std::string cmu_bvh(const std::string& name) {
   return std::string(KS_CMU_BVH) + "/" + name;
 }
+/// The recorded music of the audio tests: a track of Debian's gunroar-data (may be absent).
+inline std::string music_track() {
+  return KS_MUSIC_TRACK;
+}
 /// Path inside tests/data.
 inline std::string test_data(const std::string& rel) {
   return std::string(KS_TEST_DATA) + "/" + rel;
@@ -102,6 +106,16 @@ inline double angle_difference(double a, double b) {
 #define KS_REQUIRE_CMU()                                            \
   REQUIRE_MESSAGE(ks::test::exists(ks::test::cmu_bvh("01_01.bvh")), \
                   "Debian's assimp-testmodels is missing: run scripts/setup.sh")
+
+/// Skips the rest of a test case, with a message, when the recorded music of the audio tests is
+/// absent (scripts/setup.sh installs it).
+#define KS_REQUIRE_MUSIC()                                                                    \
+  do {                                                                                        \
+    if (!ks::test::exists(ks::test::music_track())) {                                         \
+      MESSAGE("skipped: " << ks::test::music_track() << " is absent (run scripts/setup.sh)"); \
+      return;                                                                                 \
+    }                                                                                         \
+  } while (0)
 
 /// Skips the rest of a test case, with a message, when shared motion capture is absent (it lives
 /// outside the repository). Any other data comes with the repository or the project's set-up, so
