@@ -51,6 +51,10 @@ const Command kCommands[] = {
      "bake a project's composition (the analysis is --library, else the project's; --composition "
      "may be left out when the project has one)",
      export_command},
+    {"beats", "beats TRACK [--json] [--bpm X] [--meter N] [--offset S]",
+     "tempo, beats and bars of a WAV, FLAC, OGG or MP3 track: the tracked beats, or a fixed "
+     "grid at --bpm; bars of --meter beats (4) from the beat nearest --offset seconds",
+     beats_command},
 };
 
 }  // namespace

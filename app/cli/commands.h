@@ -19,5 +19,6 @@ int eval_command(const Args& args);
 int graph_command(const Args& args);
 int synth_command(const Args& args);
 int export_command(const Args& args);
+int beats_command(const Args& args);
 
 }  // namespace ks::cli

@@ -50,6 +50,19 @@ int format_for(const std::string& path) {
   return 0;
 }
 
+// Whether a file named .mp3 starts as MPEG audio does: an ID3 tag or a frame sync. libsndfile
+// hands any .mp3 it does not recognise to mpg123, which prints notes on stderr while it searches
+// a text file for frames; such a file is refused before that.
+bool starts_like_mpeg(const std::string& path) {
+  unsigned char head[3] = {0, 0, 0};
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return false;
+  const size_t n = std::fread(head, 1, sizeof head, f);
+  std::fclose(f);
+  if (n == 3 && head[0] == 'I' && head[1] == 'D' && head[2] == '3') return true;
+  return n >= 2 && head[0] == 0xFF && (head[1] & 0xE0) == 0xE0;
+}
+
 // Decodes every frame of an open file into the mono mix of `track`.
 Status decode_frames(SNDFILE* file, const SF_INFO& info, AudioTrack& track) {
   const int channels = info.channels;
@@ -91,6 +104,10 @@ Result<AudioTrack> read_audio_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return Error{path + ": no such file"};
   if (!std::filesystem::is_regular_file(path, ec)) return Error{path + ": not a file"};
+  const bool named_mp3 = lower_case(std::filesystem::path(path).extension().string()) == ".mp3";
+  if (named_mp3 && !starts_like_mpeg(path)) {
+    return Error{path + ": not a readable audio file (no MPEG audio header)"};
+  }
   SF_INFO info{};
   SndFile file(sf_open(path.c_str(), SFM_READ, &info));
   if (!file) {

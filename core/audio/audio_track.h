@@ -30,7 +30,9 @@ struct AudioTrack {
 
 /// Decodes a whole file. A file that cannot be opened, is not audio, holds no samples, stops
 /// with a decoding error or ends well before the length its header declares fails with one
-/// line naming it ("song.ogg: not a readable audio file (Format not recognised)").
+/// line naming it ("song.ogg: not a readable audio file (Format not recognised)"). (A damaged
+/// MP3 also makes mpg123 print notes on stderr while it resynchronises: libsndfile does not
+/// quiet it.)
 Result<AudioTrack> read_audio_file(const std::string& path);
 
 /// Writes mono samples at `sample_rate`; the format follows the extension: .wav (16-bit PCM),

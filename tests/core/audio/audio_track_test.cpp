@@ -95,7 +95,7 @@ TEST_CASE("missing, empty, text and cut-short files fail on one line naming the 
   CHECK(test::contains(read_error(test::temp_text_file("text.wav", "RIFF, but not really\n")),
                        "not a readable audio file"));
   CHECK(test::contains(read_error(test::temp_text_file("text.mp3", "plain text\n")),
-                       "not a readable audio file"));
+                       "not a readable audio file (no MPEG audio header)"));
   const std::vector<float> s = tone();
   for (const char* ext : {".flac", ".ogg", ".mp3"}) {
     CAPTURE(ext);
