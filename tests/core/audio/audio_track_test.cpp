@@ -13,6 +13,13 @@
 
 using namespace ks;
 
+// libsndfile 1.2.0 does not free the Vorbis stream information of an OGG file whose headers are
+// cut short when it fails to open it (5784 bytes a file): the sanitizer build's leak check is
+// told so, in this program only.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:vorbis_info_init\n";
+}
+
 namespace {
 
 // Two seconds of a 440 Hz tone at half scale.
@@ -22,6 +29,17 @@ std::vector<float> tone() {
     s[i] = static_cast<float>(0.5 * std::sin(2.0 * std::numbers::pi * 440.0 * i / test::kTestRate));
   }
   return s;
+}
+
+// The tone written as `ext` and read back: mono, at the rate and length written.
+AudioTrack tone_read_back(const std::string& ext, const std::vector<float>& s) {
+  Result<AudioTrack> r = read_audio_file(test::write_temp_audio("tone" + ext, s));
+  REQUIRE(r.ok());
+  CHECK(r->sample_rate == test::kTestRate);
+  CHECK(r->channels == 1);
+  REQUIRE(r->samples.size() == s.size());
+  CHECK(r->seconds() == doctest::Approx(2.0));
+  return std::move(*r);
 }
 
 // The error of reading `path`, which must fail on one line that starts with the path.
@@ -40,14 +58,9 @@ TEST_CASE("WAV and FLAC read back every sample written, within 16-bit rounding")
   const std::vector<float> s = tone();
   for (const char* ext : {".wav", ".flac"}) {
     CAPTURE(ext);
-    Result<AudioTrack> r = read_audio_file(test::write_temp_audio(std::string("tone") + ext, s));
-    REQUIRE(r.ok());
-    CHECK(r->sample_rate == test::kTestRate);
-    CHECK(r->channels == 1);
-    REQUIRE(r->samples.size() == s.size());
-    CHECK(r->seconds() == doctest::Approx(2.0));
+    const AudioTrack r = tone_read_back(ext, s);
     float worst = 0.0f;
-    for (size_t i = 0; i < s.size(); ++i) worst = std::max(worst, std::abs(r->samples[i] - s[i]));
+    for (size_t i = 0; i < s.size(); ++i) worst = std::max(worst, std::abs(r.samples[i] - s[i]));
     CHECK(worst <= 1.0f / 32768.0f);
   }
 }
@@ -56,13 +69,10 @@ TEST_CASE("OGG Vorbis and MP3 read back the written length and the tone") {
   const std::vector<float> s = tone();
   for (const char* ext : {".ogg", ".mp3"}) {
     CAPTURE(ext);
-    Result<AudioTrack> r = read_audio_file(test::write_temp_audio(std::string("tone") + ext, s));
-    REQUIRE(r.ok());
-    CHECK(r->sample_rate == test::kTestRate);
-    REQUIRE(r->samples.size() == s.size());
+    const AudioTrack r = tone_read_back(ext, s);
     // Lossy: the tone's energy comes back (the RMS of 0.5 sin is 0.5 / sqrt 2).
     double energy = 0.0;
-    for (const float v : r->samples) energy += static_cast<double>(v) * v;
+    for (const float v : r.samples) energy += static_cast<double>(v) * v;
     CHECK(std::sqrt(energy / s.size()) == doctest::Approx(0.5 / std::sqrt(2.0)).epsilon(0.02));
   }
 }
