@@ -6,14 +6,16 @@ find_package(doctest REQUIRED)
 include(${doctest_DIR}/doctest.cmake)
 
 get_filename_component(KS_SHARED_MOCAP "${CMAKE_SOURCE_DIR}/../shared/mocap" ABSOLUTE)
-add_library(ks_test_main STATIC test_main.cpp)
-target_link_libraries(ks_test_main PUBLIC ks_base doctest::doctest)
-target_compile_definitions(ks_test_main PUBLIC
+# Where the tests find their data (tests/test_support.h reads these); tests/app uses them too.
+set(KS_TEST_PATHS
   KS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   KS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   KS_SHARED_MOCAP="${KS_SHARED_MOCAP}"
   KS_CMU_BVH="/usr/share/assimp/models/BVH"
-  KS_MUSIC_TRACK="/usr/share/games/gunroar/sounds/musics/gr1.ogg"
+  KS_MUSIC_TRACK="/usr/share/games/gunroar/sounds/musics/gr1.ogg")
+add_library(ks_test_main STATIC test_main.cpp)
+target_link_libraries(ks_test_main PUBLIC ks_base doctest::doctest)
+target_compile_definitions(ks_test_main PUBLIC ${KS_TEST_PATHS}
   KS_CLI="$<TARGET_FILE:kinesphere-cli>")
 
 # ks_test_suite(NAME FOLDER LIBRARY...): the executable NAME_tests of FOLDER's *_test.cpp files.

@@ -13,11 +13,8 @@ target_compile_definitions(desktop_screenshot_test PRIVATE
   KS_DESKTOP_APP="$<TARGET_FILE:kinesphere>"
   KS_CLI="$<TARGET_FILE:kinesphere-cli>"
   KS_APP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}"
-  KS_CMU_BVH="/usr/share/assimp/models/BVH"
   KS_BAD_BVH="${PROJECT_SOURCE_DIR}/tests/data/bad"
-  KS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  KS_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
-  KS_SHARED_MOCAP="${KS_SHARED_MOCAP}")
+  ${KS_TEST_PATHS})
 add_dependencies(desktop_screenshot_test kinesphere kinesphere-cli)
 
 add_test(NAME desktop_screenshot COMMAND desktop_screenshot_test)
@@ -33,10 +30,7 @@ target_compile_definitions(desktop_input_test PRIVATE
   KS_DESKTOP_APP="$<TARGET_FILE:kinesphere>"
   KS_CLI="$<TARGET_FILE:kinesphere-cli>"
   KS_APP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}"
-  KS_CMU_BVH="/usr/share/assimp/models/BVH"
-  KS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  KS_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
-  KS_SHARED_MOCAP="${KS_SHARED_MOCAP}")
+  ${KS_TEST_PATHS})
 add_dependencies(desktop_input_test kinesphere)
 add_test(NAME desktop_input COMMAND desktop_input_test)
 # 77: Xvfb or xdotool is not installed (the test says so).
