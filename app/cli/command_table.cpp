@@ -28,7 +28,8 @@ const Command kCommands[] = {
      "[--transitions N] [--seed S] [--policy compose|highest|random|global|example] [--tmg X] "
      "[--tlma X] [--weights b,e,s,p] [--blend K] [--beam N] [--min-segment SECONDS] "
      "[--protocol product|paper] [--threads N] "
-     "[--novelty W] [--style-weight W] [--style-aware] [--horizon N] [--novelty-memory SECONDS] "
+     "[--novelty W] [--style-weight W] [--cut-weight W] [--match-weight W] [--velocity-weight W] "
+     "[--length-weight W] [--style-aware] [--horizon N] [--novelty-memory SECONDS] "
      "[--example FILE.bvh [--example-labels SPEC|label@frame,...]] [--plan PLAN.json] [--json]",
      "the paper's evaluation, MG vs LMA MG vs LMA MG*; --plan runs a plan file (the command line "
      "wins) and scores its plan_adherence",
@@ -41,7 +42,8 @@ const Command kCommands[] = {
      "synth LIB.ksa [--method mg|lmamg|lmamg27] [--policy compose|highest|random|example|global] "
      "[--example FILE.bvh] [--lookahead N] [--beam N] [--min-segment SECONDS] "
      "[--transitions N | --seconds S] [--seed S] "
-     "[--novelty W] [--style-weight W] [--style-aware] [--horizon N] [--novelty-memory SECONDS] "
+     "[--novelty W] [--style-weight W] [--cut-weight W] [--match-weight W] [--velocity-weight W] "
+     "[--length-weight W] [--style-aware] [--horizon N] [--novelty-memory SECONDS] "
      "[--tmg X] [--tlma X] [--weights b,e,s,p] [--blend K] [-o OUT.json|OUT.bvh|OUT.glb] "
      "[--no-mesh] [--units-per-metre U] [--project PROJECT.json] [--name NAME] [--plan PLAN.json]",
      "compose a dance (at least one of -o and --project); a plan's seed, length, policy and blend "

@@ -1,6 +1,7 @@
 #include "app/cli/compose_flags.h"
 
 #include <cmath>
+#include <utility>
 
 namespace ks::cli {
 namespace {
@@ -19,7 +20,8 @@ Status read_weight(const ParsedArgs& parsed, const std::string& option, double& 
 
 void add_compose_names(std::set<std::string>& flags, std::set<std::string>& valued) {
   flags.insert("--style-aware");
-  valued.insert({"--novelty", "--style-weight", "--horizon"});
+  valued.insert({"--novelty", "--style-weight", "--cut-weight", "--match-weight",
+                 "--velocity-weight", "--length-weight", "--horizon"});
 }
 
 Status read_compose_flags(const ParsedArgs& parsed, ComposeOptions& o) {
@@ -28,7 +30,13 @@ Status read_compose_flags(const ParsedArgs& parsed, ComposeOptions& o) {
   const ComposeWeights defaults;
   o.weights.replay = novelty * defaults.replay;
   o.weights.reuse = novelty * defaults.reuse;
-  if (Status s = read_weight(parsed, "--style-weight", o.weights.style); !s) return s;
+  for (const auto& [option, weight] : {std::pair{"--style-weight", &o.weights.style},
+                                       {"--cut-weight", &o.weights.cut},
+                                       {"--match-weight", &o.weights.match},
+                                       {"--velocity-weight", &o.weights.velocity},
+                                       {"--length-weight", &o.weights.length}}) {
+    if (Status s = read_weight(parsed, option, *weight); !s) return s;
+  }
   int64_t horizon = o.horizon;
   if (Status s = read_whole_number(parsed, "--horizon", 1, 8, horizon); !s) return s;
   o.horizon = static_cast<int>(horizon);

@@ -367,7 +367,19 @@ std::string synth_json(const SynthDescription& d) {
   if (!d.stats.example_frames.empty()) out["stats"]["example_frames"] = d.stats.example_frames;
   if (!d.stats.guide_scores.empty()) out["stats"]["guide_scores"] = d.stats.guide_scores;
   if (o.kind == PolicyKind::global) out["stats"]["total_drift"] = d.stats.total_drift;
-  if (o.kind == PolicyKind::compose) out["stats"].update(compose_stats_json(d));
+  if (o.kind == PolicyKind::compose) {
+    const ComposeWeights& w = o.compose.weights;
+    out["params"]["compose"] = {{"style", w.style},
+                                {"replay", w.replay},
+                                {"reuse", w.reuse},
+                                {"cut", w.cut},
+                                {"match", w.match},
+                                {"velocity", w.velocity},
+                                {"length", w.length},
+                                {"horizon", o.compose.horizon},
+                                {"style_aware", o.compose.style_aware}};
+    out["stats"].update(compose_stats_json(d));
+  }
   return out.dump(2);
 }
 

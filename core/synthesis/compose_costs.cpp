@@ -56,6 +56,11 @@ Result<ComposeCosts> ComposeCosts::make(const MotionGraph& graph, const Candidat
     c.run_end_[static_cast<size_t>(v)] = continues ? c.run_end_[static_cast<size_t>(v) + 1] : v;
   }
   const bool style = graph.params.method != GraphMethod::mg || o.compose.style_aware;
+  c.weighs_match_ = style && o.compose.weights.match > 0.0;
+  // mg's T_LMA is not a threshold of its graph: the style-aware term uses the default one.
+  c.match_threshold_ =
+      std::min(graph.params.method == GraphMethod::mg ? GraphParams{}.t_lma : graph.params.t_lma,
+               1.0 - 1e-6);
   if (style && o.compose.weights.style > 0.0) {
     if (Status s = c.score_targets(start_clip); !s) return s.error();
   }
@@ -135,8 +140,16 @@ double ComposeCosts::velocity_jump(int32_t entry, int32_t node) const {
 }
 
 void ComposeCosts::cut_terms(int32_t entry, int32_t node, ComposeCutTerms& terms) {
+  const GraphLibrary& lib = *graph_->library;
   const double t_mg = std::min(graph_->params.t_mg, 1.0 - 1e-6);
-  terms.cut = std::max(0.0, (1.0 - graph_->library->posture[entry]) / (1.0 - t_mg));
+  terms.cut = std::max(0.0, (1.0 - lib.posture[entry]) / (1.0 - t_mg));
+  if (weighs_match_) {
+    const StyleWeights w = guide_weights(graph_->params);
+    const double s = (w.w[0] * lib.s_body[entry] + w.w[1] * lib.s_effort[entry] +
+                      w.w[2] * lib.s_shape[entry] + w.w[3] * lib.s_space[entry]) /
+                     (w.w[0] + w.w[1] + w.w[2] + w.w[3]);
+    terms.match = std::max(0.0, (1.0 - s) / (1.0 - match_threshold_));
+  }
   float& v = velocity_[static_cast<size_t>(entry)];
   if (std::isnan(v)) {
     const double p95 = clip_p95_[static_cast<size_t>(graph_->node_clip(node))];

@@ -44,8 +44,8 @@ class ComposeCosts {
   int32_t run_end(int32_t node) const { return run_end_[static_cast<size_t>(node)]; }
   /// Whether the style term is weighed (targets are scored).
   bool weighs_style() const { return !targets_.empty(); }
-  /// The unweighted cut terms of library entry `entry` leaving node `node`: posture mismatch and
-  /// velocity change (cached per entry).
+  /// The unweighted cut terms of library entry `entry` leaving node `node`: posture and style
+  /// mismatch and velocity change (the last cached per entry).
   void cut_terms(int32_t entry, int32_t node, ComposeCutTerms& terms);
 
  private:
@@ -61,6 +61,8 @@ class ComposeCosts {
   std::vector<double> clip_p95_;
   std::vector<float> velocity_;  // per entry; NaN until computed
   std::vector<int32_t> run_end_;
+  bool weighs_match_ = false;
+  double match_threshold_ = 0.8;
 };
 
 /// A transition as the reuse term compares them: its clips and frames.

@@ -14,6 +14,9 @@
 //               exp(−Δt / reuse_memory_seconds) of the dance time since;
 //   cut       × (1 − P) / (1 − T_MG): the posture mismatch at the cut, 0 for a perfect match and
 //               1 at the threshold;
+//   match     × (1 − S) / (1 − T_LMA): the style mismatch at the cut, S between the two windows
+//               the transition joins (the LMA graphs' own criterion), 0 for a perfect match and
+//               1 at the threshold; off on mg unless style_aware (then with T_LMA's default);
 //   velocity  × how far the largest velocity change at the cut (the frames either side of it,
 //               the destination placed by the transition's alignment) exceeds the source clip's
 //               own 95th percentile p: 0 up to p, 1 − p / jump above it (½ at twice p);
@@ -27,10 +30,11 @@
 //   and a fixed 20 per cut still needed to reach the plan's next must-appear clip or passage
 //   while it is being pursued (compose_must.h): a hard constraint, so it outweighs everything
 //   else, long replays included.
-// The defaults weigh a replayed segment, a reused transition and the farthest style equally (1),
-// and the two cut terms at half: a rough cut is worse than a plain one but better than a loop.
-// They were chosen on label-free figures (distinct transitions, replays, cut smoothness), never
-// on a library's style labels.
+// The defaults weigh the farthest style at 1 and the three cut terms at half (a rough cut is
+// worse than a plain one but better than a loop); a replayed segment and a reused transition
+// weigh 2: the smallest of the novelty weights 1, 2 and 4 at which the composer on Bandai-1's
+// LMA MG takes ≥ 90 % distinct transitions and replays ≤ 5 % of its frames within a minute. They
+// were chosen on those label-free figures, never on a library's style labels.
 
 #include <cstdint>
 #include <string>
@@ -42,11 +46,13 @@ struct ComposeWeights {
   /// Style distance of the destination to the plan's target (rank of S).
   double style = 1.0;
   /// Replayed share of the segment (recency-weighted).
-  double replay = 1.0;
+  double replay = 2.0;
   /// Earlier uses of the same (or a nearby) transition (recency-weighted).
-  double reuse = 1.0;
+  double reuse = 2.0;
   /// Posture mismatch at the cut, (1 − P) / (1 − T_MG).
   double cut = 0.5;
+  /// Style mismatch at the cut, (1 − S) / (1 − T_LMA).
+  double match = 0.5;
   /// Velocity change at the cut beyond the source clip's 95th percentile (1 − p95 / change).
   double velocity = 0.5;
   /// Segment length outside [min_interval, max_interval], as a share of the bound.
@@ -95,6 +101,8 @@ struct ComposeCutTerms {
   double reuse = 0.0;
   /// (1 − P) / (1 − T_MG).
   double cut = 0.0;
+  /// (1 − S) / (1 − T_LMA), S of the two windows the transition joins (0 when not weighed).
+  double match = 0.0;
   /// Velocity change beyond the source clip's 95th percentile, 1 − p95 / change, in [0, 1).
   double velocity = 0.0;
   /// Segment length outside [min_interval, max_interval], as a share of the bound.

@@ -69,7 +69,7 @@ Status check_guide(const MotionGraph& graph, const PolicyOptions& o) {
 Status validate_compose_options(const PolicyOptions& o) {
   const ComposeOptions& c = o.compose;
   const ComposeWeights& w = c.weights;
-  for (double x : {w.style, w.replay, w.reuse, w.cut, w.velocity, w.length}) {
+  for (double x : {w.style, w.replay, w.reuse, w.cut, w.match, w.velocity, w.length}) {
     if (!(x >= 0.0) || !std::isfinite(x)) {
       return Error{"policy compose: weights must be finite and >= 0"};
     }

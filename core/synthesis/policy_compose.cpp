@@ -49,8 +49,8 @@ constexpr double kMustCost = 20.0;
 
 double weighted(const ComposeWeights& w, const ComposeCutTerms& t) {
   return w.style * t.style + w.replay * t.replay + w.reuse * t.reuse + w.cut * t.cut +
-         w.velocity * t.velocity + w.length * t.length + (t.long_replay ? kLongReplayCost : 0.0) +
-         kMustCost * t.must;
+         w.match * t.match + w.velocity * t.velocity + w.length * t.length +
+         (t.long_replay ? kLongReplayCost : 0.0) + kMustCost * t.must;
 }
 
 // How much of a stretch of frames replays what the dance played: the recency-weighted sum, and

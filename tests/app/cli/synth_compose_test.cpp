@@ -76,3 +76,45 @@ TEST_CASE("synth says when the library is small for the dance, and only then") {
     CHECK(test::contains(r.out, "note: the library is small for this dance") == small);
   }
 }
+
+TEST_CASE("synth: every composer weight is set from the command line, and checked") {
+  KS_REQUIRE_CMU();
+  const std::string out = test::temp_path("synth_weights.json");
+  const test::CommandResult r = test::run_cli({"synth",
+                                               test::cmu_library(),
+                                               "--transitions",
+                                               "2",
+                                               "--novelty",
+                                               "0.5",
+                                               "--style-weight",
+                                               "3",
+                                               "--cut-weight",
+                                               "0",
+                                               "--match-weight",
+                                               "0.7",
+                                               "--velocity-weight",
+                                               "1.5",
+                                               "--length-weight",
+                                               "0.1",
+                                               "--horizon",
+                                               "2",
+                                               "-o",
+                                               out});
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(test::read_text(out));
+  std::filesystem::remove(out);
+  const nlohmann::json& w = j["params"]["compose"];
+  // --novelty scales the default replay and reuse weights, 2 each.
+  CHECK(w["replay"] == 1.0);
+  CHECK(w["reuse"] == 1.0);
+  CHECK(w["style"] == 3.0);
+  CHECK(w["cut"] == 0.0);
+  CHECK(w["match"] == 0.7);
+  CHECK(w["velocity"] == 1.5);
+  CHECK(w["length"] == 0.1);
+  CHECK(w["horizon"] == 2);
+  const test::CommandResult bad =
+      test::run_cli({"synth", test::cmu_library(), "--match-weight", "-1", "-o", out});
+  CHECK(bad.exit_code == 2);
+  CHECK(test::contains(bad.err, "--match-weight must be a number from 0 to 1000"));
+}

@@ -102,7 +102,7 @@ TEST_CASE("the composer extending a dance does not replay the segments it alread
   const PairLibrary lib = loop_library();
   const ComposeGuide g(3, same_style);
   PolicyOptions o = compose_options(g.guide);
-  o.compose.weights.replay = 10.0;  // replays far above every other term: avoided when possible
+  o.compose.weights.replay = 100.0;  // replays far above every other term: avoided when possible
   Result<Composition> head = compose(lib.graph, lib.table, o, 3);
   REQUIRE(head.ok());
   Composition dance = *head;
@@ -270,10 +270,13 @@ TEST_CASE("each composed cut carries its cost terms, and the same seed gives the
     const ComposeCutTerms& t = stats.cut_terms[k];
     CHECK(t.total ==
           doctest::Approx(w.style * t.style + w.replay * t.replay + w.reuse * t.reuse +
-                          w.cut * t.cut + w.velocity * t.velocity + w.length * t.length));
+                          w.cut * t.cut + w.match * t.match + w.velocity * t.velocity +
+                          w.length * t.length));
     // Score 0.99 or 0.92 (the fixture's P = S) at the default T_MG 0.9 gives (1 − P) / 0.1.
     const double p = a->transitions[k].dst_clip + a->transitions[k].src_clip == 1 ? 0.99 : 0.92;
     CHECK(t.cut == doctest::Approx((1.0 - p) / (1.0 - GraphParams{}.t_mg)).epsilon(1e-5));
+    // And S = P at the default T_LMA 0.8 gives (1 − S) / 0.2.
+    CHECK(t.match == doctest::Approx((1.0 - p) / (1.0 - GraphParams{}.t_lma)).epsilon(1e-5));
     CHECK(t.velocity == 0.0);  // still clips: no velocity change anywhere
   }
 }
