@@ -135,9 +135,7 @@ Status DanceComposer::regenerate_from(int64_t frame, const PolicyOptions& option
   }
   const int32_t played = keep == at.segment ? at.frame - from.first + 1 : 0;
   const int more = std::max(transitions - keep, 1);
-  std::vector<std::optional<ComposeCutTerms>> terms(
-      terms_.begin(), terms_.begin() + std::min<size_t>(keep, terms_.size()));
-  terms.resize(static_cast<size_t>(keep));
+  std::vector<std::optional<ComposeCutTerms>> terms = terms_before(static_cast<size_t>(keep));
   const Status s = editor_->edit([&](Composition& d) -> Status {
     d.segments.resize(static_cast<size_t>(keep) + 1);
     d.transitions.resize(static_cast<size_t>(keep));
@@ -172,9 +170,9 @@ Status DanceComposer::take_alternative(int cut, const ui::TransitionAlternative&
     return Error{"no such transition"};
   }
   const int more = static_cast<int>(now.transitions.size()) - cut - 1;
-  std::vector<std::optional<ComposeCutTerms>> terms(
-      terms_.begin(), terms_.begin() + std::min<size_t>(static_cast<size_t>(cut), terms_.size()));
-  terms.resize(static_cast<size_t>(cut) + 1);  // the picked cut: the user's, not the composer's
+  // The picked cut has no terms: the user chose it, not the composer.
+  std::vector<std::optional<ComposeCutTerms>> terms = terms_before(static_cast<size_t>(cut));
+  terms.emplace_back();
   const Status s = editor_->edit([&](Composition& d) -> Status {
     d.segments.resize(static_cast<size_t>(cut) + 1);
     d.transitions.resize(static_cast<size_t>(cut));
@@ -229,6 +227,13 @@ std::vector<ui::TransitionAlternative> DanceComposer::alternatives(int cut) cons
   for (ui::TransitionAlternative& a : out) {
     if (a.current && k < terms_.size()) a.terms = terms_[k];
   }
+  return out;
+}
+
+std::vector<std::optional<ComposeCutTerms>> DanceComposer::terms_before(size_t cuts) const {
+  std::vector<std::optional<ComposeCutTerms>> out(
+      terms_.begin(), terms_.begin() + static_cast<std::ptrdiff_t>(std::min(cuts, terms_.size())));
+  out.resize(cuts);
   return out;
 }
 

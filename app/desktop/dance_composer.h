@@ -121,6 +121,8 @@ class DanceComposer {
 
  private:
   void dance_changed();
+  // The terms of the dance's first `cuts` cuts (none for those it lacks).
+  std::vector<std::optional<ComposeCutTerms>> terms_before(size_t cuts) const;
   // A dance composed by an edit, with the composer's terms of its cuts.
   void composed(std::vector<std::optional<ComposeCutTerms>> terms);
 

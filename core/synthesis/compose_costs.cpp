@@ -1,6 +1,7 @@
 #include "core/synthesis/compose_costs.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -57,6 +58,10 @@ Result<ComposeCosts> ComposeCosts::make(const MotionGraph& graph, const Candidat
   }
   const bool style = graph.params.method != GraphMethod::mg || o.compose.style_aware;
   c.weighs_match_ = style && o.compose.weights.match > 0.0;
+  // S as the graph weighs it (SPACE dropped for lmamg27), looked up once for every cut.
+  c.match_weights_ = guide_weights(graph.params).w;
+  c.match_weight_sum_ =
+      c.match_weights_[0] + c.match_weights_[1] + c.match_weights_[2] + c.match_weights_[3];
   // mg's T_LMA is not a threshold of its graph: the style-aware term uses the default one.
   c.match_threshold_ =
       std::min(graph.params.method == GraphMethod::mg ? GraphParams{}.t_lma : graph.params.t_lma,
@@ -144,10 +149,10 @@ void ComposeCosts::cut_terms(int32_t entry, int32_t node, ComposeCutTerms& terms
   const double t_mg = std::min(graph_->params.t_mg, 1.0 - 1e-6);
   terms.cut = std::max(0.0, (1.0 - lib.posture[entry]) / (1.0 - t_mg));
   if (weighs_match_) {
-    const StyleWeights w = guide_weights(graph_->params);
-    const double s = (w.w[0] * lib.s_body[entry] + w.w[1] * lib.s_effort[entry] +
-                      w.w[2] * lib.s_shape[entry] + w.w[3] * lib.s_space[entry]) /
-                     (w.w[0] + w.w[1] + w.w[2] + w.w[3]);
+    const std::array<double, kStyleComponentCount>& w = match_weights_;
+    const double s = (w[0] * lib.s_body[entry] + w[1] * lib.s_effort[entry] +
+                      w[2] * lib.s_shape[entry] + w[3] * lib.s_space[entry]) /
+                     match_weight_sum_;
     terms.match = std::max(0.0, (1.0 - s) / (1.0 - match_threshold_));
   }
   float& v = velocity_[static_cast<size_t>(entry)];

@@ -4,6 +4,7 @@
 // velocity-change percentile, the cut terms of a transition, and the dance's memory of what it
 // has played and which transitions it has taken. Internal to core/synthesis.
 
+#include <array>
 #include <cstdint>
 #include <cstdlib>
 #include <span>
@@ -63,6 +64,8 @@ class ComposeCosts {
   std::vector<int32_t> run_end_;
   bool weighs_match_ = false;
   double match_threshold_ = 0.8;
+  std::array<double, kStyleComponentCount> match_weights_{};
+  double match_weight_sum_ = 1.0;
 };
 
 /// A transition as the reuse term compares them: its clips and frames.
