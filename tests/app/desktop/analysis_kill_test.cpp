@@ -115,15 +115,22 @@ TEST_CASE("kill -9 during the desktop analysis: the next start neither uses nor 
   // loaded) and without (the library is analysed again): nothing of the killed save remains.
   for (const bool saved : {true, false}) {
     CAPTURE(saved);
-    if (saved) {
-      REQUIRE(ks::write_file_atomically(file, whole).ok());
-    } else {
-      fs::remove(file);
+    // The child saves again and again, so without a saved analysis the kill must come during
+    // its first save: tried again when that save ended before the test saw it.
+    bool caught = false;
+    for (int attempt = 0; attempt < 10 && !caught; ++attempt) {
+      if (saved) {
+        REQUIRE(ks::write_file_atomically(file, whole).ok());
+      } else {
+        fs::remove(file);
+      }
+      const pid_t child = analysing_child(cache, true);
+      ks::test::wait_until(
+          [&] { return own_temporary(cache, name, child) || (!saved && fs::exists(file)); }, 60);
+      CHECK(ks::test::kill_child(child));
+      caught = own_temporary(cache, name, child) && (saved || !fs::exists(file));
     }
-    const pid_t child = analysing_child(cache, true);
-    wait_for_save(cache, name, child);
-    CHECK(ks::test::kill_child(child));
-    REQUIRE(own_temporary(cache, name, child));
+    REQUIRE(caught);
     AnalysisJob job;
     next_start(job, cache);
     CHECK(job.from_cache() == saved);
