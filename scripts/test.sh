@@ -22,23 +22,26 @@ timed() {  # label, command...
 # so Eigen, nlohmann/json and doctest are parsed once per batch, not once per file): this cuts
 # each build to about 40 % of its time. Names in anonymous namespaces must therefore be unique
 # within a target.
-run_suite() {  # build dir, extra CMake arguments...
+run_suite() {  # build dir, tests to leave out (a ctest -E regex, or ""), extra CMake arguments...
   dir="$1"
-  shift
+  exclude="$2"
+  shift 2
   cmake -S . -B "$dir" -G Ninja -DKS_WERROR=ON -DCMAKE_UNITY_BUILD=ON \
     -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 "$@" >/dev/null
   timed "build $dir" cmake --build "$dir" -j "$jobs"
-  timed "tests $dir" ctest --test-dir "$dir" --output-on-failure -j "$jobs"
+  timed "tests $dir" ctest --test-dir "$dir" --output-on-failure -j "$jobs" ${exclude:+-E "$exclude"}
 }
 
 echo "== Release build and tests"
-run_suite build/release -DCMAKE_BUILD_TYPE=Release -DKS_BUILD_BENCHMARKS=ON
+run_suite build/release "" -DCMAKE_BUILD_TYPE=Release -DKS_BUILD_BENCHMARKS=ON
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 # At -O1, which compiles in half the time of -O3 under the sanitizers, and without debug
 # information, so that both builds fit CI on two cores; reports still name the functions (frame
-# pointers are kept). The GL end-to-end test is Release-only (see tests/app/CMakeLists.txt).
+# pointers are kept). The GL end-to-end tests are Release-only (see tests/app/CMakeLists.txt),
+# and so are the kill -9 loops: they check what a killed process leaves on disk, which the
+# sanitizers do not change, and their runs, timed and repeated, take four times longer here.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  run_suite build/asan -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" -DKS_SANITIZE=ON
+  run_suite build/asan "kill -9" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" -DKS_SANITIZE=ON
 
 seconds="${KS_FUZZ_SECONDS:-60}"
 if [ "$seconds" -gt 0 ]; then
