@@ -75,7 +75,7 @@ int DesktopApp::run() {
     // The close button of a session with unsaved changes asks first (a scripted close of
     // --frames does not).
     if (glfwWindowShouldClose(window_)) {
-      if (options_.close_after_frames || project_.may_close()) break;
+      if (options_.close_after_frames || soak_done_ || project_.may_close()) break;
       glfwSetWindowShouldClose(window_, GLFW_FALSE);
     }
     glfwPollEvents();
@@ -90,6 +90,7 @@ int DesktopApp::run() {
     if (options_.sweep_sliders) telemetry_.sweep_sliders(dance_);
     draw_frame(seconds);
     telemetry_.record_frame(thread_cpu_ms() - frame_start, dance_.showing_dance());
+    if (options_.soak_seconds > 0.0) soak_frame(now);
     write_state();
     if (options_.screenshot && ++rendered >= options_.frames) {
       library_.stop_analysis();

@@ -3,6 +3,7 @@
 // wiring of the controllers (which hold the state and make the decisions) to the panels. The
 // loop and the viewport are in app.cpp, the panels' wiring in app_panels.cpp.
 
+#include <optional>
 #include <string>
 
 #include <imgui.h>
@@ -16,6 +17,7 @@
 #include "app/desktop/library_controller.h"
 #include "app/desktop/project_controller.h"
 #include "app/desktop/recent_projects.h"
+#include "app/desktop/soak_run.h"
 #include "app/desktop/stage.h"
 #include "app/desktop/state_report.h"
 #include "app/desktop/telemetry.h"
@@ -72,6 +74,8 @@ class DesktopApp final : public ClipViewport {
   void draw_project_menu();
   void draw_file_dialogs();
   void write_state();
+  // app_soak.cpp: --soak, the program driving itself.
+  void soak_frame(double now);
 
   GLFWwindow* window_;
   Stage stage_;
@@ -103,7 +107,11 @@ class DesktopApp final : public ClipViewport {
                              heatmap_,
                              recent_projects_file(),
                              options_.screenshot.has_value()};
-  StateReport state_report_;  // --state-out
+  StateReport state_report_;      // --state-out
+  std::optional<SoakRun> soak_;   // --soak, once the first graphs are ready
+  double soak_start_ = 0.0;       // glfwGetTime() when the soak began
+  double soak_last_frame_ = 0.0;  // glfwGetTime() of the frame before
+  bool soak_done_ = false;        // the soak ran its time: the window closes
 };
 
 }  // namespace ks::desktop

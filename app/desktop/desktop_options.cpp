@@ -29,7 +29,7 @@ bool is_project_file(std::string_view arg) {
 const char* usage() {
   return "usage: kinesphere [PROJECT.json | INPUT...] [--screenshot OUT.png] [--frames N]\n"
          "                  [--window WxH] [--sweep-sliders] [--state-out FILE]\n"
-         "                  [--autosave-seconds S]\n"
+         "                  [--autosave-seconds S] [--soak SECONDS --soak-folder DIR]\n"
          "  PROJECT.json       a project to open (its library, sliders and dances)\n"
          "  INPUT              BVH files or folders (searched for *.bvh); default: the CMU\n"
          "                     samples in /usr/share/assimp/models/BVH\n"
@@ -42,7 +42,10 @@ const char* usage() {
          "                     long the graph rebuilds took\n"
          "  --state-out FILE   write what the window shows (title, messages, prompt, dance,\n"
          "                     where some controls are) to FILE as JSON whenever it changes\n"
-         "  --autosave-seconds S  autosave a changed session every S seconds (default 30)\n";
+         "  --autosave-seconds S  autosave a changed session every S seconds (default 30)\n"
+         "  --soak SECONDS     drive the program for SECONDS (sliders, composing, saving,\n"
+         "                     reopening, exporting) and report memory, descriptors, frame\n"
+         "                     times and GL errors; its files go into --soak-folder DIR\n";
 }
 
 Result<DesktopOptions> parse_options(int argc, const char* const* argv) {
@@ -60,17 +63,21 @@ Result<DesktopOptions> parse_options(int argc, const char* const* argv) {
       const char* path = value();
       if (path == nullptr) return Error{"--state-out needs a file name"};
       options.state_out = path;
-    } else if (arg == "--autosave-seconds") {
+    } else if (arg == "--autosave-seconds" || arg == "--soak") {
       const char* text = value();
-      double seconds = 0.0;
       const std::string_view t = text == nullptr ? "" : text;
+      double seconds = 0.0;
       const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), seconds);
       if (t.empty() || ec != std::errc() || end != t.data() + t.size() || !std::isfinite(seconds) ||
           seconds < 0.0) {
-        return Error{"--autosave-seconds: expected a number of seconds of at least 0, got '" +
+        return Error{std::string(arg) + ": expected a number of seconds of at least 0, got '" +
                      std::string(t) + "'"};
       }
-      options.autosave_seconds = seconds;
+      (arg == "--soak" ? options.soak_seconds : options.autosave_seconds) = seconds;
+    } else if (arg == "--soak-folder") {
+      const char* path = value();
+      if (path == nullptr) return Error{"--soak-folder needs a folder"};
+      options.soak_folder = path;
     } else if (arg == "--screenshot") {
       const char* path = value();
       if (path == nullptr) return Error{"--screenshot needs a file name"};
@@ -111,6 +118,9 @@ Result<DesktopOptions> parse_options(int argc, const char* const* argv) {
   if (options.project && !options.inputs.empty()) {
     return Error{"a project brings its own library: give '" + *options.project +
                  "' without clips (add them from File > Add clips...)"};
+  }
+  if (options.soak_seconds > 0.0 && options.soak_folder.empty()) {
+    return Error{"--soak needs --soak-folder DIR for its project, exports and samples"};
   }
   options.close_after_frames = frames_given && !options.screenshot;
   return options;

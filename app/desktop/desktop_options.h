@@ -1,7 +1,7 @@
 #pragma once
 // The command line of the desktop program: kinesphere [PROJECT.json | INPUT...]
 // [--screenshot OUT.png] [--frames N] [--window WxH] [--sweep-sliders] [--state-out FILE]
-// [--autosave-seconds S].
+// [--autosave-seconds S] [--soak SECONDS --soak-folder DIR].
 
 #include <optional>
 #include <string>
@@ -37,6 +37,11 @@ struct DesktopOptions {
   /// controls are) to this JSON file whenever it changes, for tests that drive it with real
   /// input (app/desktop/state_report.h).
   std::optional<std::string> state_out;
+  /// When above 0, the program drives itself for this many seconds and reports how it held up
+  /// (app/desktop/soak_run.h), writing its project, exports and samples into `soak_folder`.
+  double soak_seconds = 0.0;
+  /// See soak_seconds.
+  std::string soak_folder;
   /// Seconds between autosaves of a changed session.
   double autosave_seconds = 30.0;
   /// True when the user asked for the usage text.

@@ -122,3 +122,18 @@ TEST_CASE("--state-out names the file of what the window shows, --autosave-secon
   CHECK_FALSE(parse({"--autosave-seconds"}).ok());
   CHECK_FALSE(parse({"--state-out"}).ok());
 }
+
+TEST_CASE("--soak drives the program for its seconds, writing into --soak-folder") {
+  CHECK(parse({})->soak_seconds == 0.0);
+  const auto set = parse({"--soak", "600", "--soak-folder", "/tmp/soak"});
+  REQUIRE(set.ok());
+  CHECK(set->soak_seconds == 600.0);
+  CHECK(set->soak_folder == "/tmp/soak");
+  const auto no_folder = parse({"--soak", "600"});
+  REQUIRE_FALSE(no_folder.ok());
+  CHECK(no_folder.error().message.find("--soak-folder") != std::string::npos);
+  const auto bad = parse({"--soak", "ten", "--soak-folder", "/tmp/soak"});
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.error().message.rfind("--soak:", 0) == 0);
+  CHECK_FALSE(parse({"--soak-folder"}).ok());
+}
