@@ -48,6 +48,7 @@ void DesktopApp::soak_frame(double now) {
   }
   telemetry_.sweep_sliders(dance_);
   if (!ready) return;  // a reopened project is still loading: the steps wait for it
+  // Reopening replaces the session, dance included: it comes last.
   const std::filesystem::path folder = options_.soak_folder;
   if (steps.compose) {
     dance_.generate_dance();
@@ -59,15 +60,16 @@ void DesktopApp::soak_frame(double now) {
     project_.write_project((folder / "soak.json").string());
     soak_->record_step("save", project_outcome(project_), t);
   }
-  if (steps.reopen) {
-    project_.open_project((folder / "soak.json").string(), false);
-    soak_->record_step("reopen", project_outcome(project_), t);
-  }
   if (steps.export_glb) {
     ui::ExportSettings e;
     e.path = (folder / "soak.glb").string();
-    e.last = static_cast<int>(dance_.composer().dance()->frame_count) - 1;
-    soak_->record_step("export", project_.export_dance(e), t);
+    const Clip* dance = dance_.composer().dance();
+    e.last = dance != nullptr ? static_cast<int>(dance->frame_count) - 1 : 0;
+    soak_->record_step("export", project_.export_dance(e), t);  // fails without a dance
+  }
+  if (steps.reopen) {
+    project_.open_project((folder / "soak.json").string(), false);
+    soak_->record_step("reopen", project_outcome(project_), t);
   }
 }
 
