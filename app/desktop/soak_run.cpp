@@ -78,10 +78,6 @@ void SoakRun::record_step(const char* step, const Status& outcome, double now) {
   failures_.push_back(std::string(step) + at + outcome.error().message);
 }
 
-void SoakRun::record_sample(double now) {
-  samples_.push_back({now, resident_kb(), open_descriptors()});
-}
-
 std::string SoakRun::report() const {
   std::ostringstream out;
   out << "soak: " << frame_ms_.size() << " frames over " << seconds_ << " s";
@@ -105,15 +101,18 @@ std::string SoakRun::report() const {
   }
   const SoakSample& start = *after_first_minute;
   const SoakSample& end = samples_.back();
-  const bool memory_ok = peak_kb <= start.resident_kb * 1.05;
-  const bool fds_ok = peak_fds <= start.descriptors;
+  // Growth is the end against the first minute; the peak, which a reopen raises while two
+  // sessions' files are open or in memory at once, is shown beside it.
+  const bool memory_ok = end.resident_kb <= start.resident_kb * 1.05;
+  const bool fds_ok = end.descriptors <= start.descriptors;
   out << "soak: resident memory " << start.resident_kb / 1024 << " MB at " << start.seconds
-      << " s, " << end.resident_kb / 1024 << " MB at the end, peak " << peak_kb / 1024 << " MB ("
-      << growth(start.resident_kb, peak_kb)
-      << ", target <= +5 %: " << (memory_ok ? "met" : "NOT met") << ")\n";
+      << " s, " << end.resident_kb / 1024 << " MB at the end ("
+      << growth(start.resident_kb, end.resident_kb)
+      << ", target <= +5 %: " << (memory_ok ? "met" : "NOT met") << "), peak " << peak_kb / 1024
+      << " MB\n";
   out << "soak: descriptors " << start.descriptors << " at " << start.seconds << " s, "
-      << end.descriptors << " at the end, peak " << peak_fds
-      << " (target: no growth: " << (fds_ok ? "met" : "NOT met") << ")\n";
+      << end.descriptors << " at the end (target: no growth: " << (fds_ok ? "met" : "NOT met")
+      << "), peak " << peak_fds << "\n";
   return out.str();
 }
 

@@ -60,7 +60,9 @@ class SoakRun {
   /// Records one step done and its outcome: a failure is kept for the report.
   void record_step(const char* step, const Status& outcome, double now);
   /// Records one sample of the process at `now`.
-  void record_sample(double now);
+  void record_sample(double now) { add_sample({now, resident_kb(), open_descriptors()}); }
+  /// Records a sample taken elsewhere.
+  void add_sample(const SoakSample& sample) { samples_.push_back(sample); }
   /// The samples so far.
   const std::vector<SoakSample>& samples() const { return samples_; }
   /// The summary printed at the end: frames and their p50/p99 wall time, GL errors, the steps

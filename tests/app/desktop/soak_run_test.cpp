@@ -61,6 +61,29 @@ TEST_CASE("the report gives the frame times' p50 and p99, the GL errors and each
   CHECK(report.find("resident memory") == std::string::npos);
 }
 
+TEST_CASE("growth is the end against the first minute's sample, with the peak beside it") {
+  SoakRun held(600.0);
+  held.add_sample({30.0, 100 * 1024, 5});  // the library still loading: not the baseline
+  held.add_sample({60.0, 200 * 1024, 9});
+  held.add_sample({90.0, 300 * 1024, 11});  // a reopen: two sessions at once
+  held.add_sample({120.0, 204 * 1024, 9});
+  const std::string report = held.report();
+  CAPTURE(report);
+  CHECK(
+      report.find("200 MB at 60 s, 204 MB at the end (+2.0 %, target <= +5 %: met), peak 300 MB") !=
+      std::string::npos);
+  CHECK(report.find("descriptors 9 at 60 s, 9 at the end (target: no growth: met), peak 11") !=
+        std::string::npos);
+
+  SoakRun leaking(600.0);
+  leaking.add_sample({60.0, 200 * 1024, 9});
+  leaking.add_sample({120.0, 220 * 1024, 10});
+  const std::string leaks = leaking.report();
+  CAPTURE(leaks);
+  CHECK(leaks.find("(+10.0 %, target <= +5 %: NOT met)") != std::string::npos);
+  CHECK(leaks.find("10 at the end (target: no growth: NOT met)") != std::string::npos);
+}
+
 TEST_CASE("the samples follow the process: 64 MB touched, one file opened") {
   const int64_t before_kb = ks::desktop::resident_kb();
   REQUIRE(before_kb > 0);
