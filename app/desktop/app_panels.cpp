@@ -9,6 +9,7 @@
 #include <GLFW/glfw3.h>
 
 #include "app/desktop/desktop_app.h"
+#include "app/desktop/freed_memory.h"
 #include "core/synthesis/style_guide.h"
 #include "ui/autosave_offer.h"
 #include "ui/evaluation_panel.h"
@@ -33,6 +34,7 @@ void* texture_id(const render::RgbaTexture& texture) {
 // A new composer starts the similarity map of its first two clips.
 void DesktopApp::adopt_analysis() {
   if (!dance_.adopt_analysis()) return;
+  release_freed_memory();  // the library this one replaced
   heatmap_.pick_first_clips(static_cast<int>(dance_.clip_names().size()));
   start_heatmap();
 }

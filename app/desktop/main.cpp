@@ -5,9 +5,11 @@
 
 #include "app/desktop/app.h"
 #include "app/desktop/desktop_options.h"
+#include "app/desktop/freed_memory.h"
 #include "core/base/atomic_file.h"
 
 int main(int argc, char** argv) {
+  ks::desktop::limit_allocator_arenas();
   ks::report_file_size_limit_as_error();  // a save past `ulimit -f` fails with a message
   const auto options = ks::desktop::parse_options(argc, argv);
   if (!options) {
