@@ -157,8 +157,9 @@ void print_graph(const GraphOptions& o, const GraphReport& r) {
   std::printf("%s: %zu clips, %lld frames (%lld with a window), %lld candidates\n",
               r.library.c_str(), r.clips, static_cast<long long>(a.frames_total),
               static_cast<long long>(a.frames_valid), static_cast<long long>(a.candidates));
-  std::printf("T_MG %.3g, T_LMA %.3g, weights %g,%g,%g,%g\n", p.t_mg, p.t_lma, p.weights.w[0],
-              p.weights.w[1], p.weights.w[2], p.weights.w[3]);
+  std::printf("T_MG %.3g (%s normalisation of P), T_LMA %.3g, weights %g,%g,%g,%g\n", p.t_mg,
+              posture_normalisation_name(p.posture_norm), p.t_lma, p.weights.w[0], p.weights.w[1],
+              p.weights.w[2], p.weights.w[3]);
   std::printf("edges are transitions kept in the largest strongly connected component\n");
   print_stats_line("mg", a);
   print_stats_line("lmamg", r.lmamg);

@@ -7,7 +7,7 @@
 namespace ks::cli {
 
 std::set<std::string> graph_option_names(bool with_method) {
-  std::set<std::string> names = {"--tmg", "--tlma", "--weights"};
+  std::set<std::string> names = {"--tmg", "--posture-norm", "--tlma", "--weights"};
   if (with_method) names.insert("--method");
   return names;
 }
@@ -38,6 +38,11 @@ Status read_graph_options(const ParsedArgs& parsed, GraphParams& params) {
   }
   if (auto w = parsed.get("--weights"); w && !parse_weights(*w, params)) {
     return Error{"--weights expects four non-negative numbers b,e,s,p, got '" + *w + "'"};
+  }
+  if (auto n = parsed.get("--posture-norm")) {
+    Result<PostureNormalisation> norm = parse_posture_normalisation(*n);
+    if (!norm) return Error{"--posture-norm: " + norm.error().message};
+    params.posture_norm = *norm;
   }
   if (auto m = parsed.get("--method")) {
     Result<GraphMethod> method = parse_graph_method(*m);

@@ -1,7 +1,8 @@
 #pragma once
 // Options shared by the commands that build graphs and walk them (graph, synth, eval): the
-// sliders --tmg, --tlma, --weights b,e,s,p and the graph --method, read into GraphParams; the
-// walk's --min-segment and --novelty-memory; and opening a .ksa as one of those commands' steps.
+// sliders --tmg, --posture-norm paper|robust, --tlma, --weights b,e,s,p and the graph --method,
+// read into GraphParams; the walk's --min-segment and --novelty-memory; and opening a .ksa as one
+// of those commands' steps.
 
 #include <set>
 #include <string>
@@ -23,9 +24,9 @@ std::set<std::string> graph_option_names(bool with_method);
 /// any other text.
 bool parse_weights(const std::string& text, GraphParams& params);
 
-/// Reads --tmg, --tlma, --weights and --method (when given; defaults stay otherwise) into
-/// `params` and validates the result. Errors are one line without the command's prefix (usage
-/// errors: exit 2).
+/// Reads --tmg, --posture-norm, --tlma, --weights and --method (when given; defaults stay
+/// otherwise) into `params` and validates the result. Errors are one line without the command's
+/// prefix (usage errors: exit 2).
 Status read_graph_options(const ParsedArgs& parsed, GraphParams& params);
 
 /// Reads --min-segment SECONDS (when given) into `frames`: round(seconds × 30), at least one

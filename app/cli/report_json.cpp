@@ -19,10 +19,11 @@ std::string one_line(const ordered_json& j) {
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
-// The sliders: {"method", "tmg", "tlma", "weights": [b, e, s, p]}.
+// The sliders: {"method", "tmg", "posture_norm", "tlma", "weights": [b, e, s, p]}.
 ordered_json graph_params_json(const GraphParams& params) {
   return {{"method", graph_method_name(params.method)},
           {"tmg", params.t_mg},
+          {"posture_norm", posture_normalisation_name(params.posture_norm)},
           {"tlma", params.t_lma},
           {"weights", params.weights.w}};
 }

@@ -43,6 +43,7 @@ Status MotionGraphBuilder::set_library(const CandidateTable& t,
   auto lib = std::make_shared<GraphLibrary>();
   if (Status s = index_rows(t, frame_counts, clip_group, *lib); !s) return s;
   copy_entries(t, clip_group, *lib);
+  lib->robust_posture_ref = robust_posture_reference(lib->posture);
   index_arrivals(*lib);
   resize_on_huge_pages(style_, lib->row.size());
   std::fill(std::begin(style_key_), std::end(style_key_), -1.0f);

@@ -91,7 +91,7 @@ MotionGraphBuilder::RebuildPass MotionGraphBuilder::prepare_pass(const GraphPara
   if (rebuild.lma) normalised_weights(params, rebuild.key);
   rebuild.restyle = rebuild.lma && !std::equal(std::begin(rebuild.key), std::end(rebuild.key),
                                                std::begin(style_key_));
-  rebuild.t_mg = static_cast<float>(params.t_mg);
+  rebuild.t_mg = static_cast<float>(applied_posture_threshold(params, *library_));
   rebuild.t_lma = static_cast<float>(params.t_lma);
   return rebuild;
 }

@@ -54,6 +54,10 @@ Status validate_graph_ranges(const GraphParams& p) {
       p.method != GraphMethod::lmamg27) {
     return Error{"graph: unknown method"};
   }
+  if (p.posture_norm != PostureNormalisation::paper &&
+      p.posture_norm != PostureNormalisation::robust) {
+    return Error{"graph: unknown posture normalisation"};
+  }
   return Ok{};
 }
 
@@ -65,6 +69,10 @@ Status validate_graph_params(const GraphParams& p) {
     return Error{"graph: the style weights the method uses are all zero"};
   }
   return Ok{};
+}
+
+double applied_posture_threshold(const GraphParams& params, const GraphLibrary& library) {
+  return paper_posture_threshold(params.t_mg, params.posture_norm, library.robust_posture_ref);
 }
 
 StyleWeights used_style_weights(const GraphParams& params) {

@@ -27,6 +27,7 @@
 #include "core/analysis/posture_distance.h"
 #include "core/analysis/style_options.h"
 #include "core/base/result.h"
+#include "core/graph/posture_scale.h"
 #include "core/graph/strongly_connected.h"
 #include "core/jobs/thread_pool.h"
 
@@ -58,6 +59,8 @@ struct GraphParams {
   StyleWeights weights;
   /// Which graph to build.
   GraphMethod method = GraphMethod::lmamg;
+  /// Which normalisation of P t_mg is stated in (posture_scale.h); the paper's by default.
+  PostureNormalisation posture_norm = PostureNormalisation::paper;
 
   /// Whether both build the same graph from the same library (every field equal).
   bool operator==(const GraphParams&) const = default;
@@ -68,8 +71,8 @@ struct GraphParams {
 StyleWeights used_style_weights(const GraphParams& params);
 
 /// Checks that the parameters can be stored: thresholds finite and in [0, 1], weights finite,
-/// non-negative and with a finite sum, a known method. All weights at 0 is a valid setting to keep (a project
-/// saves it); only building an LMA graph from it fails.
+/// non-negative and with a finite sum, a known method. All weights at 0 is a valid setting to keep
+/// (a project saves it); only building an LMA graph from it fails.
 Status validate_graph_ranges(const GraphParams& params);
 
 /// Checks that a graph can be built from the parameters: validate_graph_ranges, and for the LMA
@@ -147,7 +150,13 @@ struct GraphLibrary {
   std::vector<float> s_shape;
   /// SPACE similarity of each entry.
   std::vector<float> s_space;
+  /// P_ref of the robust posture normalisation over the entries (robust_posture_reference).
+  double robust_posture_ref = 1.0;
 };
+
+/// The paper-P threshold a graph built with `params` from `library` applies: t_mg itself, or
+/// its robust equivalent (paper_posture_threshold).
+double applied_posture_threshold(const GraphParams& params, const GraphLibrary& library);
 
 /// A built graph: which frames and transitions a walk may use. The transitions are not copied
 /// out: a kept transition is an entry of the shared library that passed the thresholds and

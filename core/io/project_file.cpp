@@ -189,7 +189,7 @@ std::vector<Composition> read_snapshots(const json& j, const std::string& ptr) {
 }
 
 GraphParams read_graph(const json& j, const std::string& ptr) {
-  require_object(j, ptr, {"method", "t_mg", "t_lma", "weights"});
+  require_object(j, ptr, {"method", "t_mg", "posture_norm", "t_lma", "weights"});
   GraphParams g;
   if (j.contains("method")) {
     Result<GraphMethod> m = parse_graph_method(read_string(j["method"], child(ptr, "method")));
@@ -197,6 +197,13 @@ GraphParams read_graph(const json& j, const std::string& ptr) {
     g.method = *m;
   }
   if (j.contains("t_mg")) g.t_mg = read_number(j["t_mg"], child(ptr, "t_mg"), 0, 1);
+  if (j.contains("posture_norm")) {
+    const std::string np = child(ptr, "posture_norm");
+    Result<PostureNormalisation> n =
+        parse_posture_normalisation(read_string(j["posture_norm"], np));
+    if (!n) throw FieldError{np, n.error().message};
+    g.posture_norm = *n;
+  }
   if (j.contains("t_lma")) g.t_lma = read_number(j["t_lma"], child(ptr, "t_lma"), 0, 1);
   if (j.contains("weights")) {
     const std::string wp = child(ptr, "weights");
@@ -422,6 +429,7 @@ ordered_json project_json(const Project& p, const fs::path& folder) {
           {"graph",
            {{"method", graph_method_name(p.graph.method)},
             {"t_mg", p.graph.t_mg},
+            {"posture_norm", posture_normalisation_name(p.graph.posture_norm)},
             {"t_lma", p.graph.t_lma},
             {"weights",
              {{"body", p.graph.weights[StyleComponent::body]},

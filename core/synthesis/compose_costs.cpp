@@ -146,7 +146,9 @@ double ComposeCosts::velocity_jump(int32_t entry, int32_t node) const {
 
 void ComposeCosts::cut_terms(int32_t entry, int32_t node, ComposeCutTerms& terms) {
   const GraphLibrary& lib = *graph_->library;
-  const double t_mg = std::min(graph_->params.t_mg, 1.0 - 1e-6);
+  // The threshold in the paper's P the graph applied, so the robust normalisation's cut cost is
+  // (1 − P_robust)/(1 − T_MG) as well.
+  const double t_mg = std::min(applied_posture_threshold(graph_->params, lib), 1.0 - 1e-6);
   terms.cut = std::max(0.0, (1.0 - lib.posture[entry]) / (1.0 - t_mg));
   if (weighs_match_) {
     const std::array<double, kStyleComponentCount>& w = match_weights_;

@@ -47,6 +47,7 @@ void set_everything(ks::test::Controllers& c, const fs::path& distances) {
   g.params.t_lma = 0.6;
   g.params.weights.w = {0.1, 0.2, 0.3, 0.4};
   g.params.method = ks::GraphMethod::lmamg27;
+  g.params.posture_norm = ks::PostureNormalisation::robust;
   g.policy = ks::PolicyKind::random;
   g.seed = 42;
   c.library.set_mirror(true);
@@ -101,6 +102,7 @@ TEST_CASE("save-and-reopen-keeps-every-piece-of-user-state, the label rule and i
   // The graph panel, Cuts included.
   CHECK(b.dance.settings() == a.dance.settings());
   CHECK(b.dance.settings().transitions == 9);
+  CHECK(b.dance.settings().params.posture_norm == ks::PostureNormalisation::robust);
   // The timeline: the dance with its name and its whole history.
   const ks::CompositionEditor& back = *b.dance.composer().editor();
   CHECK(back.composition() == made.composition());

@@ -61,6 +61,7 @@ Project sample_project(const fs::path& dir) {
   p.graph.t_lma = 0.7;
   p.graph.weights.w = {0.1, 0.2, 0.3, 0.4};
   p.graph.method = GraphMethod::lmamg27;
+  p.graph.posture_norm = ks::PostureNormalisation::robust;
   p.policy.kind = PolicyKind::random;
   p.policy.seed = 18446744073709551557ull;  // needs all 64 bits
   p.policy.min_interval = 60;
@@ -142,6 +143,7 @@ TEST_CASE("every field of a project survives a save and a load") {
   CHECK(q.graph.t_lma == p.graph.t_lma);
   CHECK(q.graph.weights.w == std::array<double, 4>{0.1, 0.2, 0.3, 0.4});
   CHECK(q.graph.method == p.graph.method);
+  CHECK(q.graph.posture_norm == ks::PostureNormalisation::robust);
   CHECK(q.policy.kind == p.policy.kind);
   CHECK(q.policy.seed == p.policy.seed);
   CHECK(q.policy.min_interval == p.policy.min_interval);
@@ -266,6 +268,8 @@ TEST_CASE("invalid fields are errors naming the file and the JSON pointer") {
   CHECK(error_of(with("/graph/weights/space", -1)).find(f + "/graph/weights/space:") == 0);
   CHECK(error_of(with("/graph/method", "kovar")).find(f + "/graph/method: unknown graph method") ==
         0);
+  CHECK(error_of(with("/graph/posture_norm", "max")) ==
+        f + "/graph/posture_norm: unknown posture normalisation 'max' (expected paper or robust)");
   CHECK(error_of(with("/evaluation/runs", 0)).find(f + "/evaluation/runs:") == 0);
   CHECK(error_of(with("/evaluation/transitions", 1.5)).find(f + "/evaluation/transitions:") == 0);
   CHECK(error_of(with("/evaluation/colour", 1)) == f + "/evaluation/colour: unknown field");
