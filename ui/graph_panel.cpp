@@ -148,11 +148,53 @@ constexpr const char* kStyleTip =
     "The style threshold: how alike the character of the two movements must be (the LMA "
     "graphs only). Higher keeps the dance in one mood and quality.";
 
-// The two thresholds: how alike poses, and (for the LMA graphs) movements, must be to cut.
+constexpr const char* kScaleTip =
+    "What a posture of 1 and 0 mean. Paper: 0 is the most different pair of poses in the whole "
+    "library (as in the published method and its evaluation), so one odd pose squeezes every "
+    "cut near 1. Robust: 0 is where the 95 % most alike cuts end, so the slider spreads over "
+    "the cuts that matter. The cuts are ranked the same either way.";
+
+// Which normalisation of P the Posture slider is stated in; returns true when it changed.
+bool posture_scale_combo(GraphParams& p) {
+  struct ScaleText {
+    PostureNormalisation normalisation;
+    const char* label;
+  };
+  const ScaleText scales[] = {
+      {PostureNormalisation::paper, "paper (largest distance)"},
+      {PostureNormalisation::robust, "robust (95th percentile)"},
+  };
+  bool changed = false;
+  const ScaleText* current = &scales[0];
+  for (const ScaleText& s : scales) {
+    if (s.normalisation == p.posture_norm) current = &s;
+  }
+  ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 5.5f);
+  if (ImGui::BeginCombo("Scale", current->label)) {
+    for (const ScaleText& s : scales) {
+      if (ImGui::Selectable(s.label, s.normalisation == p.posture_norm) &&
+          s.normalisation != p.posture_norm) {
+        p.posture_norm = s.normalisation;
+        changed = true;
+      }
+      hover_tip(kScaleTip);
+    }
+    ImGui::EndCombo();
+  }
+  note_item("Posture scale");
+  hover_tip(kScaleTip);
+  return changed;
+}
+
+// The two thresholds: how alike poses, and (for the LMA graphs) movements, must be to cut; the
+// posture's histogram and scale under its slider.
 bool threshold_sliders(GraphParams& p, const GraphView& view) {
   ImGui::TextDisabled("Where may the dance cut?");
-  bool moved =
-      slider("Posture", p.t_mg, std::clamp(view.posture_floor, 0.0, 1.0), 1.0, kPostureTip);
+  const double lo = view.posture_histogram != nullptr ? view.posture_histogram->lo
+                                                      : std::clamp(view.posture_floor, 0.0, 1.0);
+  bool moved = slider("Posture", p.t_mg, lo, 1.0, kPostureTip);
+  if (view.posture_histogram != nullptr) draw_posture_histogram(*view.posture_histogram, p.t_mg);
+  moved |= posture_scale_combo(p);
   moved |= slider("Style", p.t_lma, 0.0, 1.0, kStyleTip);
   return moved;
 }
@@ -294,8 +336,8 @@ bool dance_controls(GraphSettings& s, const GraphView& view) {
 }  // namespace
 
 std::vector<const char*> graph_panel_tips() {
-  std::vector<const char*> tips = {kPostureTip, kStyleTip, kMgColumnTip, kLmaColumnTip,
-                                   kLmaStarColumnTip};
+  std::vector<const char*> tips = {kPostureTip,  kScaleTip,     kStyleTip,
+                                   kMgColumnTip, kLmaColumnTip, kLmaStarColumnTip};
   for (const MethodText& m : kMethods) tips.push_back(m.tip);
   for (const WeightText& w : kWeights) tips.push_back(w.tip);
   return tips;
@@ -315,16 +357,21 @@ GraphRequest draw_graph_panel(GraphSettings& s, const GraphView& view, const Rec
   }
   GraphParams& p = s.params;
   request.rebuild = threshold_sliders(p, view);
-  request.rebuild |= style_weight_sliders(p);
   request.rebuild |= method_combo(p);
-  // The graphs follow the sliders in the same frame, so the counts below are current.
-  if (request.rebuild && view.rebuild) view.rebuild();
-  ImGui::Separator();
-  graph_status(view, p.method);
+  // Generate comes before the style weights and the counts, so that it stays on screen in the
+  // smallest supported window (ui/panel_arrangement.h).
   ImGui::Separator();
   ImGui::TextDisabled("How is the dance chosen?");
   policy_combo(s);
-  request.generate = dance_controls(s, view);
+  const bool generate = dance_controls(s, view);
+  ImGui::Separator();
+  request.rebuild |= style_weight_sliders(p);
+  // The graphs follow the sliders in the same frame, so the counts below are current; Generate
+  // is acted on after the panel, with the settings as they are then.
+  if (request.rebuild && view.rebuild) view.rebuild();
+  ImGui::Separator();
+  graph_status(view, p.method);
+  request.generate = generate;
   ImGui::End();
   return request;
 }

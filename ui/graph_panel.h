@@ -13,6 +13,7 @@
 #include "core/synthesis/policy.h"
 #include "ui/panel_layout.h"
 #include "ui/panel_settings.h"
+#include "ui/posture_histogram.h"
 
 namespace ks::ui {
 
@@ -33,6 +34,9 @@ struct GraphView {
   const double* rebuild_ms = nullptr;
   /// Lowest T_MG the analysis kept candidates for (the slider's floor).
   double posture_floor = 0.5;
+  /// The candidates' P under the chosen normalisation (nullptr before the first build); its
+  /// left edge is the Posture slider's floor.
+  const PostureHistogram* posture_histogram = nullptr;
   /// Candidate transitions left out because they join clips of different skeletons.
   int64_t mixed_skeleton_cuts = 0;
   /// Why the graphs could not be built (empty when they could), or nullptr.

@@ -64,8 +64,9 @@ Status DanceComposer::rebuild(const GraphParams& params) {
   mg.method = GraphMethod::mg;
   GraphParams lma = params;
   lma.method = ui::compared_lma_method(params.method);
-  // The Motion Graph reads only T_MG: the style sliders leave it as it is.
-  const bool mg_current = built_ && mg_.params.t_mg == params.t_mg;
+  // The Motion Graph reads only T_MG and its scale: the style sliders leave it as it is.
+  const bool mg_current =
+      built_ && mg_.params.t_mg == params.t_mg && mg_.params.posture_norm == params.posture_norm;
   walked_mg_ = params.method == GraphMethod::mg;
   Status built = mg_current ? Status(Ok{}) : builder_.build(mg, mg_);
   lma_error_.clear();

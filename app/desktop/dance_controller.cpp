@@ -8,6 +8,7 @@
 #include "app/desktop/library_controller.h"
 #include "core/io/analysis_cache.h"
 #include "core/synthesis/transition_blend.h"
+#include "ui/clip_short_names.h"
 #include "ui/timeline_geometry.h"
 
 namespace ks::desktop {
@@ -132,7 +133,9 @@ void DanceController::take_over(PreparedComposer ready) {
   recipes_.remember(composer_->composition(), preparing_with_);  // the worker's first dance
   restore_pending_dance(ready.pending_stale);  // an opened project's dance, with its history
   clip_names_.clear();
+  short_names_.clear();
   for (const LibraryClip& clip : composer_->analysis()->clips) clip_names_.push_back(clip.name);
+  short_names_ = ui::distinguishing_names(clip_names_);
   colours_ = ui::clip_colours(clip_names_);
   if (!composer_->has_graphs()) {
     graph_message_ = ready.error;
@@ -200,6 +203,7 @@ void DanceController::reset() {
   current_ = -1;
   preview_clip_.reset();
   clip_names_.clear();
+  short_names_.clear();
   dance_segments_.clear();
   cut_scores_.clear();
   alternatives_.clear();
@@ -286,6 +290,11 @@ ui::GraphView DanceController::graph_view() {
   if (composer_->analysis() != nullptr) {
     graph.posture_floor = composer_->analysis()->recipe.min_posture;
   }
+  if (composer_->has_graphs() && composer_->mg().library != nullptr) {
+    ui::update_posture_histogram(posture_histogram_, *composer_->mg().library,
+                                 settings_.params.posture_norm, graph.posture_floor);
+    graph.posture_histogram = &posture_histogram_;
+  }
   graph.message = &graph_message_;
   if (composer_->has_library()) {
     graph.rebuild = [this] { rebuild_graphs(); };
@@ -310,6 +319,7 @@ TimelineFrame DanceController::timeline() {
     view.segment_starts = composer_->segment_starts();
     view.segments = dance_segments_;
     view.clip_names = clip_names_;
+    view.short_names = short_names_;
     view.colours = &colours_;
     shown.cut = ui::nearest_cut(view.segment_starts, viewport_.frame());
     view.selected_cut = shown.cut;

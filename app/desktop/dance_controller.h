@@ -155,12 +155,15 @@ class DanceController {
   std::optional<ProjectComposition> pending_;
   std::string pending_made_with_;
   std::string graph_message_;
+  // The Posture slider's histogram, recounted when the library or the scale changes.
+  ui::PostureHistogram posture_histogram_;
   std::string dance_message_;
   int current_ = -1;                  // library clip shown, or -1
   std::optional<Clip> preview_clip_;  // the transition preview shown in the viewport
   bool showing_dance_ = false;
-  int shown_dance_version_ = -1;         // -1: the next dance shown starts from its beginning
-  std::vector<std::string> clip_names_;  // analysis order
+  int shown_dance_version_ = -1;          // -1: the next dance shown starts from its beginning
+  std::vector<std::string> clip_names_;   // analysis order
+  std::vector<std::string> short_names_;  // what the timeline's blocks show of them
   ui::ClipColours colours_;
   std::vector<ui::TimelineSegment> dance_segments_;
   std::vector<double> cut_scores_;

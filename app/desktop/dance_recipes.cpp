@@ -24,6 +24,9 @@ std::vector<std::string> differences(const ui::GraphSettings& made, const ui::Gr
   const GraphParams& a = made.params;
   const GraphParams& b = now.params;
   if (a.t_mg != b.t_mg) out.push_back(slider_text("Posture", a.t_mg));
+  if (a.posture_norm != b.posture_norm) {
+    out.push_back(std::string("posture scale ") + posture_normalisation_name(a.posture_norm));
+  }
   if (a.t_lma != b.t_lma) out.push_back(slider_text("Style", a.t_lma));
   const char* const names[] = {"Body", "Effort", "Shape", "Space"};
   for (size_t k = 0; k < a.weights.w.size(); ++k) {
