@@ -5,9 +5,10 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/io/clip_export.h"
 #include "core/motion/clip.h"
+#include "ui/item_probe.h"
 #include "ui/plain_words.h"
-
 #include "ui/widgets.h"
 
 namespace ks::ui {
@@ -16,8 +17,10 @@ namespace {
 constexpr const char* kTitle = "Export dance";
 }  // namespace
 
-void ExportDialog::open(const std::string& path, bool gltf, int frame_count, int fps) {
+void ExportDialog::open(const std::string& path, bool gltf, int frame_count, int fps,
+                        double source_units_per_metre) {
   settings_.path = path;
+  source_units_ = source_units_per_metre > 0.0 ? source_units_per_metre : 1.0;
   settings_.gltf = gltf;
   frame_count_ = std::max(frame_count, 1);
   dance_fps_ = std::max(fps, 1);
@@ -45,6 +48,11 @@ std::string ExportDialog::selection_text() const {
   return count_of(frames, "frame") + seconds;
 }
 
+std::string ExportDialog::units_text() const {
+  if (!settings_.source_units) return "Lengths in metres";
+  return "Lengths in " + length_unit_name(source_units_) + ", the source clips' unit";
+}
+
 std::optional<ExportSettings> ExportDialog::draw() {
   if (!open_) return std::nullopt;
   if (opening_) {
@@ -64,6 +72,15 @@ std::optional<ExportSettings> ExportDialog::draw() {
     ImGui::Checkbox("Skinned bone mesh", &settings_.mesh);
   } else {
     ImGui::TextDisabled("BVH holds the skeleton and its motion only");
+    const std::string source = "Source unit (" + length_unit_name(source_units_) + ")";
+    if (ImGui::RadioButton(source.c_str(), settings_.source_units)) settings_.source_units = true;
+    note_item("export.source_units");
+    hover_tip("Write offsets and positions in the unit the library's clips were recorded in.");
+    ImGui::SameLine();
+    if (ImGui::RadioButton("Metres", !settings_.source_units)) settings_.source_units = false;
+    note_item("export.metres");
+    hover_tip("Write offsets and positions in metres, whatever the source clips used.");
+    ImGui::TextDisabled("%s", units_text().c_str());
   }
   const int last_frame = frame_count_ - 1;
   ImGui::SetNextItemWidth(240.0f);

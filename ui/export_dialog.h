@@ -14,8 +14,10 @@ namespace ks::ui {
 class ExportDialog {
  public:
   /// Shows the dialog for a dance of `frame_count` frames at `fps`, to be written to `path`
-  /// (the whole dance is selected first; mesh and rate are kept from the last export).
-  void open(const std::string& path, bool gltf, int frame_count, int fps);
+  /// (the whole dance is selected first; mesh, rate and units are kept from the last export).
+  /// `source_units_per_metre` is the source clips' unit (100 for centimetres).
+  void open(const std::string& path, bool gltf, int frame_count, int fps,
+            double source_units_per_metre = 1.0);
   /// True while the dialog is shown.
   bool is_open() const { return open_; }
   /// Draws the dialog when open; returns the settings in the frame the user presses Export.
@@ -26,11 +28,15 @@ class ExportDialog {
   /// What the selected frames are, e.g. "778 frames, 25.93 s of the dance" (the length at the
   /// dance's own rate, as the timeline shows it).
   std::string selection_text() const;
+  /// Which unit a BVH export writes its lengths in, e.g. "Lengths in centimetres, the source
+  /// clips' unit" or "Lengths in metres".
+  std::string units_text() const;
 
  private:
   ExportSettings settings_;
   int frame_count_ = 0;
   int dance_fps_ = 30;
+  double source_units_ = 1.0;
   std::string error_;
   bool open_ = false;
   bool opening_ = false;

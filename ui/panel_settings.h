@@ -95,6 +95,8 @@ struct ExportSettings {
   int last = 0;
   /// Output frame rate (the dance plays at 30).
   int fps = 30;
+  /// BVH only: write lengths in the source clips' unit (true, the default) or in metres.
+  bool source_units = true;
 };
 
 }  // namespace ks::ui

@@ -26,7 +26,8 @@ const Command kCommands[] = {
     {"eval",
      "eval LIB.ksa --labels regex:PATTERN|LABELS.csv [--distances CSV] [--runs R] "
      "[--transitions N] [--seed S] [--policy compose|highest|random|global|example] [--tmg X] "
-     "[--tlma X] [--weights b,e,s,p] [--blend K] [--beam N] [--min-segment SECONDS] "
+     "[--posture-norm paper|robust] [--tlma X] [--weights b,e,s,p] [--blend K] [--beam N] "
+     "[--min-segment SECONDS] "
      "[--protocol product|paper] [--threads N] "
      "[--novelty W] [--style-weight W] [--cut-weight W] [--match-weight W] [--velocity-weight W] "
      "[--length-weight W] [--style-aware] [--horizon N] [--novelty-memory SECONDS] "
@@ -34,7 +35,9 @@ const Command kCommands[] = {
      "the paper's evaluation, MG vs LMA MG vs LMA MG*; --plan runs a plan file (the command line "
      "wins) and scores its plan_adherence",
      eval_command},
-    {"graph", "graph LIB.ksa [--tmg X] [--tlma X] [--weights b,e,s,p] [--json]",
+    {"graph",
+     "graph LIB.ksa [--tmg X] [--posture-norm paper|robust] [--tlma X] [--weights b,e,s,p] "
+     "[--json]",
      "MG, LMA MG and LMA MG* edges (transitions kept after pruning to the largest strongly "
      "connected component), SCC frames, open and rebuild times",
      graph_command},
@@ -44,14 +47,16 @@ const Command kCommands[] = {
      "[--transitions N | --seconds S] [--seed S] "
      "[--novelty W] [--style-weight W] [--cut-weight W] [--match-weight W] [--velocity-weight W] "
      "[--length-weight W] [--style-aware] [--horizon N] [--novelty-memory SECONDS] "
-     "[--tmg X] [--tlma X] [--weights b,e,s,p] [--blend K] [-o OUT.json|OUT.bvh|OUT.glb] "
-     "[--no-mesh] [--units-per-metre U] [--project PROJECT.json] [--name NAME] [--plan PLAN.json]",
+     "[--tmg X] [--posture-norm paper|robust] [--tlma X] [--weights b,e,s,p] [--blend K] "
+     "[-o OUT.json|OUT.bvh|OUT.glb] "
+     "[--no-mesh] [--units source|metres | --units-per-metre U] [--project PROJECT.json] [--name "
+     "NAME] [--plan PLAN.json]",
      "compose a dance (at least one of -o and --project); a plan's seed, length, policy and blend "
      "apply where the command line gives none (the command line wins)",
      synth_command},
     {"export",
      "export PROJECT.json [--composition NAME] -o OUT.glb|OUT.bvh [--library LIB.ksa] "
-     "[--no-mesh] [--fps X] [--units-per-metre U]",
+     "[--no-mesh] [--fps X] [--units source|metres | --units-per-metre U]",
      "bake a project's composition (the analysis is --library, else the project's; --composition "
      "may be left out when the project has one)",
      export_command},

@@ -53,7 +53,7 @@ struct BakeOutputOptions {
   double fps = 0.0;
   /// For .glb: write the skinned bone mesh.
   bool mesh = true;
-  /// For .bvh: file units per metre.
+  /// For .bvh: file units per metre; 0 writes the source clips' unit (--units source).
   double units_per_metre = 1.0;
   /// Name of the baked clip (the glTF animation's name).
   std::string name = "dance";

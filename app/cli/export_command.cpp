@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/cli/args.h"
+#include "app/cli/bvh_units_option.h"
 #include "app/cli/graph_options.h"
 #include "app/cli/reporting.h"
 #include "core/base/atomic_file.h"
@@ -32,20 +33,14 @@ Status read_format(const ParsedArgs& parsed, ExportOptions& o) {
   if (format == OutputFormat::bvh && parsed.has("--no-mesh")) {
     return Error{"--no-mesh is for .glb"};
   }
-  if (format == OutputFormat::glb && parsed.get("--units-per-metre")) {
-    return Error{"--units-per-metre is for .bvh"};
-  }
   o.bake.mesh = !parsed.has("--no-mesh");
-  for (auto [option, value] :
-       {std::pair{"--fps", &o.bake.fps}, std::pair{"--units-per-metre", &o.bake.units_per_metre}}) {
-    auto text = parsed.get(option);
-    if (!text) continue;
-    Result<double> number = read_number(option, *text);
+  if (auto text = parsed.get("--fps")) {
+    Result<double> number = read_number("--fps", *text);
     if (!number) return number.error();
-    if (!(*number > 0)) return Error{std::string(option) + " must be positive"};
-    *value = *number;
+    if (!(*number > 0)) return Error{"--fps must be positive"};
+    o.bake.fps = *number;
   }
-  return Ok{};
+  return read_bvh_units(parsed, format == OutputFormat::bvh, o.bake.units_per_metre);
 }
 
 // The composition asked for, or the only one; the failure lists the project's compositions.
@@ -91,8 +86,9 @@ void warn_on_other_inputs(const ExportOptions& o, const std::string& analysis,
 }  // namespace
 
 Outcome<ExportOptions> parse_export_options(const Args& args) {
-  Result<ParsedArgs> parsed = read_args(
-      args, {"--no-mesh"}, {"-o", "--composition", "--library", "--fps", "--units-per-metre"});
+  Result<ParsedArgs> parsed =
+      read_args(args, {"--no-mesh"},
+                {"-o", "--composition", "--library", "--fps", "--units", "--units-per-metre"});
   if (!parsed) return usage_failure(kExportName, parsed.error().message);
   const auto output = parsed->get("-o");
   if (parsed->positional.size() != 1 || !output) return usage_line_failure(kExportName);

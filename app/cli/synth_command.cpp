@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "app/cli/args.h"
+#include "app/cli/bvh_units_option.h"
 #include "app/cli/compose_flags.h"
 #include "app/cli/graph_options.h"
 #include "app/cli/reporting.h"
@@ -47,10 +48,7 @@ Status read_output(const ParsedArgs& parsed, SynthOptions& o) {
   if (!o.mesh && (!o.output || o.format != OutputFormat::glb)) {
     return Error{"--no-mesh is for .glb"};
   }
-  if (parsed.get("--units-per-metre") && (!o.output || o.format != OutputFormat::bvh)) {
-    return Error{"--units-per-metre is for .bvh"};
-  }
-  return Ok{};
+  return read_bvh_units(parsed, o.output && o.format == OutputFormat::bvh, o.units_per_metre);
 }
 
 // The policy, its seed and the dance's length.
@@ -90,12 +88,6 @@ Status read_details(const ParsedArgs& parsed, SynthOptions& o) {
     if (!parse_whole(*b, o.blend.window) || !validate_blend_options(o.blend).ok()) {
       return Error{"--blend expects frames 1 to 60, got '" + *b + "'"};
     }
-  }
-  if (auto u = parsed.get("--units-per-metre")) {
-    Result<double> units = read_number("--units-per-metre", *u);
-    if (!units) return units.error();
-    if (!(*units > 0)) return Error{"--units-per-metre must be positive"};
-    o.units_per_metre = *units;
   }
   if (Status s = read_min_segment(parsed, o.dance.policy.min_segment); !s) return s;
   if (Status s = read_novelty_memory(parsed, o.dance.policy.novelty_memory); !s) return s;
@@ -188,8 +180,9 @@ Status write_dance(const SynthOptions& o, const AnalysedLibrary& lib, const Synt
 Outcome<SynthOptions> parse_synth_options(const Args& args) {
   std::set<std::string> valued = graph_option_names(true);
   valued.insert({"--policy", "--example", "--lookahead", "--beam", "--transitions", "--seconds",
-                 "--seed", "--blend", "-o", "--units-per-metre", "--project", "--name", "--plan",
-                 "--min-segment", "--novelty-memory"});
+                 "--seed", "--blend", "-o", "--project", "--name", "--plan", "--min-segment",
+                 "--novelty-memory"});
+  valued.merge(bvh_unit_option_names());
   std::set<std::string> flags = {"--no-mesh"};
   add_compose_names(flags, valued);
   Result<ParsedArgs> parsed = read_args(args, flags, valued);

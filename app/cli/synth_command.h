@@ -40,7 +40,7 @@ struct SynthOptions {
   std::string name = "dance";
   /// For .glb: write the skinned bone mesh.
   bool mesh = true;
-  /// For .bvh: file units per metre.
+  /// For .bvh: file units per metre; 0 writes the source clips' unit (--units source).
   double units_per_metre = 1.0;
   /// The plan (--plan), with the command line's settings in place of its own.
   std::optional<PlanSpec> plan;

@@ -9,6 +9,7 @@
 #include <GLFW/glfw3.h>
 
 #include "app/desktop/desktop_app.h"
+#include "core/io/clip_export.h"
 #include "core/synthesis/style_guide.h"
 #include "ui/autosave_offer.h"
 #include "ui/evaluation_panel.h"
@@ -120,6 +121,7 @@ void DesktopApp::draw_joint_fix() {
 void DesktopApp::draw_project_menu() {
   const bool can_export = dance_.composer().dance() != nullptr;
   const ui::MainMenuRequest asked = ui::draw_main_menu(project_.menu_view(can_export));
+  apply_view_menu(asked);
   if (std::optional<FilePurpose> purpose = project_.handle_menu(asked, can_export)) {
     file_dialog_.open(project_.ask_for_file(*purpose));
   }
@@ -148,7 +150,8 @@ void DesktopApp::draw_file_dialogs() {
     const FileChoice choice = project_.chose_file(*path);
     if (choice.export_dance) {
       const Clip& dance = *dance_.composer().dance();
-      export_dialog_.open(*path, choice.gltf, dance.frame_count, static_cast<int>(dance.fps));
+      export_dialog_.open(*path, choice.gltf, dance.frame_count, static_cast<int>(dance.fps),
+                          source_units_per_metre(dance));
     }
   }
   if (std::optional<ui::ExportSettings> e = export_dialog_.draw()) {

@@ -180,6 +180,7 @@ Status ProjectController::export_dance(const ui::ExportSettings& e) {
   options.frames.last = e.last;
   options.frames.fps = e.fps == static_cast<int>(dance->fps) ? 0.0 : e.fps;
   options.mesh = e.gltf && e.mesh;
+  options.units_per_metre = e.source_units ? 0.0 : 1.0;  // 0: the source clips' unit
   const Status saved = save_clip_file(*dance, e.path, options);
   if (saved) {
     set_status("Exported frames " + std::to_string(e.first) + "-" + std::to_string(e.last) +

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdio>
 
 #include "core/io/gltf_export.h"
 #include "core/motion/bvh.h"
@@ -34,7 +36,33 @@ Status save_clip_file(const Clip& clip, const std::string& path, const ClipExpor
     gltf.mesh = options.mesh;
     return save_glb(*selected, path, gltf);
   }
-  return save_bvh(*selected, path, {options.units_per_metre});
+  const double units =
+      options.units_per_metre > 0.0 ? options.units_per_metre : source_units_per_metre(clip);
+  return save_bvh(*selected, path, {units});
+}
+
+double source_units_per_metre(const Clip& clip) {
+  const double s = clip.source_scale;
+  return std::isfinite(s) && s > 0.0 && std::isfinite(1.0 / s) ? 1.0 / s : 1.0;
+}
+
+std::string length_unit_name(double units_per_metre) {
+  struct Unit {
+    double metres;
+    const char* name;
+  };
+  const Unit units[] = {{1.0, "metres"},
+                        {0.01, "centimetres"},
+                        {0.001, "millimetres"},
+                        {0.0254, "inches"},
+                        {0.0254 / 0.45, "CMU units"}};
+  const double metres = 1.0 / units_per_metre;
+  for (const Unit& u : units) {
+    if (std::fabs(metres - u.metres) <= 1e-9 * u.metres) return u.name;
+  }
+  char text[48];
+  std::snprintf(text, sizeof text, "units of %.6g m", metres);
+  return text;
 }
 
 }  // namespace ks

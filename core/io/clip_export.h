@@ -23,9 +23,18 @@ struct ClipExportOptions {
   FrameSelection frames;
   /// For .glb: write the skinned bone mesh.
   bool mesh = true;
-  /// For .bvh: file units per metre.
+  /// For .bvh: file units per metre; 0 writes the clip's source unit (source_units_per_metre).
   double units_per_metre = 1.0;
 };
+
+/// File units per metre of the files a clip was read from: 1 / clip.source_scale (100 for a
+/// clip read from centimetres), 1 when that scale is not a positive finite number.
+double source_units_per_metre(const Clip& clip);
+
+/// A plain name of a length unit given in file units per metre: "metres" (1), "centimetres"
+/// (100), "millimetres" (1000), "inches" (1 / 0.0254), "CMU units" (0.45 / 0.0254), else
+/// "units of X m".
+std::string length_unit_name(double units_per_metre);
 
 /// Selects the frames and writes the clip atomically as .glb or .bvh, by the extension of
 /// `path`. Errors (an unknown extension, a bad range or rate, a failed write) name `path`.
