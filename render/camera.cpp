@@ -19,6 +19,19 @@ constexpr float kFrameMargin = 1.05f;
 void OrbitCamera::orbit(float yaw_delta, float pitch_delta) {
   yaw_ = std::remainder(yaw_ + yaw_delta, glm::two_pi<float>());
   pitch_ = std::clamp(pitch_ + pitch_delta, -kMaxPitch, kMaxPitch);
+  keep_above_floor();
+}
+
+void OrbitCamera::set_target(const glm::vec3& target) {
+  target_ = target;
+  keep_above_floor();
+}
+
+void OrbitCamera::keep_above_floor() {
+  target_.y = std::max(target_.y, 0.0f);
+  // eye.y = target.y + distance · sin(pitch) ≥ clearance.
+  const float least = (kFloorClearance - target_.y) / distance_;
+  if (least > -1.0f) pitch_ = std::max(pitch_, std::asin(std::min(least, std::sin(kMaxPitch))));
 }
 
 void OrbitCamera::pan(float right, float up) {
@@ -28,10 +41,12 @@ void OrbitCamera::pan(float right, float up) {
   const glm::vec3 camera_up(view[0][1], view[1][1], view[2][1]);
   const float visible_height = 2.0f * distance_ * std::tan(fov_y_ * 0.5f);
   target_ += (camera_right * right + camera_up * up) * visible_height;
+  keep_above_floor();
 }
 
 void OrbitCamera::zoom(float factor) {
   distance_ = std::clamp(distance_ * factor, kMinDistance, kMaxDistance);
+  keep_above_floor();
 }
 
 void OrbitCamera::frame(const glm::vec3& box_min, const glm::vec3& box_max, float aspect) {
@@ -52,6 +67,7 @@ void OrbitCamera::frame(const glm::vec3& box_min, const glm::vec3& box_max, floa
     distance = std::max(distance, towards_eye + std::abs(glm::dot(offset, up)) / tan_y);
   }
   distance_ = std::clamp(kFrameMargin * distance, kMinDistance, kMaxDistance);
+  keep_above_floor();
 }
 
 glm::vec3 OrbitCamera::eye() const {

@@ -17,10 +17,16 @@ struct CameraMatrices {
   glm::vec3 eye{0.0f};
 };
 
-/// A camera on a sphere around a target, y up. Angles are in radians.
+/// A camera on a sphere around a target, y up. Angles are in radians. The eye never goes under
+/// the floor (y = 0): every move keeps it at least kFloorClearance above, by raising the pitch
+/// (and the target, should a pan take it under the floor).
 class OrbitCamera {
  public:
-  /// Turns around the target: yaw about the vertical axis, pitch up or down (kept off the poles).
+  /// How far above the floor the eye stays, metres.
+  static constexpr float kFloorClearance = 0.05f;
+
+  /// Turns around the target: yaw about the vertical axis, pitch up or down (kept off the poles
+  /// and above the floor).
   void orbit(float yaw_delta, float pitch_delta);
   /// Slides the target in the view plane, by fractions of the visible height at the target.
   void pan(float right, float up);
@@ -29,8 +35,13 @@ class OrbitCamera {
   /// Aims at the centre of the box and backs off until the whole box fits a view of this aspect
   /// ratio (width / height), with some margin.
   void frame(const glm::vec3& box_min, const glm::vec3& box_max, float aspect);
-  /// Moves the point the camera looks at, keeping direction and distance.
-  void set_target(const glm::vec3& target) { target_ = target; }
+  /// Moves the point the camera looks at, keeping direction and distance (and the eye above
+  /// the floor).
+  void set_target(const glm::vec3& target);
+  /// Back to the camera a new program starts with.
+  void reset() { *this = OrbitCamera{}; }
+  /// Angle of the eye above the target's horizontal plane.
+  float pitch() const { return pitch_; }
 
   /// The point the camera looks at.
   const glm::vec3& target() const { return target_; }
@@ -44,6 +55,9 @@ class OrbitCamera {
   CameraMatrices matrices(float aspect) const;
 
  private:
+  // Raises the pitch (and the target) until the eye is kFloorClearance above the floor.
+  void keep_above_floor();
+
   glm::vec3 target_{0.0f, 1.0f, 0.0f};
   float yaw_ = 0.6f;
   float pitch_ = 0.22f;

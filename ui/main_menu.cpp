@@ -63,6 +63,22 @@ MainMenuRequest draw_main_menu(const MainMenuView& view) {
     note_item("menu.Quit");
     ImGui::EndMenu();
   }
+  const ImVec2 view_at = ImGui::GetCursorScreenPos();
+  note_point("menu.View", view_at.x + ImGui::CalcTextSize("View").x * 0.5f,
+             view_at.y + ImGui::GetFrameHeight() * 0.5f);
+  if (ImGui::BeginMenu("View")) {
+    if (ImGui::MenuItem("Frame the dancer")) r.frame_dancer = true;
+    note_item("menu.Frame the dancer");
+    hover_tip("Aim the camera at the dancer and fit the whole figure in the view.");
+    if (ImGui::MenuItem("Reset camera")) r.reset_camera = true;
+    note_item("menu.Reset camera");
+    hover_tip("Back to the camera the program starts with, then frame the dancer.");
+    ImGui::Separator();
+    if (ImGui::MenuItem("Reset layout")) r.reset_layout = true;
+    note_item("menu.Reset layout");
+    hover_tip("Put every panel back in its default place and size for this window.");
+    ImGui::EndMenu();
+  }
   if (view.status != nullptr && !view.status->empty()) {
     ImGui::Separator();
     if (view.status_failed) ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);

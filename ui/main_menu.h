@@ -42,6 +42,12 @@ struct MainMenuRequest {
   bool export_bvh = false;
   /// File > Quit (or Ctrl+Q).
   bool quit = false;
+  /// View > Frame the dancer: aim the camera at the figure and fit it in the viewport.
+  bool frame_dancer = false;
+  /// View > Reset camera: the camera the program starts with.
+  bool reset_camera = false;
+  /// View > Reset layout: every panel back to its default place and size.
+  bool reset_layout = false;
 };
 
 /// Draws the menu bar and reads its shortcuts (while no text field has the keyboard).

@@ -137,10 +137,7 @@ void DesktopApp::show(const Clip& clip, bool from_start) {
   stage_.prepare(clip);
   if (from_start) {
     transport_.load(clip.frame_count, clip.fps);
-    glm::vec3 box_min, box_max;
-    stage_.body_envelope(0, box_min, box_max);
-    const ui::Rect& view = layout_.viewport;
-    camera_.frame(box_min, box_max, view.height > 0.0f ? view.width / view.height : 16.0f / 9.0f);
+    frame_dancer(0, 30);  // the figure over its first second, wherever the clip starts
   } else {
     transport_.reload(clip.frame_count, clip.fps);
   }
@@ -154,7 +151,9 @@ void DesktopApp::draw_frame(double seconds) {
   const ImGuiIO& io = ImGui::GetIO();
   const bool resized = io.DisplaySize.x != display_size_.x || io.DisplaySize.y != display_size_.y;
   // The first frame leaves the arrangement from ImGui's ini alone; later resizes lay out anew.
-  relayout_ = resized && display_size_.x > 0.0f;
+  // View > Reset layout and a saved layout that does not fit the window lay out anew too.
+  relayout_ = (resized && display_size_.x > 0.0f) || relayout_next_;
+  relayout_next_ = false;
   display_size_ = io.DisplaySize;
   layout_ =
       ui::default_layout(io.DisplaySize.x, io.DisplaySize.y, ui_scale_, ui::main_menu_height());
@@ -163,6 +162,7 @@ void DesktopApp::draw_frame(double seconds) {
   if (dance_.showing_dance()) dance_.apply(keys, -1);
   viewport_input_.update(camera_, layout_.viewport);
   draw_panels();
+  check_saved_layout();
 
   transport_.advance(seconds);
   if (dance_.shown_clip() != nullptr) follow_dancer();

@@ -72,6 +72,10 @@ class DesktopApp final : public ClipViewport {
   void draw_project_menu();
   void draw_file_dialogs();
   void write_state();
+  // view_menu.cpp: the View menu, framing the dancer, and a saved layout that no longer fits.
+  void apply_view_menu(const ui::MainMenuRequest& asked);
+  void frame_dancer(int first_frame, int frames);
+  void check_saved_layout();
 
   GLFWwindow* window_;
   Stage stage_;
@@ -82,7 +86,9 @@ class DesktopApp final : public ClipViewport {
   render::OrbitCamera camera_;
   ui::ViewportInput viewport_input_;
   ui::PanelLayout layout_;
-  bool relayout_ = false;  // the window was resized this frame: panels go to their places
+  bool relayout_ = false;        // the window was resized this frame: panels go to their places
+  bool relayout_next_ = false;   // View > Reset layout, or a saved layout that does not fit
+  bool layout_checked_ = false;  // the saved layout was compared with the window
   ImVec2 display_size_{0.0f, 0.0f};
   glm::vec3 followed_root_{0.0f};
   ui::AnalysisPanel analysis_panel_;

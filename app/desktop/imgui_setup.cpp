@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include "app/desktop/recent_projects.h"
+#include "ui/panel_arrangement.h"
 
 namespace ks::desktop {
 namespace {
@@ -35,6 +36,7 @@ float start_imgui(GLFWwindow* window, const std::string& ini_file) {
   io.IniFilename = ini_file.empty() ? nullptr : ini_file.c_str();
   io.ConfigWindowsMoveFromTitleBarOnly = true;  // dragging inside a panel never moves it
   ImGui::StyleColorsDark();
+  ui::make_panels_opaque(ImGui::GetStyle());  // a panel dragged over another hides it
 
   // Hi-DPI: the content scale says how big text should be; the framebuffer may already be
   // larger than the window (macOS, Wayland), in which case ImGui scales the drawing itself.

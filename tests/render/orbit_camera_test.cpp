@@ -75,3 +75,36 @@ TEST_CASE("pan slides the target across the view and zoom changes only the dista
   camera.zoom(1e-9f);
   CHECK(camera.distance() > 0.0f);
 }
+
+TEST_CASE("the camera cannot go under the floor: orbit, zoom and pan keep the eye above it") {
+  OrbitCamera camera;  // target 1 m up, 4 m away
+  camera.orbit(0.0f, -10.0f);
+  // sin(pitch) = (0.05 − 1) / 4: the eye stops 5 cm above the floor (−13.74°, not −85°).
+  CHECK(camera.eye().y == doctest::Approx(OrbitCamera::kFloorClearance).epsilon(1e-4));
+  CHECK(camera.pitch() == doctest::Approx(std::asin(-0.95f / 4.0f)).epsilon(1e-4));
+  camera.zoom(3.0f);  // further out along the same low angle would go under: the pitch rises
+  CHECK(camera.eye().y >= OrbitCamera::kFloorClearance - 1e-5f);
+  camera.pan(0.0f, -5.0f);  // the target itself would go 50 m under the floor
+  CHECK(camera.target().y >= 0.0f);
+  CHECK(camera.eye().y >= OrbitCamera::kFloorClearance - 1e-5f);
+  camera.set_target({0.0f, -2.0f, 0.0f});
+  CHECK(camera.target().y == 0.0f);
+  CHECK(camera.eye().y >= OrbitCamera::kFloorClearance - 1e-5f);
+  // Looking down from above is untouched.
+  OrbitCamera high;
+  high.orbit(0.0f, 0.5f);
+  CHECK(high.pitch() == doctest::Approx(0.72f));
+}
+
+TEST_CASE("resetting the camera brings back the starting view") {
+  OrbitCamera camera;
+  camera.orbit(1.0f, -0.1f);
+  camera.pan(0.3f, 0.2f);
+  camera.zoom(5.0f);
+  camera.reset();
+  // yaw 0.6, pitch 0.22, 4 m from (0, 1, 0).
+  const glm::vec3 eye = camera.eye();
+  CHECK(eye.x == doctest::Approx(4.0 * std::cos(0.22) * std::sin(0.6)).epsilon(1e-5));
+  CHECK(eye.y == doctest::Approx(1.0 + 4.0 * std::sin(0.22)).epsilon(1e-5));
+  CHECK(eye.z == doctest::Approx(4.0 * std::cos(0.22) * std::cos(0.6)).epsilon(1e-5));
+}
