@@ -1,10 +1,12 @@
 #include "ui/library_panel.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include <imgui.h>
 
 #include "ui/item_probe.h"
+#include "ui/library_columns.h"
 #include "ui/panel_placement.h"
 #include "ui/plain_words.h"
 #include "ui/widgets.h"
@@ -29,21 +31,37 @@ void clip_tooltip(const LoadedClip& loaded) {
   ImGui::EndTooltip();
 }
 
+// The widest clip name and label of the listing (< 0 without labels), in pixels.
+void widest_texts(const LibraryListing& listing, float& name, float& label) {
+  name = 0.0f;
+  label = listing.labels.empty() ? -1.0f : ImGui::CalcTextSize("Label").x;
+  for (const LoadedClip& loaded : listing.clips) {
+    name = std::max(name, ImGui::CalcTextSize(loaded.clip.name.c_str()).x);
+  }
+  for (const std::string& l : listing.labels)
+    label = std::max(label, ImGui::CalcTextSize(l.c_str()).x);
+}
+
 void clip_table(const LibraryListing& listing, int& picked) {
-  const bool labelled = !listing.labels.empty();
+  float name_width = 0.0f, label_width = -1.0f;
+  widest_texts(listing, name_width, label_width);
+  // The number columns give way before the names are squeezed (ui/library_columns.h).
+  const LibraryColumns shown = library_columns(ImGui::GetContentRegionAvail().x, name_width,
+                                               label_width, ImGui::CalcTextSize("Frames").x,
+                                               2.0f * ImGui::GetStyle().CellPadding.x + 1.0f);
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                 ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollY;
   // Leave room below the table for the failures and the hint.
   const float table_height = listing.failed.empty() ? -ImGui::GetFrameHeightWithSpacing()
                                                     : ImGui::GetContentRegionAvail().y * 0.6f;
-  if (!ImGui::BeginTable("clips", labelled ? 6 : 5, flags, ImVec2(0.0f, table_height))) return;
+  if (!ImGui::BeginTable("clips", shown.count(), flags, ImVec2(0.0f, table_height))) return;
   ImGui::TableSetupScrollFreeze(0, 1);
   ImGui::TableSetupColumn("Clip", ImGuiTableColumnFlags_WidthStretch);
-  ImGui::TableSetupColumn("Frames");
-  ImGui::TableSetupColumn("FPS");
-  ImGui::TableSetupColumn("Joints");
-  ImGui::TableSetupColumn("Length");
-  if (labelled) ImGui::TableSetupColumn("Label");
+  if (shown.frames) ImGui::TableSetupColumn("Frames");
+  if (shown.fps) ImGui::TableSetupColumn("FPS");
+  if (shown.joints) ImGui::TableSetupColumn("Joints");
+  if (shown.length) ImGui::TableSetupColumn("Length");
+  if (shown.label) ImGui::TableSetupColumn("Label");
   ImGui::TableHeadersRow();
   for (int i = 0; i < static_cast<int>(listing.clips.size()); ++i) {
     const LoadedClip& loaded = listing.clips[static_cast<size_t>(i)];
@@ -57,15 +75,13 @@ void clip_table(const LibraryListing& listing, int& picked) {
     }
     if (ImGui::IsItemHovered()) clip_tooltip(loaded);
     ImGui::PopID();
-    ImGui::TableNextColumn();
-    ImGui::Text("%d", loaded.source_frames);
-    ImGui::TableNextColumn();
-    ImGui::Text("%.0f", loaded.source_fps);
-    ImGui::TableNextColumn();
-    ImGui::Text("%d", loaded.clip.joint_count());
-    ImGui::TableNextColumn();
-    ImGui::Text("%.1f s", play_seconds(loaded.clip.frame_count, loaded.clip.fps));
-    if (labelled) {
+    if (shown.frames && ImGui::TableNextColumn()) ImGui::Text("%d", loaded.source_frames);
+    if (shown.fps && ImGui::TableNextColumn()) ImGui::Text("%.0f", loaded.source_fps);
+    if (shown.joints && ImGui::TableNextColumn()) ImGui::Text("%d", loaded.clip.joint_count());
+    if (shown.length && ImGui::TableNextColumn()) {
+      ImGui::Text("%.1f s", play_seconds(loaded.clip.frame_count, loaded.clip.fps));
+    }
+    if (shown.label) {
       ImGui::TableNextColumn();
       const size_t k = static_cast<size_t>(i);
       if (k < listing.labels.size() && !listing.labels[k].empty()) {

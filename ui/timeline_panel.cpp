@@ -10,6 +10,7 @@
 
 #include "ui/panel_placement.h"
 #include "ui/timeline_keys.h"
+#include "ui/timeline_zoom.h"
 #include "ui/transport_controls.h"
 #include "ui/widgets.h"
 
@@ -32,6 +33,42 @@ ImU32 to_imgui(const SegmentColour& c) {
 const char* clip_name(const TimelineView& view, int32_t clip) {
   if (clip < 0 || static_cast<size_t>(clip) >= view.clip_names.size()) return "?";
   return view.clip_names[static_cast<size_t>(clip)].c_str();
+}
+
+// What a block shows: the distinguishing part of the clip's name (the tooltip has it whole).
+const char* block_name(const TimelineView& view, int32_t clip) {
+  if (clip < 0 || static_cast<size_t>(clip) >= view.short_names.size()) {
+    return clip_name(view, clip);
+  }
+  return view.short_names[static_cast<size_t>(clip)].c_str();
+}
+
+// The strip's zoom, kept in ImGui's storage of the panel: the mouse wheel over the strip zooms
+// about the mouse, Shift+wheel (or a sideways wheel) scrolls, and playback keeps the playhead in
+// view.
+TimelineZoom strip_zoom(const Transport& transport, float x, float width) {
+  ImGuiStorage* storage = ImGui::GetStateStorage();
+  const ImGuiID zoom_id = ImGui::GetID("##strip_zoom");
+  const ImGuiID scroll_id = ImGui::GetID("##strip_scroll");
+  TimelineZoom z{storage->GetFloat(zoom_id, 1.0f), storage->GetFloat(scroll_id, 0.0f)};
+  const ImGuiIO& io = ImGui::GetIO();
+  if (ImGui::IsItemHovered()) {
+    const float sideways = io.KeyShift ? io.MouseWheel : io.MouseWheelH;
+    if (!io.KeyShift && io.MouseWheel != 0.0f) {
+      z = zoom_about(z, std::pow(1.25f, io.MouseWheel), io.MousePos.x - x, width);
+    }
+    if (sideways != 0.0f) z = scroll_by(z, -sideways * width * 0.1f, width);
+  }
+  z = scroll_by(z, 0.0f, width);
+  if (transport.playing() && z.zoom > 1.0f && transport.frame_count() > 0) {
+    const float at = width * z.zoom * static_cast<float>(transport.frame()) /
+                     static_cast<float>(transport.frame_count());
+    if (at < z.scroll || at > z.scroll + width)
+      z = scroll_by(z, at - z.scroll - 0.1f * width, width);
+  }
+  storage->SetFloat(zoom_id, z.zoom);
+  storage->SetFloat(scroll_id, z.scroll);
+  return z;
 }
 
 // The segment that plays dance frame `frame`.
@@ -78,7 +115,8 @@ void draw_strip(Transport& transport, const TimelineView& view) {
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   ImGui::InvisibleButton("##strip", ImVec2(width, height));
   const ImVec2 p1(p0.x + width, p0.y + height);
-  const TimelineScale scale{p0.x, width, transport.frame_count()};
+  const TimelineZoom zoom = strip_zoom(transport, p0.x, width);
+  const TimelineScale scale{p0.x - zoom.scroll, width * zoom.zoom, transport.frame_count()};
   const float mouse_x = ImGui::GetIO().MousePos.x;
   const auto& starts = view.segment_starts;
 
@@ -97,6 +135,10 @@ void draw_strip(Transport& transport, const TimelineView& view) {
 
   ImDrawList* draw = ImGui::GetWindowDrawList();
   draw->AddRectFilled(p0, p1, kStripBackground);
+  // A zoomed strip is drawn wider than the panel: only its visible part shows (unzoomed, the
+  // playhead's arrows may stick out at the ends).
+  const float spill = zoom.zoom > 1.0f ? 0.0f : 8.0f;
+  draw->PushClipRect(ImVec2(p0.x - spill, p0.y - 8.0f), ImVec2(p1.x + spill, p1.y + 8.0f), true);
   const std::vector<TimelineSpan> spans = segment_spans(starts, scale);
   for (size_t k = 0; k < spans.size() && k < view.segments.size(); ++k) {
     const int32_t clip = view.segments[k].clip;
@@ -106,8 +148,8 @@ void draw_strip(Transport& transport, const TimelineView& view) {
             : SegmentColour{0.5f, 0.6f, 0.8f};
     const ImVec2 a(spans[k].x_begin, p0.y), b(spans[k].x_end, p1.y);
     draw->AddRectFilled(a, b, to_imgui(colour));
-    // The clip's name where it fits, clipped to the segment.
-    const char* name = clip_name(view, clip);
+    // The distinguishing part of the clip's name where it fits, clipped to the segment.
+    const char* name = block_name(view, clip);
     const ImVec2 text = ImGui::CalcTextSize(name);
     if (b.x - a.x > std::min(text.x, 40.0f) + 6.0f) {
       draw->PushClipRect(ImVec2(a.x + 3.0f, a.y), ImVec2(b.x - 3.0f, b.y), true);
@@ -133,6 +175,7 @@ void draw_strip(Transport& transport, const TimelineView& view) {
                           ImVec2(x, p1.y - 2.0f), kPlayheadOutline);
   draw->AddTriangleFilled(ImVec2(x - 5.0f, p1.y + 6.0f), ImVec2(x + 5.0f, p1.y + 6.0f),
                           ImVec2(x, p1.y), kPlayheadColour);
+  draw->PopClipRect();
   ImGui::Dummy(ImVec2(0.0f, 4.0f));
 }
 

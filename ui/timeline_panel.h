@@ -36,6 +36,8 @@ struct TimelineView {
   std::span<const TimelineSegment> segments;
   /// Name of every library clip.
   std::span<const std::string> clip_names;
+  /// What the blocks show of each clip's name (distinguishing_names), or empty for the names.
+  std::span<const std::string> short_names;
   /// Label and colour of every library clip.
   const ClipColours* colours = nullptr;
   /// The cut whose alternatives are listed (nearest_cut of the playhead), or −1.
