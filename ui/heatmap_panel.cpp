@@ -6,8 +6,11 @@
 #include <vector>
 
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
+#include "ui/clip_search.h"
 #include "ui/heatmap_geometry.h"
+#include "ui/item_probe.h"
 #include "ui/panel_placement.h"
 #include "ui/widgets.h"
 
@@ -23,6 +26,14 @@ constexpr float kPickRadius = 7.0f;
 // Colour steps: runs of equal steps along a row are drawn as one rectangle.
 constexpr int kLevels = 64;
 
+// Continues the line after the last item when `width` more pixels (after `spacing`) fit before
+// the panel's right edge; else the next item starts a new line, so nothing runs past the edge
+// (where another panel may cover it).
+void same_line_if_fits(float width, float spacing) {
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  if (ImGui::GetItemRectMax().x + spacing + width <= right) ImGui::SameLine(0.0f, spacing);
+}
+
 ImU32 colour_u32(float value) {
   const std::array<float, 3> c = heatmap_colour(value);
   return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], 1.0f));
@@ -37,11 +48,18 @@ const char* name_of(const HeatmapView& view, int clip) {
   return view.clip_names[static_cast<size_t>(clip)].c_str();
 }
 
-bool clip_picker(const char* label, const char* hint, int& clip, const HeatmapView& view) {
+// A clip dropdown with a search field at its top (`query` keeps what was typed).
+bool clip_picker(const char* label, const char* hint, int& clip, const HeatmapView& view,
+                 std::string& query) {
   bool changed = false;
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12.0f);
-  if (ImGui::BeginCombo(label, name_of(view, clip))) {
+  if (ImGui::BeginCombo(label, name_of(view, clip), ImGuiComboFlags_HeightLarge)) {
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    ImGui::InputTextWithHint("##search", "search clips", &query);
+    note_item("heatmap.search");
     for (int i = 0; i < static_cast<int>(view.clip_names.size()); ++i) {
+      if (!clip_name_matches(view.clip_names[static_cast<size_t>(i)], query)) continue;
       const bool selected = i == clip;
       if (ImGui::Selectable(view.clip_names[static_cast<size_t>(i)].c_str(), selected) &&
           i != clip) {
@@ -89,7 +107,12 @@ void legend(const HeatmapView& view) {
   }
   ImGui::SameLine();
   ImGui::TextUnformatted("alike");
-  ImGui::SameLine(0.0f, ImGui::GetFontSize() * 1.5f);
+  // The markers' key on the next line when the panel is too narrow for it.
+  const std::string kept_text =
+      view.graph_name.empty() ? std::string("kept") : "kept in the " + std::string(view.graph_name);
+  same_line_if_fits(ImGui::CalcTextSize((kept_text + "left out").c_str()).x +
+                        ImGui::GetFontSize() * 3.0f + 4.0f * kMarkerRadius,
+                    ImGui::GetFontSize() * 1.5f);
   ImVec2 m = ImGui::GetCursorScreenPos();
   draw->AddCircleFilled(ImVec2(m.x + kMarkerRadius + 1.0f, m.y + 0.5f * h), kMarkerRadius,
                         kKeptFill);
@@ -97,12 +120,7 @@ void legend(const HeatmapView& view) {
                   kKeptOutline);
   ImGui::Dummy(ImVec2(2.0f * kMarkerRadius + 2.0f, h));
   ImGui::SameLine();
-  if (view.graph_name.empty()) {
-    ImGui::TextUnformatted("kept");
-  } else {
-    ImGui::Text("kept in the %.*s", static_cast<int>(view.graph_name.size()),
-                view.graph_name.data());
-  }
+  ImGui::TextUnformatted(kept_text.c_str());
   ImGui::SameLine(0.0f, ImGui::GetFontSize());
   m = ImGui::GetCursorScreenPos();
   draw->AddCircle(ImVec2(m.x + kMarkerRadius + 1.0f, m.y + 0.5f * h), kMarkerRadius, kFilteredRing,
@@ -316,13 +334,19 @@ HeatmapAction draw_heatmap_panel(HeatmapSettings& settings, const HeatmapView& v
       ImGui::End();
       return action;
     }
-    action.clips_changed |= clip_picker(
-        "from", "The clip the dance leaves (down the side of the map).", settings.clip_a, view);
-    ImGui::SameLine();
-    action.clips_changed |= clip_picker(
-        "to", "The clip the dance goes to (along the top of the map).", settings.clip_b, view);
-    ImGui::SameLine(0.0f, ImGui::GetFontSize() * 1.5f);
+    // What was typed into each dropdown's search field, for this program run.
+    static std::string from_query, to_query;
+    action.clips_changed |=
+        clip_picker("from", "The clip the dance leaves (down the side of the map).",
+                    settings.clip_a, view, from_query);
+    same_line_if_fits(ImGui::GetFontSize() * 13.5f, ImGui::GetStyle().ItemSpacing.x);
+    action.clips_changed |=
+        clip_picker("to", "The clip the dance goes to (along the top of the map).", settings.clip_b,
+                    view, to_query);
+    same_line_if_fits(ImGui::CalcTextSize("Pose Style Both").x + ImGui::GetFontSize() * 6.0f,
+                      ImGui::GetFontSize() * 1.5f);
     mode_toggle(settings.mode);
+    note_item("heatmap.Both");
     legend(view);
     const PairHeatmap* h = view.heatmap;
     if (view.status == HeatmapStatus::computing) {
@@ -332,9 +356,12 @@ HeatmapAction draw_heatmap_panel(HeatmapSettings& settings, const HeatmapView& v
       ImGui::TextColored(kErrorColour, "Could not compare these clips: %.*s",
                          static_cast<int>(view.message.size()), view.message.data());
     } else if (h != nullptr && !h->cancelled) {
-      ImGui::TextDisabled("%s down, %s across; %d transitions between them.",
-                          name_of(view, h->clip_a), name_of(view, h->clip_b),
-                          static_cast<int>(h->candidates.size()));
+      // Wrapped, so that long clip names never run past the panel's edge.
+      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+      ImGui::TextWrapped("%s down, %s across; %d transitions between them.",
+                         name_of(view, h->clip_a), name_of(view, h->clip_b),
+                         static_cast<int>(h->candidates.size()));
+      ImGui::PopStyleColor();
       if (!h->has_style && settings.mode != HeatmapMode::posture) {
         ImGui::TextDisabled("No style analysis for this library: showing the pose match.");
       }
