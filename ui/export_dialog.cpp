@@ -111,6 +111,7 @@ std::optional<ExportSettings> ExportDialog::draw() {
     error_.clear();
     asked = settings_;
   }
+  note_item("export.Export");
   ImGui::SameLine();
   const bool cancel =
       ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "ui/item_probe.h"
 #include "ui/widgets.h"
 
 namespace ks::ui {
@@ -109,11 +110,13 @@ bool FileDialog::draw_listing() {
 
 bool FileDialog::draw_name_field() {
   ImGui::SetNextItemWidth(-1.0f);
-  return ImGui::InputTextWithHint("##name",
-                                  config_.mode == FileDialogMode::add_inputs
-                                      ? "file or folder name (empty: this folder)"
-                                      : "file name",
-                                  name_, sizeof name_, ImGuiInputTextFlags_EnterReturnsTrue);
+  const bool entered = ImGui::InputTextWithHint(
+      "##name",
+      config_.mode == FileDialogMode::add_inputs ? "file or folder name (empty: this folder)"
+                                                 : "file name",
+      name_, sizeof name_, ImGuiInputTextFlags_EnterReturnsTrue);
+  note_item("file.name");
+  return entered;
 }
 
 void FileDialog::draw_notes() const {

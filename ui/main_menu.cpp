@@ -58,6 +58,7 @@ MainMenuRequest draw_main_menu(const MainMenuView& view) {
     ImGui::Separator();
     if (ImGui::MenuItem("Export glTF...", nullptr, false, view.can_export)) r.export_gltf = true;
     if (ImGui::MenuItem("Export BVH...", nullptr, false, view.can_export)) r.export_bvh = true;
+    note_item("menu.Export BVH...");
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) r.quit = true;
     note_item("menu.Quit");

@@ -34,7 +34,8 @@ std::vector<Rect> panel_rects(std::span<const char* const> names) {
   std::vector<Rect> out;
   for (const char* name : names) {
     const ImGuiWindow* w = ImGui::FindWindowByName(name);
-    if (w == nullptr || !w->WasActive) continue;
+    // Active: drawn this frame (on the first frame WasActive is still false).
+    if (w == nullptr || !(w->Active || w->WasActive)) continue;
     out.push_back({w->Pos.x, w->Pos.y, w->Size.x, w->Size.y});
   }
   return out;

@@ -23,7 +23,8 @@ set_tests_properties(desktop_screenshot PROPERTIES
   RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # Real X input: the program on its own Xvfb server, driven by xdotool (tests/app/x_session.h).
-add_executable(desktop_input_test desktop_input_test.cpp desktop_layout_input_test.cpp x_session.cpp)
+add_executable(desktop_input_test desktop_input_test.cpp desktop_layout_input_test.cpp
+  desktop_export_input_test.cpp x_session.cpp)
 target_link_libraries(desktop_input_test PRIVATE kinesphere_core doctest::doctest ks_flags)
 target_include_directories(desktop_input_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(desktop_input_test PRIVATE
