@@ -25,7 +25,7 @@ TEST_CASE("a layout saved at 1280x720 does not fit a 1600x900 window, its own wi
 TEST_CASE("a saved layout with a panel outside a smaller window does not fit") {
   const std::vector<ks::ui::Rect> saved = {{0, 20, 300, 400}, {1300, 20, 300, 500}};
   CHECK_FALSE(ks::ui::saved_layout_fits(saved, 1600, 900));  // bottom reaches 520 of 900
-  CHECK_FALSE(ks::ui::saved_layout_fits(saved, 1280, 720));     // 1600 > 1280
+  CHECK_FALSE(ks::ui::saved_layout_fits(saved, 1280, 720));  // 1600 > 1280
   // A few pixels of border past the edge are allowed: 1602 ≤ 1600 + 4.
   const std::vector<ks::ui::Rect> border = {{-2, 0, 1604, 902}};
   CHECK(ks::ui::saved_layout_fits(border, 1600, 900));
