@@ -76,6 +76,10 @@ class DesktopApp final : public ClipViewport {
   void write_state();
   // app_soak.cpp: --soak, the program driving itself.
   void soak_frame(double now);
+  // view_menu.cpp: the View menu, framing the dancer, and a saved layout that no longer fits.
+  void apply_view_menu(const ui::MainMenuRequest& asked);
+  void frame_dancer(int first_frame, int frames);
+  void check_saved_layout();
 
   GLFWwindow* window_;
   Stage stage_;
@@ -86,7 +90,9 @@ class DesktopApp final : public ClipViewport {
   render::OrbitCamera camera_;
   ui::ViewportInput viewport_input_;
   ui::PanelLayout layout_;
-  bool relayout_ = false;  // the window was resized this frame: panels go to their places
+  bool relayout_ = false;        // the window was resized this frame: panels go to their places
+  bool relayout_next_ = false;   // View > Reset layout, or a saved layout that does not fit
+  bool layout_checked_ = false;  // the saved layout was compared with the window
   ImVec2 display_size_{0.0f, 0.0f};
   glm::vec3 followed_root_{0.0f};
   ui::AnalysisPanel analysis_panel_;
