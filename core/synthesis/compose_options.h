@@ -112,6 +112,10 @@ struct ComposeCutTerms {
   /// Cuts still needed from the destination to the plan's next must-appear clip or passage, when
   /// the composer is pursuing one (0 otherwise).
   double must = 0.0;
+  /// On music: 1 when the cut reaches no music cut time (music_cuts.h), 0 otherwise.
+  double beat = 0.0;
+  /// On music: 1 − the Beat Align Score of the segment's kinematic beats on its straight map.
+  double rhythm = 0.0;
   /// The weighted sum the composer minimised (over its horizon, this cut's share).
   double total = 0.0;
 };

@@ -9,6 +9,7 @@ namespace {
 void trim_stats(PolicyStats& stats, size_t kept) {
   if (stats.example_frames.size() > kept) stats.example_frames.resize(kept);
   if (stats.guide_scores.size() > kept) stats.guide_scores.resize(kept);
+  if (stats.cut_music_times.size() > kept) stats.cut_music_times.resize(kept);
 }
 
 }  // namespace

@@ -78,6 +78,8 @@
 // where a segment may start under the rule above. It starts as highest does. On mg the style term
 // is off unless compose.style_aware is set. It plays the plan's must-appear clips and passages in
 // plan order, spread over the dance (compose_must.h), and fails, naming the one, when it cannot.
+// On music (options.music) it tracks the warped dance time of every searched segment and places
+// each cut on a beat (or bar) within the warp's reach (music_cuts.h).
 
 #include <cstdint>
 #include <string>
@@ -88,6 +90,7 @@
 #include "core/graph/motion_graph.h"
 #include "core/synthesis/compose_options.h"
 #include "core/synthesis/composition.h"
+#include "core/synthesis/music_cuts.h"
 #include "core/synthesis/plan.h"
 #include "core/synthesis/seeded_random.h"
 #include "core/synthesis/style_guide.h"
@@ -151,6 +154,10 @@ struct PolicyOptions {
   /// flags restrict where every policy starts and which clips it enters, and compose follows the
   /// rest of it.
   const ComposePlan* plan = nullptr;
+  /// For compose: the music the dance is composed on (not owned; must outlive the call), or null
+  /// for none. Each cut then falls on one of its cut times when one is in reach (music_cuts.h),
+  /// at a fixed cost of 15 per cut that is not: more than a long replay, less than a must.
+  const MusicCuts* music = nullptr;
 };
 
 /// Checks the options (intervals, K, lookahead, beam width, minimum segment length, a guide for
@@ -197,6 +204,11 @@ struct PolicyStats {
   /// For compose: the dance frame at which each of the plan's must-appear clips and passages
   /// begins playing, in plan order (the ones this run played).
   std::vector<int64_t> must_starts;
+  /// For compose on music: the warped dance time of each cut of this run, seconds, in order (a
+  /// music cut time, or the unwarped end of a segment that reached none).
+  std::vector<double> cut_music_times;
+  /// For compose on music: cuts of this run that reached no music cut time.
+  int64_t cuts_off_music = 0;
 };
 
 /// Walks `graph` from a start frame and takes `transitions` transitions; the dance ends one

@@ -13,6 +13,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "core/analysis/kinematic_beats.h"
 #include "core/synthesis/compose_costs.h"
 #include "core/synthesis/compose_must.h"
 #include "core/synthesis/policy_walker.h"
@@ -38,6 +39,8 @@ struct PathStep {
   ComposeCutTerms terms;
   // Musts of the plan the path has played, this step's segment included.
   int musts = 0;
+  // Warped dance time at which the segment starts and ends, seconds (on music).
+  double time = 0.0, end = 0.0;
   int32_t length() const { return cut - first + 1; }
 };
 
@@ -46,11 +49,13 @@ struct PathStep {
 constexpr double kLongReplayCost = 10.0;
 // Each cut still needed to reach the must being pursued costs this much: a hard constraint.
 constexpr double kMustCost = 20.0;
+// On music, a cut that reaches no beat costs this much: more than a long replay, less than a must.
+constexpr double kOffBeatCost = 15.0;
 
-double weighted(const ComposeWeights& w, const ComposeCutTerms& t) {
-  return w.style * t.style + w.replay * t.replay + w.reuse * t.reuse + w.cut * t.cut +
-         w.match * t.match + w.velocity * t.velocity + w.length * t.length +
-         (t.long_replay ? kLongReplayCost : 0.0) + kMustCost * t.must;
+double weighted(const ComposeWeights& w, const ComposeCutTerms& t, double rhythm) {
+  return rhythm * t.rhythm + w.style * t.style + w.replay * t.replay + w.reuse * t.reuse +
+         w.cut * t.cut + w.match * t.match + w.velocity * t.velocity + w.length * t.length +
+         (t.long_replay ? kLongReplayCost : 0.0) + kMustCost * t.must + kOffBeatCost * t.beat;
 }
 
 // How much of a stretch of frames replays what the dance played: the recency-weighted sum, and
@@ -123,6 +128,7 @@ class Composer {
   // an extension does not replay it either.
   void remember_dance() {
     const Composition& d = w_.dance();
+    time_ = static_cast<double>(w_.dance_start()) / 30.0;
     done_ = musts_played(musts_, std::span(d.segments).first(d.segments.size() - 1));
     int64_t start = 0;
     for (size_t k = 0; k + 1 < d.segments.size(); ++k) {
@@ -145,6 +151,7 @@ class Composer {
     PathStep root;
     root.next = g_.node(seg.clip, seg.first);
     root.start = w_.dance_start();
+    root.end = time_;
     std::vector<PathStep> children;
     add_children(root, -1, children);
     levels_[0] = select(std::move(children));
@@ -186,8 +193,10 @@ class Composer {
       s.first = first;
       s.cut = v;
       s.start = start;
+      s.time = from.end;
       s.terms.length = length_term(s.length(), o_.min_interval, o_.max_interval);
       s.musts = musts + (plays(musts, clip, g_.node_frame(first), g_.node_frame(v)) ? 1 : 0);
+      if (o_.music != nullptr) land(s, clip);
       g_.for_each_transition(v, [&](int32_t k) {
         // Only into allowed clips, on a frame a segment may start at (segment_rule.h).
         if (!w_.admissible(k)) return;
@@ -235,8 +244,25 @@ class Composer {
         reuse(path, key(s.entry, s.cut), arrival, o_.compose.reuse_memory_seconds * 30.0);
     costs_.cut_terms(s.entry, s.cut, s.terms);
     s.terms.must = must_term(s.musts, cut + 1, s.next);
-    s.terms.total = weighted(o_.compose.weights, s.terms);
+    if (o_.music == nullptr) s.end = s.time + s.length() / 30.0;
+    s.terms.total =
+        weighted(o_.compose.weights, s.terms, o_.music != nullptr ? o_.music->rhythm : 0.0);
     s.cost = before + s.terms.total;
+  }
+
+  // Where the segment of step `s` (of `clip`) ends on the music, and how its own kinematic beats
+  // fall on the music's beats when played there.
+  void land(PathStep& s, int32_t clip) const {
+    const MusicCutLanding on = land_on_music(*o_.music, s.time, s.length());
+    s.end = on.time;
+    s.terms.beat = on.index < 0 ? 1.0 : 0.0;
+    if (o_.music->rhythm <= 0.0 || rhythm_beats_.empty()) return;
+    const std::vector<int32_t>& beats = rhythm_beats_[static_cast<size_t>(clip)];
+    const int32_t f0 = g_.node_frame(s.first), f1 = g_.node_frame(s.cut);
+    const auto from = std::lower_bound(beats.begin(), beats.end(), f0);
+    const auto to = std::upper_bound(from, beats.end(), f1);
+    s.terms.rhythm = 1.0 - segment_rhythm(*o_.music, std::span<const int32_t>(from, to), f0,
+                                          s.length(), s.time, s.end);
   }
 
   CutKey key(int32_t entry, int32_t node) const {
@@ -313,6 +339,11 @@ class Composer {
     w_.commit_choice({s.entry, s.cut, g_.score(s.entry)});
     w_.stats.cut_terms.push_back(s.terms);
     if (s.terms.long_replay) ++w_.stats.long_replays;
+    time_ = s.end;
+    if (o_.music != nullptr) {
+      w_.stats.cut_music_times.push_back(s.end);
+      if (s.terms.beat > 0.0) ++w_.stats.cuts_off_music;
+    }
     if (costs_.weighs_style()) note_reach(s.next, s.start + s.length());
   }
 
@@ -377,6 +408,11 @@ class Composer {
   int transitions_ = 0;  // cuts of this run
   int cut_ = 0;          // cuts committed in this run
   int done_ = 0;         // musts played, in order
+  double time_ = 0.0;    // warped dance time of the last segment's start, seconds
+
+ public:
+  // On music: the kinematic beats (frames) of every library clip, for the rhythm term.
+  std::vector<std::vector<int32_t>> rhythm_beats_;
 };
 
 }  // namespace
@@ -390,6 +426,13 @@ Status run_compose(Walker& walker, int transitions) {
                         walker.options().compose.max_segment, transitions);
   if (!musts) return musts.error();
   Composer composer(walker, *costs, std::move(*musts), transitions);
+  const PolicyOptions& o = walker.options();
+  if (o.music != nullptr && o.music->rhythm > 0.0 && o.guide != nullptr) {
+    for (const CanonicalMotion& m : o.guide->library_motions) {
+      Result<KinematicBeats> beats = kinematic_beats(m);
+      composer.rhythm_beats_.push_back(beats ? beats->frames : std::vector<int32_t>{});
+    }
+  }
   composer.remember_dance();
   composer.note_start();
   for (int n = 0; n < transitions; ++n) {
