@@ -45,9 +45,12 @@ const Command kCommands[] = {
      "[--novelty W] [--style-weight W] [--cut-weight W] [--match-weight W] [--velocity-weight W] "
      "[--length-weight W] [--style-aware] [--horizon N] [--novelty-memory SECONDS] "
      "[--tmg X] [--tlma X] [--weights b,e,s,p] [--blend K] [-o OUT.json|OUT.bvh|OUT.glb] "
-     "[--no-mesh] [--units-per-metre U] [--project PROJECT.json] [--name NAME] [--plan PLAN.json]",
+     "[--no-mesh] [--units-per-metre U] [--project PROJECT.json] [--name NAME] [--plan PLAN.json] "
+     "[--music TRACK [--music-section A:B] [--cut-on beats|bars] [--warp W] [--bpm X] "
+     "[--meter N] [--offset S]]",
      "compose a dance (at least one of -o and --project); a plan's seed, length, policy and blend "
-     "apply where the command line gives none (the command line wins)",
+     "apply where the command line gives none (the command line wins); with --music the dance "
+     "lasts the track (or its section), cuts on its beats or bars, warped within ±W (0.15)",
      synth_command},
     {"export",
      "export PROJECT.json [--composition NAME] -o OUT.glb|OUT.bvh [--library LIB.ksa] "
@@ -59,6 +62,9 @@ const Command kCommands[] = {
      "tempo, beats and bars of a WAV, FLAC, OGG or MP3 track: the tracked beats, or a fixed "
      "grid at --bpm; bars of --meter beats (4) from the beat nearest --offset seconds",
      beats_command},
+    {"clicks", "clicks -o OUT.wav|OUT.flac|OUT.ogg|OUT.mp3 --bpm X [--seconds S] [--offset S]",
+     "a click track at a steady tempo (60 s by default, the first click at --offset seconds)",
+     clicks_command},
 };
 
 }  // namespace

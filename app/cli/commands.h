@@ -20,5 +20,6 @@ int graph_command(const Args& args);
 int synth_command(const Args& args);
 int export_command(const Args& args);
 int beats_command(const Args& args);
+int clicks_command(const Args& args);
 
 }  // namespace ks::cli

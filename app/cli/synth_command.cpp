@@ -167,10 +167,24 @@ Outcome<MotionGraph> graph_for(const SynthOptions& o, const AnalysedLibrary& lib
   return std::move(*graph);
 }
 
-// Writes the dance to the output file and the project, as asked.
-Status write_dance(const SynthOptions& o, const AnalysedLibrary& lib, const SynthDescription& d) {
+// Writes the dance to the output file and the project, as asked; a dance on music is written as
+// it is played (warped), its JSON with the music block.
+Status write_dance(const SynthOptions& o, const AnalysedLibrary& lib, const SynthDescription& d,
+                   const MusicTiming* timing, const MusicDance* on_music) {
   if (o.output && o.format == OutputFormat::json) {
-    if (Status s = write_file_atomically(*o.output, synth_json(d) + "\n"); !s) return s;
+    std::string text = synth_json(d);
+    if (on_music) {
+      nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
+      Result<MusicScores> scores = music_scores(*on_music, *timing, lib);
+      if (!scores) return Error{lib.path + ": " + scores.error().message};
+      j["music"] = music_synth_json(*o.music, *timing, *on_music, *scores);
+      text = j.dump(2);
+    }
+    if (Status s = write_file_atomically(*o.output, text + "\n"); !s) return s;
+  } else if (o.output && on_music) {
+    if (Status s = save_music_dance(*on_music, *o.output, o.name, o.mesh, o.units_per_metre); !s) {
+      return s;
+    }
   } else if (o.output) {
     BakeOutputOptions out;
     out.blend = o.blend;
@@ -192,6 +206,7 @@ Outcome<SynthOptions> parse_synth_options(const Args& args) {
                  "--min-segment", "--novelty-memory"});
   std::set<std::string> flags = {"--no-mesh"};
   add_compose_names(flags, valued);
+  add_music_names(valued);
   Result<ParsedArgs> parsed = read_args(args, flags, valued);
   if (!parsed) return usage_failure(kSynthName, parsed.error().message);
   if (parsed->positional.size() != 1 || (!parsed->get("-o") && !parsed->get("--project"))) {
@@ -209,6 +224,17 @@ Outcome<SynthOptions> parse_synth_options(const Args& args) {
     if (Status s = read_synth_plan(*plan, *parsed, o); !s) return file_failure(s.error().message);
   }
   if (Status s = read_example(*parsed, o); !s) return usage_failure(kSynthName, s.error().message);
+  Result<std::optional<MusicRequest>> music = read_music_request(*parsed);
+  if (!music) return usage_failure(kSynthName, music.error().message);
+  o.music = std::move(*music);
+  if (o.music && (parsed->get("--transitions") || parsed->get("--seconds"))) {
+    return usage_failure(kSynthName,
+                         "--music: the dance lasts as long as the music (or its "
+                         "--music-section); give no --transitions or --seconds");
+  }
+  if (o.music && o.dance.policy.kind != PolicyKind::compose) {
+    return usage_failure(kSynthName, "--music composes with --policy compose");
+  }
   return o;
 }
 
@@ -239,7 +265,21 @@ Outcome<SynthReport> run_synth(const SynthOptions& o) {
       return file_failure(s.error().message);
     }
   }
-  Result<ComposedDance> composed = compose_for_duration(walked, lib.analysis.candidates, dance);
+  std::optional<MusicTiming> timing;
+  std::optional<MusicDance> on_music;
+  Result<ComposedDance> composed = ComposedDance{};
+  if (o.music) {
+    Result<MusicTiming> t = open_music(*o.music);
+    if (!t) return file_failure(t.error().message);
+    timing = std::move(*t);
+    Result<MusicDance> m = compose_to_music(walked, lib, dance.policy, *timing, o.blend);
+    if (!m) return file_failure(lib.path + ": " + m.error().message);
+    on_music = std::move(*m);
+    composed->composition = on_music->composition;
+    composed->stats = on_music->stats;
+  } else {
+    composed = compose_for_duration(walked, lib.analysis.candidates, dance);
+  }
   if (!composed) return file_failure(lib.path + ": " + composed.error().message);
   const Composition& c = composed->composition;
   if (Status valid = validate_composition(c, lib.frame_counts); !valid) {
@@ -253,7 +293,9 @@ Outcome<SynthReport> run_synth(const SynthOptions& o) {
                                      walked.stats,
                                      o.blend,
                                      o.example.value_or("")};
-  if (Status written = write_dance(o, lib, description); !written) {
+  if (Status written = write_dance(o, lib, description, timing ? &*timing : nullptr,
+                                   on_music ? &*on_music : nullptr);
+      !written) {
     return file_failure(written.error().message);
   }
   SynthReport report;
@@ -262,6 +304,11 @@ Outcome<SynthReport> run_synth(const SynthOptions& o) {
   report.frames = c.frame_count();
   report.long_replays = composed->stats.long_replays;
   report.graph_frames = walked.stats.frames_kept;
+  if (on_music) {
+    report.music_seconds = on_music->warp.at(on_music->baked.frame_count / 30.0);
+    report.music_cuts_off = on_music->stats.cuts_off_music;
+    report.music_bpm = timing->beats.grid.bpm;
+  }
   for (const TargetReach& t : composed->stats.targets) {
     if (!t.on_time()) report.late_targets.push_back(t.name);
   }
@@ -278,6 +325,12 @@ void print_synth(const SynthOptions& o, const SynthReport& r) {
               static_cast<long long>(r.frames), play_seconds(r.frames, 30.0),
               graph_method_name(o.params.method), policy_name(policy.kind),
               static_cast<unsigned long long>(policy.seed));
+  if (o.music) {
+    std::printf("on %s: %.2f BPM, %.2f s played, %lld of %zu cuts off the %s\n",
+                o.music->track.c_str(), r.music_bpm, r.music_seconds,
+                static_cast<long long>(r.music_cuts_off), r.transitions,
+                o.music->options.cut_on == CutOn::bars ? "bars" : "beats");
+  }
   for (const auto& [name, frame] : r.musts) {
     std::printf("must %s plays from %.2f s\n", name.c_str(), play_seconds(frame, 30.0));
   }

@@ -11,6 +11,7 @@
 
 #include "app/cli/command_steps.h"
 #include "app/cli/composition_output.h"
+#include "app/cli/synth_music.h"
 #include "core/graph/motion_graph.h"
 #include "core/io/plan_file.h"
 #include "core/synthesis/transition_blend.h"
@@ -44,6 +45,8 @@ struct SynthOptions {
   double units_per_metre = 1.0;
   /// The plan (--plan), with the command line's settings in place of its own.
   std::optional<PlanSpec> plan;
+  /// The track the dance is composed on (--music), with its options.
+  std::optional<MusicRequest> music;
 };
 
 /// The dance that was written.
@@ -62,6 +65,10 @@ struct SynthReport {
   std::vector<std::string> late_targets;
   /// The plan's must-appear clips and passages with the dance frame each begins at.
   std::vector<std::pair<std::string, int64_t>> musts;
+  /// On music: the tempo, the seconds the dance plays (warped) and the cuts off the beats.
+  double music_bpm = 0.0, music_seconds = 0.0;
+  /// On music: cuts that reached no beat (or bar).
+  int64_t music_cuts_off = 0;
 };
 
 /// Reads the arguments of `synth`; a failure is a usage error (exit 2).

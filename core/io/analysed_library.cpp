@@ -43,6 +43,7 @@ Result<AnalysedLibrary> open_analysed_library(const std::string& path,
   const std::vector<int64_t> source = mirror_sources(clips);
   std::vector<std::optional<Result<LoadedClip>>> loaded(clips.size());
   out.canonical.resize(clips.size());
+  out.maps.resize(clips.size());
   ThreadPool& pool = options.pool ? *options.pool : shared_thread_pool();
   pool.parallel_for(static_cast<int64_t>(clips.size()), [&](int64_t i, int) {
     if (!clips[i].mirror || source[i] < 0) loaded[i] = load_clip(clips[i].path, load);
@@ -52,7 +53,10 @@ Result<AnalysedLibrary> open_analysed_library(const std::string& path,
       const Result<LoadedClip>& from = *loaded[source[i] >= 0 ? source[i] : i];
       loaded[i] = from ? mirror_loaded_clip(*from) : Result<LoadedClip>(from.error());
     }
-    if (loaded[i]->ok()) out.canonical[i] = canonical_motion((*loaded[i])->clip, (*loaded[i])->map);
+    if (loaded[i]->ok()) {
+      out.canonical[i] = canonical_motion((*loaded[i])->clip, (*loaded[i])->map);
+      out.maps[i] = (*loaded[i])->map;
+    }
   });
   for (size_t i = 0; i < clips.size(); ++i) {
     Result<LoadedClip>& r = *loaded[i];

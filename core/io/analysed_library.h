@@ -13,6 +13,7 @@
 #include "core/jobs/thread_pool.h"
 #include "core/motion/canonical_motion.h"
 #include "core/motion/clip.h"
+#include "core/motion/joint_map.h"
 
 namespace ks {
 
@@ -37,6 +38,9 @@ struct AnalysedLibrary {
   std::vector<Clip> motions;
   /// Canonical joints of each clip (empty unless load_motions).
   std::vector<CanonicalMotion> canonical;
+  /// Joint map of each clip (empty unless load_motions): how a dance baked from them finds its
+  /// canonical joints.
+  std::vector<JointMap> maps;
 };
 
 /// Reads a cache, refuses it when stale, and reads its clips when asked. Errors name the file;
