@@ -16,6 +16,7 @@
 #include "app/cli/eval_plan.h"
 #include "app/cli/graph_options.h"
 #include "app/cli/synth_plan.h"
+#include "core/eval/beat_alignment.h"
 #include "core/eval/metrics.h"
 #include "core/jobs/thread_pool.h"
 #include "core/synthesis/transition_blend.h"
@@ -124,6 +125,7 @@ Outcome<EvalOptions> parse_eval_options(const Args& args) {
                  "--min-segment", "--plan", "--novelty-memory"});
   std::set<std::string> flags = {"--json"};
   add_compose_names(flags, valued);
+  add_music_names(valued);
   Result<ParsedArgs> parsed = read_args(args, flags, valued);
   if (!parsed) return usage_failure(kEvalName, parsed.error().message);
   const auto label_spec = parsed->get("--labels");
@@ -146,6 +148,13 @@ Outcome<EvalOptions> parse_eval_options(const Args& args) {
     if (Status s = read_eval_plan(*plan, *parsed, o); !s) return file_failure(s.error().message);
   }
   if (Status s = check_policy(o); !s) return usage_failure(kEvalName, s.error().message);
+  Result<std::optional<MusicRequest>> music = read_music_request(*parsed);
+  if (!music) return usage_failure(kEvalName, music.error().message);
+  o.music = std::move(*music);
+  if (o.music && parsed->get("--policy") && o.policy.kind != PolicyKind::compose) {
+    return usage_failure(kEvalName, "--music composes with --policy compose");
+  }
+  if (o.music && o.plan) return usage_failure(kEvalName, "give --music or --plan, not both");
   return o;
 }
 
@@ -200,6 +209,15 @@ Outcome<EvalReport> run_eval(const EvalOptions& o) {
   r.schedule = setup->schedule;
   r.example_frames = setup->example ? setup->example->frame_count : 0;
   if (o.plan) describe_plan(plan, r.labels, r);
+  if (o.music) {
+    PolicyOptions policy = o.policy;
+    policy.kind = PolicyKind::compose;
+    policy.guide = &setup->guide;
+    Result<EvalMusic> music = evaluate_music(*o.music, r.evaluation, lib, policy, o.runs, o.seed,
+                                             BlendOptions{static_cast<int>(o.blend)});
+    if (!music) return file_failure(music.error().message);
+    r.music = std::move(*music);
+  }
   return r;
 }
 
@@ -262,6 +280,20 @@ void print_eval(const EvalOptions& o, const EvalReport& r) {
   }
   if (!f.unused_distance_labels.empty()) {
     std::printf("distance labels matching no clip: %zu\n", f.unused_distance_labels.size());
+  }
+  if (r.music) {
+    const MusicTiming& t = r.music->timing;
+    std::printf(
+        "music %s: %.2f BPM, %zu beats, %.2f s; BAS (sigma %.2f s, 30 fps) of the "
+        "library's clips %.3f\n",
+        o.music->track.c_str(), t.beats.grid.bpm, t.section_beats.size(), t.seconds(),
+        kBeatAlignSigma, r.music->bas_library);
+    for (int m = 0; m < r.evaluation.method_count; ++m) {
+      const MusicMethodFigures& f = r.music->methods[static_cast<size_t>(m)];
+      std::printf("  %-8s BAS %.3f (unwarped %.3f), cuts on a beat %.1f %%\n",
+                  graph_method_name(kEvaluationMethods[m]), f.bas, f.bas_unwarped,
+                  100 * f.cuts_on_beat_share);
+    }
   }
   if (r.evaluation.method_count < static_cast<int>(kEvaluationMethods.size())) {
     std::printf("LMA MG* left out: it drops SPACE, the only weighted component\n");

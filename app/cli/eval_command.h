@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/cli/command_steps.h"
+#include "app/cli/eval_music.h"
 #include "core/eval/evaluation.h"
 #include "core/eval/style_rank.h"
 #include "core/graph/motion_graph.h"
@@ -51,6 +52,8 @@ struct EvalOptions {
   int64_t threads = 0;
   /// Print JSON instead of the table.
   bool json = false;
+  /// The track the runs on music are composed on (--music), with its options.
+  std::optional<MusicRequest> music;
 };
 
 /// One target of the plan's schedule, as the report names it.
@@ -102,6 +105,8 @@ struct EvalReport {
   std::array<std::optional<double>, 3> targets_on_time{};
   /// With --plan: why plan adherence is null, or empty when every method has one.
   std::string plan_note;
+  /// With --music: the figures on the music.
+  std::optional<EvalMusic> music;
 };
 
 /// Reads the arguments of `eval`; a failure is a usage error (exit 2).

@@ -236,6 +236,12 @@ std::string eval_json(const EvalOptions& o, const EvalReport& r) {
       add_plan_figures(r, k, j[graph_method_name(kEvaluationMethods[k])]);
     }
   }
+  if (r.music) {
+    j["music"] = eval_music_json(*o.music, *r.music);
+    for (int k = 0; k < ev.method_count; ++k) {
+      j[graph_method_name(kEvaluationMethods[k])]["music"] = method_music_json(*r.music, k);
+    }
+  }
   return one_line(j);
 }
 
