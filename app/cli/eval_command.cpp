@@ -213,8 +213,8 @@ Outcome<EvalReport> run_eval(const EvalOptions& o) {
     PolicyOptions policy = o.policy;
     policy.kind = PolicyKind::compose;
     policy.guide = &setup->guide;
-    Result<EvalMusic> music = evaluate_music(*o.music, r.evaluation, lib, policy, o.runs, o.seed,
-                                             BlendOptions{static_cast<int>(o.blend)});
+    Result<EvalMusic> music = evaluate_music(*o.music, r.evaluation, lib, o.params, policy, o.runs,
+                                             o.seed, BlendOptions{static_cast<int>(o.blend)});
     if (!music) return file_failure(music.error().message);
     r.music = std::move(*music);
   }

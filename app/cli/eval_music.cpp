@@ -2,15 +2,29 @@
 
 #include "core/eval/beat_alignment.h"
 #include "core/jobs/thread_pool.h"
+#include "core/synthesis/skeleton_groups.h"
 #include "core/workflow/music_scores.h"
 
 namespace ks::cli {
 
 Result<EvalMusic> evaluate_music(const MusicRequest& request, const Evaluation& ev,
-                                 const AnalysedLibrary& library, const PolicyOptions& policy,
-                                 int64_t runs, int64_t seed, const BlendOptions& blend) {
+                                 const AnalysedLibrary& library, const GraphParams& params,
+                                 const PolicyOptions& policy, int64_t runs, int64_t seed,
+                                 const BlendOptions& blend) {
   Result<MusicTiming> timing = open_music(request);
   if (!timing) return timing.error();
+  // Each method's graph as synth builds it: transitions only between clips of one skeleton, so
+  // every dance can be baked and played.
+  const std::vector<int32_t> groups = skeleton_groups(library.motions);
+  std::vector<MotionGraph> graphs;
+  for (int m = 0; m < ev.method_count; ++m) {
+    GraphParams p = params;
+    p.method = kEvaluationMethods[static_cast<size_t>(m)];
+    Result<MotionGraph> g =
+        build_motion_graph(library.analysis.candidates, library.frame_counts, p, groups);
+    if (!g) return Error{library.path + ": " + g.error().message};
+    graphs.push_back(std::move(*g));
+  }
   EvalMusic out;
   out.timing = std::move(*timing);
   Result<double> baseline = library_bas(library.canonical, out.timing);
@@ -22,14 +36,14 @@ Result<EvalMusic> evaluate_music(const MusicRequest& request, const Evaluation& 
   shared_thread_pool().parallel_for(items, [&](int64_t i, int) {
     PolicyOptions p = policy;
     p.seed = static_cast<uint64_t>(seed + i % runs);
-    const MotionGraph& graph = ev.methods[static_cast<size_t>(i / runs)].graph;
+    const MotionGraph& graph = graphs[static_cast<size_t>(i / runs)];
     Result<MusicDance> dance = compose_to_music(graph, library, p, out.timing, blend);
     scores[static_cast<size_t>(i)] =
         dance ? music_scores(*dance, out.timing, library) : Result<MusicScores>(dance.error());
   });
   for (int64_t i = 0; i < items; ++i) {
     const Result<MusicScores>& s = *scores[static_cast<size_t>(i)];
-    if (!s) return Error{library.path + ": " + s.error().message};
+    if (!s) return s.error();
     MusicMethodFigures& m = out.methods[static_cast<size_t>(i / runs)];
     m.bas += s->bas / static_cast<double>(runs);
     m.bas_unwarped += s->bas_unwarped / static_cast<double>(runs);

@@ -41,11 +41,13 @@ struct EvalMusic {
   std::array<MusicMethodFigures, 3> methods{};
 };
 
-/// Composes the runs on every method's graph of `ev` and scores them. `policy` must be compose
-/// with its guide set.
+/// Composes the runs on every method of `ev` (its graph at `params`, transitions only between
+/// clips of one skeleton, as synth walks it) and scores them. `policy` must be compose with its
+/// guide set.
 Result<EvalMusic> evaluate_music(const MusicRequest& request, const Evaluation& ev,
-                                 const AnalysedLibrary& library, const PolicyOptions& policy,
-                                 int64_t runs, int64_t seed, const BlendOptions& blend);
+                                 const AnalysedLibrary& library, const GraphParams& params,
+                                 const PolicyOptions& policy, int64_t runs, int64_t seed,
+                                 const BlendOptions& blend);
 
 /// The top-level "music" block: track, section, bpm, beats, seconds, sigma, fps, cut_on, warp.
 nlohmann::ordered_json eval_music_json(const MusicRequest& request, const EvalMusic& music);
