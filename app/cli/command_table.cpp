@@ -30,9 +30,11 @@ const Command kCommands[] = {
      "[--protocol product|paper] [--threads N] "
      "[--novelty W] [--style-weight W] [--cut-weight W] [--match-weight W] [--velocity-weight W] "
      "[--length-weight W] [--style-aware] [--horizon N] [--novelty-memory SECONDS] "
-     "[--example FILE.bvh [--example-labels SPEC|label@frame,...]] [--plan PLAN.json] [--json]",
+     "[--example FILE.bvh [--example-labels SPEC|label@frame,...]] [--plan PLAN.json] "
+     "[--music TRACK [--music-section A:B] [--cut-on beats|bars] [--warp W] [--rhythm-weight W] "
+     "[--bpm X] [--meter N] [--offset S]] [--json]",
      "the paper's evaluation, MG vs LMA MG vs LMA MG*; --plan runs a plan file (the command line "
-     "wins) and scores its plan_adherence",
+     "wins) and scores its plan_adherence; --music scores dances composed on a track (BAS)",
      eval_command},
     {"graph", "graph LIB.ksa [--tmg X] [--tlma X] [--weights b,e,s,p] [--json]",
      "MG, LMA MG and LMA MG* edges (transitions kept after pruning to the largest strongly "
@@ -46,8 +48,8 @@ const Command kCommands[] = {
      "[--length-weight W] [--style-aware] [--horizon N] [--novelty-memory SECONDS] "
      "[--tmg X] [--tlma X] [--weights b,e,s,p] [--blend K] [-o OUT.json|OUT.bvh|OUT.glb] "
      "[--no-mesh] [--units-per-metre U] [--project PROJECT.json] [--name NAME] [--plan PLAN.json] "
-     "[--music TRACK [--music-section A:B] [--cut-on beats|bars] [--warp W] [--bpm X] "
-     "[--meter N] [--offset S]]",
+     "[--music TRACK [--music-section A:B] [--cut-on beats|bars] [--warp W] [--rhythm-weight W] "
+     "[--bpm X] [--meter N] [--offset S]]",
      "compose a dance (at least one of -o and --project); a plan's seed, length, policy and blend "
      "apply where the command line gives none (the command line wins); with --music the dance "
      "lasts the track (or its section), cuts on its beats or bars, warped within ±W (0.15)",
