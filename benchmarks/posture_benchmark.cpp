@@ -230,6 +230,8 @@ void print_summary(const Options& o, ks::ThreadPool& pool, const Timings& timing
               static_cast<long long>(last.window_pairs), static_cast<long long>(s.tiles),
               static_cast<long long>(last.local_minima), o.min_posture, last.candidates.size());
   std::printf("D min %.6g m^2, D max %.6g m^2\n", last.distance_min, last.distance_max);
+  std::printf("tile kernels: %s (KS_ISA chooses another)\n",
+              std::string(ks::isa_name(s.isa)).c_str());
   int64_t cross = 0;
   for (size_t k = 0; k < last.candidates.size(); ++k) {
     cross += last.candidates.src_clip[k] != last.candidates.dst_clip[k] &&

@@ -15,6 +15,30 @@ ks_core_module(motion PUBLIC ks_base Eigen3::Eigen PRIVATE nlohmann_json::nlohma
 # Beside motion on its layer: decoding and beats need only base; libsndfile and aubio stay inside.
 ks_core_module(audio PUBLIC ks_base PRIVATE PkgConfig::SNDFILE PkgConfig::AUBIO)
 ks_core_module(analysis PUBLIC ks_motion ks_jobs)
+# The dispatched kernels (core/base/cpu_isa.h): each instruction set's translation unit gets its
+# own -march, after any KS_NATIVE one, and stays out of unity batches so its flags reach no other
+# code. No multiply-add contraction: outside Eigen's GEMMs every level rounds as the baseline
+# does. GCC 12's AVX-512 intrinsic headers, inlined through Eigen, trip -Wmaybe-uninitialized.
+function(ks_isa_sources)
+  foreach(source ${ARGN})
+    get_filename_component(stem ${source} NAME_WE)
+    if(stem MATCHES "_baseline$")
+      set(flags -march=x86-64 -mtune=generic)
+    elseif(stem MATCHES "_avx2$")
+      set(flags -march=x86-64-v3 -mtune=generic)
+    elseif(stem MATCHES "_avx512$")
+      set(flags -march=x86-64-v4 -mtune=generic -mprefer-vector-width=512 -Wno-maybe-uninitialized)
+    else()
+      message(FATAL_ERROR "ks_isa_sources: ${source} names no instruction set")
+    endif()
+    list(APPEND flags -ffp-contract=off)
+    set_source_files_properties(${source} PROPERTIES COMPILE_OPTIONS "${flags}"
+                                SKIP_UNITY_BUILD_INCLUSION ON)
+  endforeach()
+endfunction()
+ks_isa_sources(analysis/posture_kernels_baseline.cpp analysis/posture_kernels_avx2.cpp
+               analysis/posture_kernels_avx512.cpp graph/graph_kernels_baseline.cpp
+               graph/graph_kernels_avx2.cpp graph/graph_kernels_avx512.cpp)
 ks_core_module(graph PUBLIC ks_analysis)
 ks_core_module(synthesis PUBLIC ks_graph)
 ks_core_module(eval PUBLIC ks_synthesis)

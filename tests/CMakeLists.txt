@@ -50,6 +50,14 @@ foreach(check check_layers check_sizes check_test_names)
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/${check}_test.py)
 endforeach()
 
+# The dispatched kernels' objects define only symbols of their own instruction set.
+add_test(NAME check_isa_symbols
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_isa_symbols.py
+                 "$<TARGET_OBJECTS:ks_analysis>" "$<TARGET_OBJECTS:ks_graph>"
+         COMMAND_EXPAND_LISTS)
+add_test(NAME check_isa_symbols_self_test
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_isa_symbols_test.py)
+
 if(KS_BUILD_APP)
   ks_test_suite(render render kinesphere_render)
   ks_test_suite(ui ui kinesphere_ui)

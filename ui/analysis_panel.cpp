@@ -174,6 +174,11 @@ void summary(const CachedAnalysis& result, const AnalysisTimings* timings) {
     hover_tip(
         "How long this analysis took. It is saved, so next time this library opens without "
         "waiting.");
+    const std::string isa(isa_name(timings->posture_isa));
+    ImGui::TextDisabled("Posture kernels: %s", isa.c_str());
+    hover_tip(
+        "Which of the processor's instruction sets the posture comparison used: the fastest "
+        "this computer has (avx512, then avx2, then baseline), unless KS_ISA names another.");
   } else {
     ImGui::TextUnformatted("Loaded the saved analysis");
     hover_tip(

@@ -63,6 +63,7 @@ std::string analyze_json(const AnalyzeOptions& o, const AnalyzeReport& r) {
       {"window_pairs", a.window_pairs},
       {"distance_min", a.distance_min},
       {"distance_max", a.distance_max},
+      {"kernels", {{"posture", isa_name(ps.isa)}}},
       {"gemm_gflops_per_thread",
        ps.gemm_thread_seconds > 0 ? ps.gemm_flops / ps.gemm_thread_seconds * 1e-9 : 0.0},
       {"skipped_or_warnings", a.warnings.size()},

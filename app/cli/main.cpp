@@ -5,10 +5,15 @@
 
 #include "app/cli/command_table.h"
 #include "core/base/atomic_file.h"
+#include "core/base/cpu_isa.h"
 
 int main(int argc, char** argv) {
   using ks::cli::print_usage;
   ks::report_file_size_limit_as_error();  // a save past `ulimit -f` fails with a message
+  if (ks::Status isa = ks::check_isa_environment(); !isa) {
+    std::fprintf(stderr, "kinesphere-cli: %s\n", isa.error().message.c_str());
+    return 2;
+  }
   if (argc < 2) {
     print_usage(stderr);
     return 2;

@@ -6,9 +6,14 @@
 #include "app/desktop/app.h"
 #include "app/desktop/desktop_options.h"
 #include "core/base/atomic_file.h"
+#include "core/base/cpu_isa.h"
 
 int main(int argc, char** argv) {
   ks::report_file_size_limit_as_error();  // a save past `ulimit -f` fails with a message
+  if (ks::Status isa = ks::check_isa_environment(); !isa) {
+    std::fprintf(stderr, "kinesphere: %s\n", isa.error().message.c_str());
+    return 2;
+  }
   const auto options = ks::desktop::parse_options(argc, argv);
   if (!options) {
     std::fprintf(stderr, "kinesphere: %s\n%s", options.error().message.c_str(),

@@ -127,6 +127,7 @@ Status analyze_library_posture(const LibraryAnalysisOptions& options, ThreadPool
   out.distance_max = p->distance_max;
   out.window_pairs = p->window_pairs;
   out.posture_stats = p->stats;
+  out.seconds.posture_isa = p->stats.isa;
   out.seconds.posture = seconds_since(posture_start);
   return Ok{};
 }

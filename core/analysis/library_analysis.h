@@ -70,6 +70,8 @@ struct AnalysisTimings {
   double lma = 0.0;
   /// Everything.
   double total = 0.0;
+  /// Instruction set the posture kernels ran with (core/base/cpu_isa.h).
+  Isa posture_isa = Isa::baseline;
 };
 
 /// The result of analysing a library.

@@ -1,6 +1,5 @@
 #include "core/analysis/posture_tile_kernel.h"
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -14,7 +13,6 @@ namespace ks::posture_detail {
 
 namespace {
 
-using RowMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kHalf = kWindowHalfWidth;
 
@@ -32,9 +30,11 @@ double wrap_angle(double a) {
 // The tile of a row block and a column block (the row block first in anchor order).
 class TileKernel {
  public:
-  TileKernel(const PostureLibrary& lib, const PostureBlock& rows, const PostureBlock& cols,
-             bool diagonal, bool keep_every_pair, TileScratch& scratch, TileOutput& out)
-      : lib_(lib),
+  TileKernel(const PostureKernels& kernels, const PostureLibrary& lib, const PostureBlock& rows,
+             const PostureBlock& cols, bool diagonal, bool keep_every_pair, TileScratch& scratch,
+             TileOutput& out)
+      : k_(kernels),
+        lib_(lib),
         rows_(rows),
         cols_(cols),
         diagonal_(diagonal),
@@ -92,16 +92,8 @@ class TileKernel {
     col_frames_ = cols_.frame_end - cols_.frame_begin;
     ensure_size(scratch_.g12, static_cast<size_t>(row_frames_ * 2 * col_frames_));
     ensure_size(scratch_.g3, static_cast<size_t>(row_frames_ * col_frames_));
-    Eigen::Map<RowMatrixF> g12(scratch_.g12.data(), row_frames_, 2 * col_frames_);
-    Eigen::Map<RowMatrixF> g3(scratch_.g3.data(), row_frames_, col_frames_);
-    const Eigen::Map<const Eigen::MatrixXf> row_coords(rows_.coords.data(), row_frames_,
-                                                       3 * kRoleCount);
-    const Eigen::Map<const Eigen::MatrixXf> col_coords(cols_.coords.data(), col_frames_,
-                                                       3 * kRoleCount);
-    const Eigen::Map<const Eigen::MatrixXf> col_partners(cols_.partners.data(), 2 * col_frames_,
-                                                         2 * kRoleCount);
-    g12.noalias() = row_coords.leftCols(2 * kRoleCount) * col_partners.transpose();
-    g3.noalias() = row_coords.rightCols(kRoleCount) * col_coords.rightCols(kRoleCount).transpose();
+    k_.products(rows_.coords.data(), row_frames_, cols_.coords.data(), cols_.partners.data(),
+                col_frames_, scratch_.g12.data(), scratch_.g3.data());
     out_.gemm_seconds += seconds_since(t0);
   }
 
@@ -132,20 +124,8 @@ class TileKernel {
 
   // Window sums of row `a` straight from the products (35 terms per diagonal).
   void first_row_sums(int64_t a, double* const out[3]) {
-    for (int i = 0; i < 3; ++i) std::fill(out[i], out[i] + col_valid_count_, 0.0);
-    const int64_t ir = a - rows_.frame_begin;
-    for (int k = -kHalf; k <= kHalf; ++k) {
-      const float* p12 = scratch_.g12.data() + (ir + k) * 2 * col_frames_ + col_packed_offset_ + k;
-      const float* p3 = scratch_.g3.data() + (ir + k) * col_frames_ + col_packed_offset_ + k;
-      double* s1 = out[0];
-      double* s2 = out[1];
-      double* s3 = out[2];
-      for (int64_t v = 0; v < col_valid_count_; ++v) {
-        s1[v] += p12[v];
-        s2[v] += p12[col_frames_ + v];
-        s3[v] += p3[v];
-      }
-    }
+    k_.first_row_sums(scratch_.g12.data(), scratch_.g3.data(), a - rows_.frame_begin,
+                      col_packed_offset_, col_frames_, col_valid_count_, out[0], out[1], out[2]);
   }
 
   // Window sums and D of row `a` from the sums of row a − 1: each diagonal gains the product
@@ -171,58 +151,23 @@ class TileKernel {
         scratch_.g3.data() + (ir + kHalf) * col_frames_ + col_packed_offset_ + kHalf;
     const float* minus3 =
         scratch_.g3.data() + (ir - kHalf - 1) * col_frames_ + col_packed_offset_ - kHalf - 1;
-    const RowTerms row = row_terms(a);
+    const KernelRow row = row_terms(a);
     double* d = ring_row + ring_offset_;
-    d[0] = cell_distance(d1, d2, d3, scratch_.col_sx[0], scratch_.col_sz[0], scratch_.col_spread[0],
-                         row);
-    slide_and_measure(old_sums[0], old_sums[1], old_sums[2], plus12, minus12, plus12 + col_frames_,
-                      minus12 + col_frames_, plus3, minus3, out[0], out[1], out[2],
-                      scratch_.col_sx.data(), scratch_.col_sz.data(), scratch_.col_spread.data(),
-                      row, d, col_valid_count_);
+    k_.distance_row(&d1, &d2, &d3, columns(), row, d, 1);
+    k_.slide_and_measure(old_sums[0], old_sums[1], old_sums[2], plus12, minus12,
+                         plus12 + col_frames_, minus12 + col_frames_, plus3, minus3, out[0], out[1],
+                         out[2], columns(), row, d, col_valid_count_);
     mask_band(a, d);
   }
 
-  // What D needs of the row anchor: its window mean (block coordinates) and spread.
-  struct RowTerms {
-    double mean_x, mean_z, spread;
-  };
-
-  RowTerms row_terms(int64_t a) const {
-    return RowTerms{rows_.sum_x[a - rows_.frame_begin] / kWindowPoints,
-                    rows_.sum_z[a - rows_.frame_begin] / kWindowPoints, lib_.spread[a]};
+  KernelRow row_terms(int64_t a) const {
+    return KernelRow{rows_.sum_x[a - rows_.frame_begin] / kWindowPoints,
+                     rows_.sum_z[a - rows_.frame_begin] / kWindowPoints, lib_.spread[a]};
   }
 
-  // The closed form of LMA_SPEC §9.2 from the window sums: s1 = Σ xx′+zz′, s2 = Σ xz′−zx′,
-  // s3 = Σ yy′, and the column window's sums of x and z and spread. An anchor without a window
-  // has spread +inf, which makes D +inf.
-  static double cell_distance(double s1, double s2, double s3, double bx, double bz, double bs,
-                              const RowTerms& row) {
-    const double beta = s1 - (row.mean_x * bx + row.mean_z * bz);
-    const double alpha = s2 - (row.mean_x * bz - bx * row.mean_z);
-    const double dist = row.spread + bs - 2.0 * s3 - 2.0 * std::sqrt(alpha * alpha + beta * beta);
-    return std::max(dist, 0.0);
-  }
-
-  // For v ≥ 1: n·[v] = o·[v − 1] + plus·[v] − minus·[v] (one step down every diagonal) for the
-  // three sums, and d[v] from the new sums.
-  static void slide_and_measure(const double* __restrict o1, const double* __restrict o2,
-                                const double* __restrict o3, const float* __restrict p1,
-                                const float* __restrict m1, const float* __restrict p2,
-                                const float* __restrict m2, const float* __restrict p3,
-                                const float* __restrict m3, double* __restrict n1,
-                                double* __restrict n2, double* __restrict n3,
-                                const double* __restrict bx, const double* __restrict bz,
-                                const double* __restrict bs, const RowTerms row,
-                                double* __restrict d, int64_t count) {
-    for (int64_t v = 1; v < count; ++v) {
-      const double s1 = o1[v - 1] + static_cast<double>(p1[v]) - static_cast<double>(m1[v]);
-      const double s2 = o2[v - 1] + static_cast<double>(p2[v]) - static_cast<double>(m2[v]);
-      const double s3 = o3[v - 1] + static_cast<double>(p3[v]) - static_cast<double>(m3[v]);
-      n1[v] = s1;
-      n2[v] = s2;
-      n3[v] = s3;
-      d[v] = cell_distance(s1, s2, s3, bx[v], bz[v], bs[v], row);
-    }
+  KernelColumns columns() const {
+    return KernelColumns{scratch_.col_sx.data(), scratch_.col_sz.data(),
+                         scratch_.col_spread.data()};
   }
 
   // Same-clip band: D = +inf for |a − b| < 35. Other clips' anchors within 34 frames of a valid
@@ -233,45 +178,10 @@ class TileKernel {
     for (int64_t b = band0; b < band1; ++b) d[b - col_valid_begin_] = kInf;
   }
 
-  // lo = min(lo, x[·]) and hi = max(hi, finite x[·]) in eight lanes, so that it vectorises
-  // without reassociating floating-point min/max (which the compiler will not do on its own).
-  static void reduce_min_max(const double* __restrict x, int64_t n, double& lo, double& hi) {
-    double l[8], h[8];
-    for (int k = 0; k < 8; ++k) {
-      l[k] = lo;
-      h[k] = hi;
-    }
-    int64_t t = 0;
-    for (; t + 8 <= n; t += 8) {
-      for (int k = 0; k < 8; ++k) {
-        const double c = x[t + k];
-        l[k] = c < l[k] ? c : l[k];
-        h[k] = (c < kInf && c > h[k]) ? c : h[k];
-      }
-    }
-    for (; t < n; ++t) {
-      const double c = x[t];
-      l[0] = c < l[0] ? c : l[0];
-      h[0] = (c < kInf && c > h[0]) ? c : h[0];
-    }
-    for (int k = 0; k < 8; ++k) {
-      lo = std::min(lo, l[k]);
-      hi = std::max(hi, h[k]);
-    }
-  }
-
   // D of the first row from its window sums.
   void distance_row(int64_t a, double* const sums[3], double* ring_row) {
-    double* __restrict d = ring_row + ring_offset_;
-    const RowTerms row = row_terms(a);
-    const double* __restrict s1 = sums[0];
-    const double* __restrict s2 = sums[1];
-    const double* __restrict s3 = sums[2];
-    const double* __restrict bx = scratch_.col_sx.data();
-    const double* __restrict bz = scratch_.col_sz.data();
-    const double* __restrict bs = scratch_.col_spread.data();
-    for (int64_t v = 0; v < col_valid_count_; ++v)
-      d[v] = cell_distance(s1[v], s2[v], s3[v], bx[v], bz[v], bs[v], row);
+    double* d = ring_row + ring_offset_;
+    k_.distance_row(sums[0], sums[1], sums[2], columns(), row_terms(a), d, col_valid_count_);
     mask_band(a, d);
   }
 
@@ -286,21 +196,11 @@ class TileKernel {
     const int64_t w0 = b0 - (col_begin_ - 1);
     const int64_t n = b1 - b0;
     int64_t* __restrict maybe = scratch_.maybe.data();
-    int64_t finite = 0;
     // Vectorised pass: a cell can only be a minimum if it is not above its smallest neighbour;
     // the exact raster-order test runs on those few cells only.
-    for (int64_t t = 0; t < n; ++t) {
-      const int64_t w = w0 + t;
-      const double c = mid[w];
-      const double m =
-          std::min(std::min(std::min(up[w - 1], up[w]), std::min(up[w + 1], mid[w - 1])),
-                   std::min(std::min(mid[w + 1], down[w - 1]), std::min(down[w], down[w + 1])));
-      const int64_t is_finite = c < kInf;
-      maybe[t] = (c <= m) & is_finite;
-      finite += is_finite;
-    }
+    const int64_t finite = k_.minimum_mask(up, mid, down, w0, n, maybe);
     out_.pairs += finite;
-    reduce_min_max(mid + w0, n, out_.distance_min, out_.distance_max);
+    k_.reduce_min_max(mid + w0, n, &out_.distance_min, &out_.distance_max);
     if (keep_all_) {
       for (int64_t t = 0; t < n; ++t) {
         if (mid[w0 + t] < kInf)
@@ -374,6 +274,7 @@ class TileKernel {
     }
   }
 
+  const PostureKernels& k_;
   const PostureLibrary& lib_;
   const PostureBlock& rows_;
   const PostureBlock& cols_;
@@ -394,9 +295,10 @@ class TileKernel {
 
 }  // namespace
 
-void run_tile(const PostureLibrary& lib, const PostureBlock& rows, const PostureBlock& cols,
-              bool diagonal, bool keep_every_pair, TileScratch& scratch, TileOutput& out) {
-  TileKernel(lib, rows, cols, diagonal, keep_every_pair, scratch, out).run();
+void run_tile(const PostureKernels& kernels, const PostureLibrary& lib, const PostureBlock& rows,
+              const PostureBlock& cols, bool diagonal, bool keep_every_pair, TileScratch& scratch,
+              TileOutput& out) {
+  TileKernel(kernels, lib, rows, cols, diagonal, keep_every_pair, scratch, out).run();
 }
 
 }  // namespace ks::posture_detail

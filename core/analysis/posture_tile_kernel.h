@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/analysis/posture_blocks.h"
+#include "core/analysis/posture_kernels.h"
 
 namespace ks::posture_detail {
 
@@ -77,8 +78,9 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 /// Computes the tile of row block `rows` and column block `cols` (rows at or before cols in
-/// anchor order; `diagonal` when they are the same block) into `out`.
-void run_tile(const PostureLibrary& lib, const PostureBlock& rows, const PostureBlock& cols,
-              bool diagonal, bool keep_every_pair, TileScratch& scratch, TileOutput& out);
+/// anchor order; `diagonal` when they are the same block) into `out`, with `kernels`' loops.
+void run_tile(const PostureKernels& kernels, const PostureLibrary& lib, const PostureBlock& rows,
+              const PostureBlock& cols, bool diagonal, bool keep_every_pair, TileScratch& scratch,
+              TileOutput& out);
 
 }  // namespace ks::posture_detail

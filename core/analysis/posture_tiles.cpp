@@ -32,7 +32,9 @@ PostureAnalysis cancelled_analysis() {
 
 // Runs every tile on the pool, each into its own output. False when cancelled.
 bool run_tiles(const PostureLibrary& lib, const std::vector<TileBlocks>& tiles,
-               const PostureOptions& options, ThreadPool& pool, std::vector<TileOutput>& outputs) {
+               const PostureOptions& options, Isa isa, ThreadPool& pool,
+               std::vector<TileOutput>& outputs) {
+  const posture_detail::PostureKernels& kernels = posture_detail::posture_kernels(isa);
   std::vector<posture_detail::TileScratch> scratch(static_cast<size_t>(pool.thread_count()));
   return pool.parallel_for(
       static_cast<int64_t>(tiles.size()),
@@ -40,7 +42,7 @@ bool run_tiles(const PostureLibrary& lib, const std::vector<TileBlocks>& tiles,
         const auto tile_t0 = std::chrono::steady_clock::now();
         const auto [bi, bj] = tiles[static_cast<size_t>(item)];
         TileOutput& out = outputs[static_cast<size_t>(item)];
-        posture_detail::run_tile(lib, lib.blocks[bi], lib.blocks[bj], bi == bj,
+        posture_detail::run_tile(kernels, lib, lib.blocks[bi], lib.blocks[bj], bi == bj,
                                  options.keep_every_pair, scratch[static_cast<size_t>(worker)],
                                  out);
         out.tile_seconds = posture_detail::seconds_since(tile_t0);
@@ -61,6 +63,10 @@ Status validate_posture_input(std::span<const CanonicalMotion> clips,
     return Error{"posture analysis: tile size must be in [16, 4096] anchors, got " +
                  std::to_string(options.tile_anchors)};
   }
+  if (options.isa && !cpu_supports(*options.isa)) {
+    return Error{"posture analysis: this CPU cannot run the " +
+                 std::string(isa_name(*options.isa)) + " kernels"};
+  }
   int64_t frames = 0;
   for (size_t c = 0; c < clips.size(); ++c) {
     if (Status s = validate_posture_motion(clips[c], "clip " + std::to_string(c)); !s) return s;
@@ -78,6 +84,7 @@ Result<PostureAnalysis> analyze_posture(std::span<const CanonicalMotion> clips,
   if (Status s = validate_posture_input(clips, options); !s) return s.error();
   if (cancel_requested(options.cancel)) return cancelled_analysis();
   PostureAnalysis result;
+  result.stats.isa = options.isa.value_or(default_isa());
 
   auto t0 = std::chrono::steady_clock::now();
   const PostureLibrary lib = posture_detail::prepare_posture_library(clips, options.tile_anchors);
@@ -89,7 +96,7 @@ Result<PostureAnalysis> analyze_posture(std::span<const CanonicalMotion> clips,
   ThreadPool& pool = options.pool != nullptr ? *options.pool : shared_thread_pool();
   std::vector<TileOutput> outputs(tiles.size());
   t0 = std::chrono::steady_clock::now();
-  const bool complete = run_tiles(lib, tiles, options, pool, outputs);
+  const bool complete = run_tiles(lib, tiles, options, result.stats.isa, pool, outputs);
   result.stats.tiles_seconds = seconds_since(t0);
   if (!complete) return cancelled_analysis();
 

@@ -14,9 +14,11 @@
 // results are merged in tile order, so nothing depends on the thread count.
 
 #include <cstdint>
+#include <optional>
 #include <span>
 
 #include "core/analysis/candidates.h"
+#include "core/base/cpu_isa.h"
 #include "core/base/result.h"
 #include "core/jobs/progress.h"
 #include "core/jobs/thread_pool.h"
@@ -42,6 +44,9 @@ struct PostureOptions {
   StageProgress* progress = nullptr;
   /// Checked between tiles; when set, the analysis stops and returns a cancelled result.
   const CancelFlag* cancel = nullptr;
+  /// Instruction set of the tile kernels; nullopt means default_isa() (the best this CPU runs,
+  /// or KS_ISA). A level the CPU cannot run is refused.
+  std::optional<Isa> isa;
 };
 
 /// Counters and timings of one run, for reports and benchmarks.
@@ -60,6 +65,8 @@ struct PostureStats {
   double tiles_seconds = 0.0;
   /// Wall seconds of the merge (floor, sort, table).
   double merge_seconds = 0.0;
+  /// Instruction set the tile kernels ran with.
+  Isa isa = Isa::baseline;
 };
 
 /// Result of the library posture analysis.

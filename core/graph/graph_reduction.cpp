@@ -3,10 +3,9 @@
 // set_library found it can ever keep.
 
 #include <algorithm>
-#include <bit>
-#include <cstring>
 #include <limits>
 
+#include "core/graph/graph_kernels.h"
 #include "core/graph/motion_graph.h"
 
 namespace ks {
@@ -123,25 +122,8 @@ void MotionGraphBuilder::reduce_lma_chunk(int64_t item, const uint8_t* pass) {
   ch.passing_next.resize(static_cast<size_t>(ch.playable));
   int32_t* passing = ch.passing.data();
   int32_t* passing_next = ch.passing_next.data();
-  const int32_t* next_node = lib.next_node.data();
-  size_t count = 0;
-  int32_t k = r0;
-  for (; k + 8 <= r1; k += 8) {
-    // Eight pass bytes (0 or 1) as one word: one set bit per passing entry, entry k + i at
-    // bit 8i on a little-endian machine.
-    uint64_t word;
-    std::memcpy(&word, pass + k, 8);
-    for (; word != 0; word &= word - 1) {
-      const int32_t q = k + std::countr_zero(word) / 8;
-      passing[count] = q;
-      passing_next[count++] = next_node[q];
-    }
-  }
-  for (; k < r1; ++k) {
-    if (!pass[k]) continue;
-    passing[count] = k;
-    passing_next[count++] = next_node[k];
-  }
+  const size_t count = static_cast<size_t>(graph_detail::graph_kernels(isa_).compact_passing(
+      pass, lib.next_node.data(), r0, r1, passing, passing_next));
   ch.earliest.resize(clips);
   int32_t* earliest = ch.earliest.data();
   const int32_t* node_clip = lib.node_clip.data();

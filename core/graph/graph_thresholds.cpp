@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "core/graph/graph_kernels.h"
 #include "core/graph/motion_graph.h"
 
 namespace ks {
@@ -17,53 +18,6 @@ void normalised_weights(const GraphParams& p, float key[5]) {
   const double sum = w[0] + w[1] + w[2] + w[3];
   for (int c = 0; c < kStyleComponentCount; ++c) key[c] = static_cast<float>(w[c] / sum);
   key[4] = 1.0f;
-}
-
-// pass[k] = P ≥ T_MG (and S ≥ T_LMA when `style` is given) for playable entries r0 … r1 − 1,
-// 0 otherwise. Returns the passing count; passing entries with nowhere to continue are added
-// to `unplayable`. A function of its own, with unaliased pointers, so the loops vectorise.
-int64_t apply_thresholds(const float* __restrict posture, const float* __restrict style, float t_mg,
-                         float t_lma, const uint8_t* __restrict playable, int32_t r0, int32_t r1,
-                         uint8_t* __restrict pass, int64_t& unplayable) {
-  int64_t kept_count = 0, dropped = 0;
-  if (style) {
-    for (int32_t k = r0; k < r1; ++k) {
-      const uint8_t raw = (posture[k] >= t_mg) & (style[k] >= t_lma);
-      const uint8_t kept = raw & playable[k];
-      dropped += raw ^ kept;
-      pass[k] = kept;
-      kept_count += kept;
-    }
-  } else {
-    for (int32_t k = r0; k < r1; ++k) {
-      const uint8_t raw = posture[k] >= t_mg;
-      const uint8_t kept = raw & playable[k];
-      dropped += raw ^ kept;
-      pass[k] = kept;
-      kept_count += kept;
-    }
-  }
-  unplayable += dropped;
-  return kept_count;
-}
-
-// S per entry r0 … r1 − 1 in one pass over the four columns. Components with weight 0 add 0
-// rather than their product, so a NaN there (e.g. SPACE in the 27-feature ablation) does not
-// make S NaN; a NaN in a used component does, and such an entry never passes T_LMA.
-void weigh_style(const GraphLibrary& lib, const float key[5], int32_t r0, int32_t r1,
-                 float* style) {
-  const float w0 = key[0], w1 = key[1], w2 = key[2], w3 = key[3];
-  const bool u0 = w0 != 0.0f, u1 = w1 != 0.0f, u2 = w2 != 0.0f, u3 = w3 != 0.0f;
-  const float *x0 = lib.s_body.data(), *x1 = lib.s_effort.data();
-  const float *x2 = lib.s_shape.data(), *x3 = lib.s_space.data();
-  for (int32_t k = r0; k < r1; ++k) {
-    float sum = 0.0f;
-    sum += u0 ? w0 * x0[k] : 0.0f;
-    sum += u1 ? w1 * x1[k] : 0.0f;
-    sum += u2 ? w2 * x2[k] : 0.0f;
-    sum += u3 ? w3 * x3[k] : 0.0f;
-    style[k] = sum;
-  }
 }
 
 }  // namespace
@@ -98,19 +52,23 @@ MotionGraphBuilder::RebuildPass MotionGraphBuilder::prepare_pass(const GraphPara
 
 void MotionGraphBuilder::threshold_chunk(int64_t item, const RebuildPass& rebuild) {
   const GraphLibrary& lib = *library_;
+  const graph_detail::GraphKernels& kernels = graph_detail::graph_kernels(isa_);
   Chunk& ch = chunks_[item];
   const int32_t c0 = chunk_clip_begin_[item], c1 = chunk_clip_begin_[item + 1];
   const int32_t r0 = lib.row_begin[lib.clip_node_begin[c0]];
   const int32_t r1 = lib.row_begin[lib.clip_node_begin[c1]];
   // S is recomputed only when the normalised weights change.
   float* style = style_.data();
-  if (rebuild.restyle) weigh_style(lib, rebuild.key, r0, r1, style);
+  if (rebuild.restyle) {
+    kernels.weigh_style(lib.s_body.data(), lib.s_effort.data(), lib.s_shape.data(),
+                        lib.s_space.data(), rebuild.key, r0, r1, style);
+  }
   // Thresholds in float (the table's precision, so a stored 0.9f passes T = 0.9). Passing
   // entries with nowhere to continue are counted, then dropped.
   int64_t unplayable = 0;
-  ch.playable = apply_thresholds(lib.posture.data(), rebuild.lma ? style : nullptr, rebuild.t_mg,
-                                 rebuild.lma ? rebuild.t_lma : 0.0f, playable_.data(), r0, r1,
-                                 rebuild.pass, unplayable);
+  ch.playable = kernels.apply_thresholds(lib.posture.data(), rebuild.lma ? style : nullptr,
+                                         rebuild.t_mg, rebuild.lma ? rebuild.t_lma : 0.0f,
+                                         playable_.data(), r0, r1, rebuild.pass, &unplayable);
   ch.unplayable = unplayable;
 }
 

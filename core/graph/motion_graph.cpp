@@ -88,6 +88,12 @@ int32_t MotionGraph::node(int32_t clip, int32_t frame) const {
   return library->clip_node_begin[clip] + local;
 }
 
+bool MotionGraphBuilder::set_isa(Isa isa) {
+  if (!cpu_supports(isa)) return false;
+  isa_ = isa;
+  return true;
+}
+
 Status MotionGraphBuilder::build(const GraphParams& params, MotionGraph& out) {
   if (!library_) return Error{"graph: no library to build from"};
   if (Status s = validate_graph_params(params); !s) return s;

@@ -26,6 +26,7 @@
 #include "core/analysis/candidates.h"
 #include "core/analysis/posture_distance.h"
 #include "core/analysis/style_options.h"
+#include "core/base/cpu_isa.h"
 #include "core/base/result.h"
 #include "core/graph/strongly_connected.h"
 #include "core/jobs/thread_pool.h"
@@ -68,8 +69,8 @@ struct GraphParams {
 StyleWeights used_style_weights(const GraphParams& params);
 
 /// Checks that the parameters can be stored: thresholds finite and in [0, 1], weights finite,
-/// non-negative and with a finite sum, a known method. All weights at 0 is a valid setting to keep (a project
-/// saves it); only building an LMA graph from it fails.
+/// non-negative and with a finite sum, a known method. All weights at 0 is a valid setting to keep
+/// (a project saves it); only building an LMA graph from it fails.
 Status validate_graph_ranges(const GraphParams& params);
 
 /// Checks that a graph can be built from the parameters: validate_graph_ranges, and for the LMA
@@ -227,6 +228,12 @@ class MotionGraphBuilder {
   bool has_library() const { return library_ != nullptr; }
   /// Rebuilds `out` for `params`. Fails on invalid parameters or without a library.
   Status build(const GraphParams& params, MotionGraph& out);
+  /// Runs the rebuild's threshold and compaction loops with the kernels of `isa` instead of
+  /// default_isa() (for tests and benchmarks); the graph is the same. False, and no change, when
+  /// this CPU cannot run them.
+  bool set_isa(Isa isa);
+  /// The instruction set of the rebuild's kernels.
+  Isa isa() const { return isa_; }
 
  private:
   // What one chunk of clips found in steps 1 and 2 of build().
@@ -282,6 +289,7 @@ class MotionGraphBuilder {
                    MotionGraph& out) const;
 
   ThreadPool* pool_ = nullptr;
+  Isa isa_ = default_isa();
   std::shared_ptr<GraphLibrary> library_;
   std::vector<int32_t> chunk_clip_begin_;
   std::vector<Chunk> chunks_;

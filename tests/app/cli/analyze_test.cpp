@@ -4,9 +4,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "core/base/cpu_isa.h"
 #include "tests/test_support.h"
 
 using namespace ks;
@@ -87,4 +90,25 @@ TEST_CASE("analyze reads the library with --up and --joint-map, the candidates f
   CHECK(r.exit_code == 1);
   CHECK(r.err.find("NoSuchJoint") != std::string::npos);
   for (const std::string& f : {ksa, map, plain_csv, mapped_csv}) std::filesystem::remove(f);
+}
+
+TEST_CASE("analyze --json names the posture kernels that ran, and KS_ISA chooses or is refused") {
+  KS_REQUIRE_CMU();
+  const std::string clip = test::cmu_bvh("01_01.bvh");
+  const std::string ksa = test::temp_path("isa.ksa");
+  std::vector<std::string> best = {KS_CLI, "analyze", clip, "-o", ksa, "--json", "--no-style"};
+  test::CommandResult r = test::run_program(best);
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  CHECK(nlohmann::json::parse(r.out)["kernels"]["posture"] == isa_name(best_supported_isa()));
+  std::vector<std::string> forced = best;
+  forced.insert(forced.begin(), {"env", "KS_ISA=baseline"});
+  r = test::run_program(forced);
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  CHECK(nlohmann::json::parse(r.out)["kernels"]["posture"] == "baseline");
+  forced[1] = "KS_ISA=sse9";
+  r = test::run_program(forced);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err ==
+        "kinesphere-cli: KS_ISA=sse9: unknown instruction set (baseline, avx2 or avx512)\n");
+  std::filesystem::remove(ksa);
 }

@@ -406,3 +406,43 @@ TEST_CASE("tiled results equal the brute force on real clips") {
   check_every_pair(r, ref);
   check_minima(r, ref);
 }
+
+TEST_CASE("every instruction set's tile kernels equal the brute force and the baseline path") {
+  // The baseline path is run explicitly, so a baseline kernel replaced by another level's copy
+  // at link time would show here on a CPU without that level (and in check_isa_symbols).
+  std::vector<CanonicalMotion> clips = random_library();
+  clips.push_back(ks::test::synthetic_motion(7, 260, 0.015));
+  const Reference ref = brute_force(clips);
+  ks::ThreadPool pool(2);
+  std::set<Key> baseline;
+  for (ks::Isa isa : ks::kAllIsas) {
+    CAPTURE(ks::isa_name(isa));
+    ks::PostureOptions o;
+    o.tile_anchors = 37;
+    o.min_posture = 0.0;
+    o.keep_every_pair = true;
+    o.pool = &pool;
+    o.isa = isa;
+    if (!ks::cpu_supports(isa)) {
+      MESSAGE("this CPU cannot run " << ks::isa_name(isa) << ": that path is not tested here");
+      CHECK_FALSE(ks::analyze_posture(clips, o).ok());
+      continue;
+    }
+    const ks::PostureAnalysis r = run(clips, o);
+    CHECK(r.stats.isa == isa);
+    check_every_pair(r, ref);
+    check_minima(r, ref);
+    const std::set<Key> got = keys(r.candidates);
+    if (isa == ks::Isa::baseline) {
+      baseline = got;
+      continue;
+    }
+    std::vector<Key> differ;
+    std::set_symmetric_difference(baseline.begin(), baseline.end(), got.begin(), got.end(),
+                                  std::back_inserter(differ));
+    int not_ties = 0;
+    for (const Key& k : differ) not_ties += !near_tie(ref, k, 2e-4 * ref.median);
+    MESSAGE(differ.size() << " of " << baseline.size() << " minima differ from the baseline path");
+    CHECK(not_ties == 0);
+  }
+}

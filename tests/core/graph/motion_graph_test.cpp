@@ -516,3 +516,52 @@ TEST_CASE("clip groups leave out the rows between groups, entries keep their row
   const std::vector<int32_t> too_few = {0, 0};
   CHECK_FALSE(ks::build_motion_graph(t, frames, p, too_few).ok());
 }
+
+TEST_CASE("every instruction set's rebuild kernels give the baseline path's graph") {
+  // Enough rows that the vector loops and the eight-entry compaction run, P and S on grids
+  // that keep float rounding away from the thresholds.
+  std::mt19937_64 rng(16);
+  const std::vector<int32_t> frames = {400, 333, 517, 260};
+  ks::CandidateTable t;
+  for (int r = 0; r < 6000; ++r) {
+    const int a = static_cast<int>(rng() % 4), b = static_cast<int>(rng() % 4);
+    const int i = 17 + static_cast<int>(rng() % (frames[a] - 34));
+    const int j = 17 + static_cast<int>(rng() % (frames[b] - 34));
+    auto grid = [&] { return static_cast<float>(0.00625 + 0.05 * (rng() % 20)); };
+    ks::Candidate c = row(a, i, b, j, 0.5f + 0.5f * grid());
+    c.s_body = grid();
+    c.s_effort = grid();
+    c.s_shape = grid();
+    c.s_space = rng() % 7 == 0 ? kNaN : grid();
+    t.push_back(c);
+  }
+  ks::MotionGraphBuilder baseline;
+  REQUIRE(baseline.set_isa(ks::Isa::baseline));
+  REQUIRE(baseline.set_library(t, frames).ok());
+  for (ks::Isa isa : ks::kAllIsas) {
+    CAPTURE(ks::isa_name(isa));
+    ks::MotionGraphBuilder other;
+    if (!other.set_isa(isa)) {
+      MESSAGE("this CPU cannot run " << ks::isa_name(isa) << ": that path is not tested here");
+      continue;
+    }
+    REQUIRE(other.set_library(t, frames).ok());
+    for (int variant = 0; variant < 3; ++variant) {
+      for (double t_lma : {0.2, 0.5, 0.8}) {
+        const ks::GraphParams p = params(static_cast<ks::GraphMethod>(variant), 0.7, t_lma);
+        ks::MotionGraph g, h;
+        REQUIRE(baseline.build(p, g).ok());
+        REQUIRE(other.build(p, h).ok());
+        CHECK(h.entry_pass == g.entry_pass);
+        CHECK(h.node_kept == g.node_kept);
+        CHECK(h.stats.passing == g.stats.passing);
+        CHECK(h.stats.transitions_kept == g.stats.transitions_kept);
+        CHECK(g.stats.passing > 0);
+        // The brute force weighs a NaN SPACE by 0 into NaN; the 27-feature method ignores it.
+        if (t_lma == 0.5 && p.method != ks::GraphMethod::lmamg27) {
+          check_against_brute_force(h, t, frames, p);
+        }
+      }
+    }
+  }
+}
