@@ -5,12 +5,15 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 
 #include <nlohmann/json.hpp>
 
 #include "app/cli/args.h"
 #include "app/cli/load_options.h"
+#include "app/cli/process_age.h"
 #include "app/cli/terminal_progress.h"
 #include "core/base/atomic_file.h"
 #include "core/io/analysis_cache.h"
@@ -57,7 +60,11 @@ std::string analyze_json(const AnalyzeOptions& o, const AnalyzeReport& r) {
        {{"load", a.seconds.load},
         {"posture", a.seconds.posture},
         {"lma", a.seconds.lma},
-        {"total", a.seconds.total}}},
+        {"total", a.seconds.total},
+        {"key", r.key_seconds},
+        {"save", r.save_seconds},
+        {"process", r.process_seconds},
+        {"unaccounted", r.process_seconds - r.key_seconds - a.seconds.total - r.save_seconds}}},
       {"peak_rss_mb", r.peak_rss_mb},
       {"threads", r.threads},
       {"window_pairs", a.window_pairs},
@@ -105,8 +112,11 @@ Outcome<AnalyzeReport> run_analyze(const AnalyzeOptions& o) {
   if (o.threads > 0) configure_shared_thread_pool(o.threads);
   LibraryAnalysisOptions options = o.analysis;
   // The key is taken before analysing: a file edited during the run leaves a stale cache.
+  const auto key_start = std::chrono::steady_clock::now();
   const AnalysisRecipe recipe = make_recipe(o.inputs, options);
   const uint64_t key = analysis_key(recipe);
+  const double key_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - key_start).count();
   AnalysisProgress progress;
   options.progress = &progress;
   Result<LibraryAnalysis> analysis = [&] {
@@ -115,10 +125,15 @@ Outcome<AnalyzeReport> run_analyze(const AnalyzeOptions& o) {
   }();
   if (!analysis) return command_failure(kAnalyzeName, analysis.error().message);
   for (const std::string& w : analysis->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  const auto save_start = std::chrono::steady_clock::now();
   if (Status saved = save_analysis(o.output, *analysis, recipe, key); !saved) {
     return file_failure(saved.error().message);
   }
   AnalyzeReport r;
+  r.key_seconds = key_seconds;
+  r.save_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - save_start).count();
+  r.process_seconds = process_age_seconds();
   r.analysis = std::move(*analysis);
   r.threads = shared_thread_pool().thread_count();
   r.peak_rss_mb = peak_rss_mb();
@@ -140,7 +155,17 @@ void print_analyze(const AnalyzeOptions& o, const AnalyzeReport& r) {
 }
 
 int analyze_command(const Args& args) {
-  return run_steps(args, parse_analyze_options, run_analyze, print_analyze);
+  Outcome<AnalyzeOptions> options = parse_analyze_options(args);
+  if (const Failure* f = std::get_if<Failure>(&options)) return report_failure(*f);
+  Outcome<AnalyzeReport> report = run_analyze(std::get<AnalyzeOptions>(options));
+  if (const Failure* f = std::get_if<Failure>(&report)) return report_failure(*f);
+  print_analyze(std::get<AnalyzeOptions>(options), std::get<AnalyzeReport>(report));
+  // The analysis is hundreds of megabytes in many blocks: the operating system takes the whole
+  // address space back at once, where freeing it block by block and joining the pool's threads
+  // kept the user waiting after the report. Nothing is left to do but flush.
+  std::fflush(stdout);
+  std::fflush(stderr);
+  std::_Exit(0);
 }
 
 }  // namespace ks::cli

@@ -33,6 +33,12 @@ struct AnalyzeReport {
   int threads = 0;
   /// Peak resident memory of the process once the cache was saved, MB.
   double peak_rss_mb = 0.0;
+  /// Seconds spent on the inputs' key (reading and hashing every input file) before analysing.
+  double key_seconds = 0.0;
+  /// Seconds spent writing the cache (encoding, writing, syncing, renaming).
+  double save_seconds = 0.0;
+  /// Seconds from the process's start until the cache was saved (process_age_seconds).
+  double process_seconds = 0.0;
 };
 
 /// Reads the arguments of `analyze`; a failure is a usage error (exit 2) or an unreadable joint

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "core/base/huge_pages.h"
@@ -35,8 +36,28 @@ class ByteWriter {
     put<uint64_t>(values.size());
     bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
   }
+  /// Overwrites the bytes of `value` at `offset`, which an earlier put wrote (a placeholder).
+  template <class T>
+  void put_at(size_t offset, const T& value) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    std::memcpy(bytes_.data() + offset, &value, sizeof(T));
+  }
+  /// Makes room for `n` bytes in all, advised onto huge pages, so a large output is neither
+  /// copied as it grows nor faulted in 4 KiB at a time.
+  void reserve(size_t n) {
+    if (n <= bytes_.capacity()) return;
+    std::string grown;
+    grown.reserve(n);
+    advise_huge_pages(grown.data(), n);
+    grown.append(bytes_);
+    bytes_.swap(grown);
+  }
+  /// Number of bytes written so far.
+  size_t size() const { return bytes_.size(); }
   /// The bytes written so far.
   const std::string& bytes() const { return bytes_; }
+  /// Hands the bytes over, leaving the writer empty.
+  std::string take() { return std::move(bytes_); }
 
  private:
   std::string bytes_;

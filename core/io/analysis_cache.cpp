@@ -75,7 +75,21 @@ uint64_t analysis_key(const AnalysisRecipe& recipe) {
 }
 
 std::string encode_analysis(const LibraryAnalysis& a, const AnalysisRecipe& recipe, uint64_t key) {
+  // One buffer, reserved once for the columns: the header's size and hash are written last
+  // into placeholders, so the 100+ MB body is never copied behind a separate header.
   ByteWriter w;
+  size_t column_bytes = 0;
+  for_each_column(a.candidates, [&](const auto& col) {
+    column_bytes += sizeof(uint64_t) + col.size() * sizeof(col[0]);
+  });
+  w.reserve(column_bytes + (size_t{1} << 20));
+  w.put(kMagic);
+  w.put<uint32_t>(kAnalysisCacheVersion);
+  w.put<uint64_t>(key);
+  const size_t size_at = w.size();
+  w.put<uint64_t>(0);
+  w.put<uint64_t>(0);
+  const size_t body = w.size();
   w.put<uint64_t>(recipe.inputs.size());
   for (const std::string& in : recipe.inputs) w.put_string(in);
   w.put<double>(recipe.min_posture);
@@ -108,13 +122,10 @@ std::string encode_analysis(const LibraryAnalysis& a, const AnalysisRecipe& reci
   w.put<uint64_t>(a.warnings.size());
   for (const std::string& s : a.warnings) w.put_string(s);
 
-  ByteWriter header;
-  header.put(kMagic);
-  header.put<uint32_t>(kAnalysisCacheVersion);
-  header.put<uint64_t>(key);
-  header.put<uint64_t>(w.bytes().size());
-  header.put<uint64_t>(hash64(w.bytes()));
-  return header.bytes() + w.bytes();
+  const std::string_view payload = std::string_view(w.bytes()).substr(body);
+  w.put_at<uint64_t>(size_at, payload.size());
+  w.put_at<uint64_t>(size_at + sizeof(uint64_t), hash64(payload));
+  return w.take();
 }
 
 Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string& name) {

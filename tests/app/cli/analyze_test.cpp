@@ -39,7 +39,12 @@ TEST_CASE("analyze --json, then candidates: the table with posture and style col
   CHECK(j["clips"] == 3);
   // 2752 and 4511 frames at 120 fps, 3070 at 100 fps, at 30 fps.
   CHECK(j["frames"] == (2751 / 4 + 1) + (4510 / 4 + 1) + (3069 * 3 / 10 + 1));
-  for (const char* k : {"load", "posture", "lma", "total"}) CHECK(j["seconds"][k].is_number());
+  for (const char* k : {"load", "posture", "lma", "total", "key", "save", "process"})
+    CHECK(j["seconds"][k].is_number());
+  // The process clock has 10 ms steps; everything measured inside it fits in it.
+  const auto& sec = j["seconds"];
+  CHECK(sec["process"].get<double>() + 0.02 >=
+        sec["key"].get<double>() + sec["total"].get<double>() + sec["save"].get<double>());
   CHECK(j["peak_rss_mb"].get<double>() > 0);
   const int candidates = j["candidates"];
   CHECK(candidates > 0);
