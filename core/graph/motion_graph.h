@@ -26,6 +26,7 @@
 #include "core/analysis/candidates.h"
 #include "core/analysis/posture_distance.h"
 #include "core/analysis/style_options.h"
+#include "core/base/cpu_isa.h"
 #include "core/base/result.h"
 #include "core/graph/posture_scale.h"
 #include "core/graph/strongly_connected.h"
@@ -236,6 +237,12 @@ class MotionGraphBuilder {
   bool has_library() const { return library_ != nullptr; }
   /// Rebuilds `out` for `params`. Fails on invalid parameters or without a library.
   Status build(const GraphParams& params, MotionGraph& out);
+  /// Runs the rebuild's threshold and compaction loops with the kernels of `isa` instead of
+  /// default_isa() (for tests and benchmarks); the graph is the same. False, and no change, when
+  /// this CPU cannot run them.
+  bool set_isa(Isa isa);
+  /// The instruction set of the rebuild's kernels.
+  Isa isa() const { return isa_; }
 
  private:
   // What one chunk of clips found in steps 1 and 2 of build().
@@ -291,6 +298,7 @@ class MotionGraphBuilder {
                    MotionGraph& out) const;
 
   ThreadPool* pool_ = nullptr;
+  Isa isa_ = default_isa();
   std::shared_ptr<GraphLibrary> library_;
   std::vector<int32_t> chunk_clip_begin_;
   std::vector<Chunk> chunks_;

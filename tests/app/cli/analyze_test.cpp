@@ -4,9 +4,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "core/base/cpu_isa.h"
 #include "tests/test_support.h"
 
 using namespace ks;
@@ -36,7 +39,12 @@ TEST_CASE("analyze --json, then candidates: the table with posture and style col
   CHECK(j["clips"] == 3);
   // 2752 and 4511 frames at 120 fps, 3070 at 100 fps, at 30 fps.
   CHECK(j["frames"] == (2751 / 4 + 1) + (4510 / 4 + 1) + (3069 * 3 / 10 + 1));
-  for (const char* k : {"load", "posture", "lma", "total"}) CHECK(j["seconds"][k].is_number());
+  for (const char* k : {"load", "posture", "lma", "total", "key", "save", "process"})
+    CHECK(j["seconds"][k].is_number());
+  // The process clock has 10 ms steps; everything measured inside it fits in it.
+  const auto& sec = j["seconds"];
+  CHECK(sec["process"].get<double>() + 0.02 >=
+        sec["key"].get<double>() + sec["total"].get<double>() + sec["save"].get<double>());
   CHECK(j["peak_rss_mb"].get<double>() > 0);
   const int candidates = j["candidates"];
   CHECK(candidates > 0);
@@ -87,4 +95,25 @@ TEST_CASE("analyze reads the library with --up and --joint-map, the candidates f
   CHECK(r.exit_code == 1);
   CHECK(r.err.find("NoSuchJoint") != std::string::npos);
   for (const std::string& f : {ksa, map, plain_csv, mapped_csv}) std::filesystem::remove(f);
+}
+
+TEST_CASE("analyze --json names the posture kernels that ran, and KS_ISA chooses or is refused") {
+  KS_REQUIRE_CMU();
+  const std::string clip = test::cmu_bvh("01_01.bvh");
+  const std::string ksa = test::temp_path("isa.ksa");
+  std::vector<std::string> best = {KS_CLI, "analyze", clip, "-o", ksa, "--json", "--no-style"};
+  test::CommandResult r = test::run_program(best);
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  CHECK(nlohmann::json::parse(r.out)["kernels"]["posture"] == isa_name(best_supported_isa()));
+  std::vector<std::string> forced = best;
+  forced.insert(forced.begin(), {"env", "KS_ISA=baseline"});
+  r = test::run_program(forced);
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  CHECK(nlohmann::json::parse(r.out)["kernels"]["posture"] == "baseline");
+  forced[1] = "KS_ISA=sse9";
+  r = test::run_program(forced);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err ==
+        "kinesphere-cli: KS_ISA=sse9: unknown instruction set (baseline, avx2 or avx512)\n");
+  std::filesystem::remove(ksa);
 }
