@@ -287,11 +287,25 @@ ProjectEvaluation read_evaluation(const json& j, const fs::path& folder,
   return e;
 }
 
+// The plan under "plan" (version 4), read as a plan file is, its examples relative to the
+// project's folder.
+std::optional<PlanSpec> read_project_plan(const json& root) {
+  if (!root.contains("plan") || root["plan"].is_null()) return std::nullopt;
+  // Named "plan" in its errors, which become the project's: "p.json: /plan/seed: ...".
+  Result<PlanSpec> plan = parse_plan(root["plan"].dump(), "plan");
+  if (!plan) {
+    const std::string& m = plan.error().message;
+    throw FieldError(Error{m.rfind("plan: /", 0) == 0 ? "/plan/" + m.substr(7) : "/plan: " + m});
+  }
+  plan->path.clear();  // set to the project file's by parse_project
+  return plan.value();
+}
+
 Project read_project(const json& root, const fs::path& folder) {
   require_object(
       root, "",
       {"format", "version", "library", "analysis", "analysis_options", "joint_map", "label_rule",
-       "graph", "policy", "blend", "evaluation", "dance_cuts", "compositions"});
+       "graph", "policy", "blend", "evaluation", "dance_cuts", "plan", "compositions"});
   if (!root.contains("version")) throw FieldError{"/version", "missing (not a project file?)"};
   const json& v = root["version"];
   if (!v.is_number_integer() || v.get<int64_t>() < 1)
@@ -345,6 +359,7 @@ Project read_project(const json& root, const fs::path& folder) {
     p.evaluation = read_evaluation(root["evaluation"], folder, p.outside_paths);
   if (root.contains("dance_cuts"))
     p.dance_cuts = static_cast<int>(read_integer(root["dance_cuts"], "/dance_cuts", 0, 200));
+  p.plan = read_project_plan(root);
   if (root.contains("compositions")) {
     const json& a = require_array(root["compositions"], "/compositions");
     for (size_t k = 0; k < a.size(); ++k) {
@@ -371,6 +386,21 @@ fs::path folder_of(const std::string& path) {
 }
 
 // ---- Writing ----------------------------------------------------------------------------------
+
+// The plan's JSON in a project at `folder`: example paths relative to the plan's own folder are
+// made absolute when that is not the project's, so they name the same files.
+ordered_json project_plan_json(const std::optional<PlanSpec>& plan, const fs::path& folder) {
+  if (!plan) return nullptr;
+  PlanSpec copy = *plan;
+  const bool moved = plan->path.empty() || folder_of(plan->path) != folder;
+  for (PlanTargetSpec& t : copy.schedule) {
+    if (t.kind == PlanTargetKind::example && moved) t.source = plan_example_path(*plan, t);
+  }
+  copy.path = (folder / "plan").string();
+  Result<std::string> text = encode_plan(copy);
+  if (!text) throw FieldError{"/plan", text.error().message};
+  return ordered_json::parse(*text);
+}
 
 std::string to_disk(const std::string& path, const fs::path& folder) {
   const fs::path p = fs::absolute(fs::path(path)).lexically_normal();
@@ -449,6 +479,7 @@ ordered_json project_json(const Project& p, const fs::path& folder) {
             {"runs", p.evaluation.runs},
             {"transitions", p.evaluation.transitions}}},
           {"dance_cuts", p.dance_cuts},
+          {"plan", project_plan_json(p.plan, folder)},
           {"compositions", std::move(compositions)}};
 }
 
@@ -459,6 +490,7 @@ Result<Project> parse_project(std::string_view text, const std::string& path) {
   if (!root) return Error{path + ": " + root.error().message};
   try {
     Project p = read_project(*root, folder_of(path));
+    if (p.plan) p.plan->path = path;
     for (std::string& line : p.outside_paths) line = path + ": " + line;
     return p;
   } catch (const FieldError& e) {
@@ -475,7 +507,12 @@ Result<Project> load_project(const std::string& path) {
 
 Result<std::string> encode_project(const Project& project, const std::string& path) {
   const fs::path folder = folder_of(path);
-  std::string text = project_json(project, folder).dump(2) + "\n";
+  std::string text;
+  try {
+    text = project_json(project, folder).dump(2) + "\n";
+  } catch (const FieldError& e) {  // a plan that would not read back
+    return Error{path + ": " + e.message};
+  }
   // The same checks as reading, so a file this writes always reads back.
   Result<Project> back = parse_project(text, path);
   if (!back) return back.error();

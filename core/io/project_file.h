@@ -15,12 +15,14 @@
 // written by a newer format version is refused rather than half understood.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/base/result.h"
 #include "core/graph/motion_graph.h"
+#include "core/io/plan_file.h"
 #include "core/motion/joint_map.h"
 #include "core/synthesis/composition.h"
 #include "core/synthesis/policy.h"
@@ -30,8 +32,9 @@ namespace ks {
 
 /// Format version written by this build; files with a higher version are refused. Version 2
 /// added the analysis options, version 3 the evaluation's settings and the cuts of the next
-/// dance; older files are read as having the defaults.
-inline constexpr int kProjectFormatVersion = 3;
+/// dance, version 4 the plan the dance follows; older files are read as having the defaults
+/// (no plan).
+inline constexpr int kProjectFormatVersion = 4;
 
 /// The evaluation's settings besides the label rule, as the desktop program's panel holds them.
 struct ProjectEvaluation {
@@ -83,6 +86,10 @@ struct Project {
   /// Cuts of the next dance the desktop program generates, 1 … 200; 0 (older files): as many as
   /// the project's dance has.
   int dance_cuts = 0;
+  /// The plan the desktop program's dance follows (the plan file's format, under "plan"), or
+  /// none. Its path is the project file's, so relative example paths are read from the
+  /// project's folder.
+  std::optional<PlanSpec> plan;
   /// The named dances.
   std::vector<ProjectComposition> compositions;
   /// One line for each path the file gives relative to its folder whose ".." leads out of it
