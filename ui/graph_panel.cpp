@@ -46,9 +46,10 @@ const std::array<MethodText, 3> kMethods{{
      "the room does not count towards the style."},
 }};
 
-// Policy names offered; parse_policy decides which of them this build knows, and
-// validate_policy_options which of them can run without an example clip.
-const std::array<const char*, 4> kPolicyNames{{"highest", "random", "example", "global"}};
+// Policy names offered, the composer first; parse_policy decides which of them this build knows,
+// and GraphView::policy_problems which of them can run on this library now.
+const std::array<const char*, kPolicyCount> kPolicyNames{
+    {"compose", "highest", "random", "example", "global"}};
 
 const char* policy_tip(PolicyKind kind) {
   if (kind == PolicyKind::highest) {
@@ -58,6 +59,19 @@ const char* policy_tip(PolicyKind kind) {
   if (kind == PolicyKind::random) {
     return "Every three seconds or so, take one of the good ways on at random, favouring cuts "
            "the dance has not used yet: more variety, and the same seed gives the same dance.";
+  }
+  if (kind == PolicyKind::compose) {
+    return "Plan the cuts a few ahead: keep the character of the start (or the plan's targets), "
+           "never replay what was just danced, cut where the poses and speeds match, and keep "
+           "segments at least a second long.";
+  }
+  if (kind == PolicyKind::example) {
+    return "Follow the clip picked below: at each cut go where the movement is most like that "
+           "clip's at the same moment.";
+  }
+  if (kind == PolicyKind::global) {
+    return "Look at the whole dance at once and keep it as close as possible to the character of "
+           "its start (or of the clip picked below) from beginning to end.";
   }
   return "A way of choosing the cuts of the dance.";
 }
@@ -236,29 +250,60 @@ void graph_status(const GraphView& view, GraphMethod walked) {
   }
 }
 
-// The rule that picks the cuts; rules this panel cannot run are shown disabled.
-void policy_combo(GraphSettings& s) {
+// Why `kind` cannot run (GraphView::policy_problems), or empty.
+std::string policy_problem(const GraphView& view, PolicyKind kind) {
+  const auto k = static_cast<size_t>(kind);
+  return k < view.policy_problems.size() ? view.policy_problems[k] : std::string();
+}
+
+// The rule that picks the cuts; rules that cannot run now are shown disabled, saying why. The
+// example rule can be picked while it lacks its clip: the clip combo below then asks for one.
+void policy_combo(GraphSettings& s, const GraphView& view) {
   ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 5.5f);
   if (ImGui::BeginCombo("Rule", policy_name(s.policy))) {
     for (const char* name : kPolicyNames) {
       const Result<PolicyKind> kind = parse_policy(name);
       if (!kind) continue;
-      // Rules that follow an example clip need one picked first, which this panel cannot yet.
-      PolicyOptions probe;
-      probe.kind = *kind;
-      const bool usable = static_cast<bool>(validate_policy_options(probe));
+      const std::string problem = policy_problem(view, *kind);
+      const bool usable = problem.empty() || (*kind == PolicyKind::example && s.example_clip < 0 &&
+                                              !view.clip_names.empty());
       if (ImGui::Selectable(name, *kind == s.policy, usable ? 0 : ImGuiSelectableFlags_Disabled)) {
         s.policy = *kind;
       }
+      note_item((std::string("rule.") + name).c_str());
       if (usable) {
         hover_tip(policy_tip(*kind));
-      } else {
-        hover_tip("This rule follows an example clip, which cannot be picked here yet.");
+      } else if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+        ImGui::SetTooltip("This rule cannot run now: %s.", problem.c_str());
       }
     }
     ImGui::EndCombo();
   }
+  note_item("Rule");
   hover_tip(policy_tip(s.policy));
+}
+
+// The library clip example follows (and global, when one is picked).
+void example_combo(GraphSettings& s, const GraphView& view) {
+  if (s.policy != PolicyKind::example && s.policy != PolicyKind::global) return;
+  const bool known =
+      s.example_clip >= 0 && static_cast<size_t>(s.example_clip) < view.clip_names.size();
+  const char* none = s.policy == PolicyKind::example ? "(pick a clip)" : "(the start's own)";
+  ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 5.5f);
+  if (ImGui::BeginCombo(
+          "Follows", known ? view.clip_names[static_cast<size_t>(s.example_clip)].c_str() : none)) {
+    if (s.policy == PolicyKind::global && ImGui::Selectable(none, s.example_clip < 0)) {
+      s.example_clip = -1;
+    }
+    for (size_t k = 0; k < view.clip_names.size(); ++k) {
+      if (ImGui::Selectable(view.clip_names[k].c_str(), static_cast<int>(k) == s.example_clip)) {
+        s.example_clip = static_cast<int>(k);
+      }
+    }
+    ImGui::EndCombo();
+  }
+  note_item("Follows");
+  hover_tip("The library clip whose character the dance follows, moment by moment.");
 }
 
 // The number of cuts, the seed and Generate; returns true when Generate was pressed.
@@ -280,7 +325,7 @@ bool dance_controls(GraphSettings& s, const GraphView& view) {
   note_item("Generate");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
     ImGui::SetTooltip("%s", !view.cannot_generate.empty()
-                                ? "Generate is off: the settings above leave the graph no cut."
+                                ? "Generate is off: the settings above cannot make a dance."
                                 : "Compose a new dance from the library with these settings. The "
                                   "dance on the timeline is replaced (Ctrl+Z brings it back).");
   }
@@ -323,7 +368,8 @@ GraphRequest draw_graph_panel(GraphSettings& s, const GraphView& view, const Rec
   graph_status(view, p.method);
   ImGui::Separator();
   ImGui::TextDisabled("How is the dance chosen?");
-  policy_combo(s);
+  policy_combo(s, view);
+  example_combo(s, view);
   request.generate = dance_controls(s, view);
   ImGui::End();
   return request;

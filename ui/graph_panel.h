@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,11 @@ struct GraphView {
   /// Which settings the dance on the timeline was made with, where they differ from the
   /// panel's, or empty.
   std::string made_with;
+  /// Why each rule (indexed by PolicyKind) cannot run now, or empty when it can; a rule with a
+  /// reason is offered disabled, the reason as its tooltip.
+  std::span<const std::string> policy_problems;
+  /// Names of the library's clips (analysis order), for the example the rule follows.
+  std::span<const std::string> clip_names;
   /// Called at once when a threshold, weight or the method moves, before the counts are drawn.
   std::function<void()> rebuild;
 };

@@ -6,6 +6,7 @@
 //
 // Sections: graph, similarity map, evaluation, export.
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -16,12 +17,18 @@ namespace ks::ui {
 
 // --- graph ------------------------------------------------------------------------------------
 
+/// How many selection rules there are (PolicyKind's values are 0 … kPolicyCount − 1).
+inline constexpr size_t kPolicyCount = 5;
+
 /// What the user set in the graph panel.
 struct GraphSettings {
   /// Thresholds and weights; `method` is the graph a generated dance walks.
   GraphParams params;
-  /// The transition selection rule.
-  PolicyKind policy = PolicyKind::highest;
+  /// The transition selection rule: the composer by default, which holds the start's style
+  /// without replaying itself.
+  PolicyKind policy = PolicyKind::compose;
+  /// Library clip (analysis order) that `example` follows, and `global` when set; −1: none.
+  int example_clip = -1;
   /// Transitions in a generated dance (1 to 200).
   int transitions = 12;
   /// Seed of the generated dance.

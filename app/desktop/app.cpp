@@ -58,6 +58,7 @@ void DesktopApp::start() {
     dance_.add_clips(options_.inputs.empty() ? std::vector<std::string>{kDefaultLibrary}
                                              : options_.inputs);
   }
+  if (options_.plan) follow_plan_file(*options_.plan);
 }
 
 int DesktopApp::run() {
@@ -94,6 +95,7 @@ int DesktopApp::run() {
     if (options_.screenshot && ++rendered >= options_.frames) {
       library_.stop_analysis();
       std::fputs(telemetry_.report().c_str(), stderr);
+      dump_state();
       return save_window_screenshot(window_, *options_.screenshot);
     }
     glfwSwapBuffers(window_);
@@ -104,6 +106,7 @@ int DesktopApp::run() {
   project_.autosave(std::numeric_limits<double>::infinity());  // unsaved edits outlive the window
   library_.stop_analysis();
   std::fputs(telemetry_.report().c_str(), stderr);
+  dump_state();
   return 0;
 }
 
@@ -123,6 +126,10 @@ void DesktopApp::write_state() {
   s.graph_message =
       graph.message != nullptr && !graph.message->empty() ? *graph.message : graph.cannot_generate;
   s.made_with = graph.made_with;
+  s.policy = policy_name(dance_.settings().policy);
+  s.plan_followed = dance_.plan_followed();
+  s.plan_targets = static_cast<int>(plan_panel_.spec.schedule.size());
+  s.plan_message = plan_message_;
   if (const Clip* dance = dance_.composer().dance()) {
     s.dance_cuts = static_cast<int>(dance_.composer().composition().transitions.size());
     s.dance_frames = dance->frame_count;

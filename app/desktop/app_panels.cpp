@@ -176,6 +176,7 @@ void DesktopApp::draw_panels() {
       ui::draw_timeline_panel(transport_, timeline.view, layout_.timeline, relayout_), timeline);
   draw_heatmap();
   draw_evaluation();
+  draw_plan();
   draw_joint_fix();
   draw_project_menu();
 }

@@ -28,6 +28,8 @@ Result<std::vector<Clip>> clips_in_analysis_order(const CachedAnalysis& analysis
 Status DanceComposer::set_library(std::shared_ptr<const CachedAnalysis> analysis,
                                   std::vector<Clip> clips) {
   analysis_.reset();
+  guide_.clear();
+  plan_.reset();
   table_ = nullptr;
   built_ = false;
   editor_.reset();
@@ -54,6 +56,41 @@ Status DanceComposer::set_library(std::shared_ptr<const CachedAnalysis> analysis
   editor_.emplace(std::move(frame_counts));
   dance_changed();
   return Ok{};
+}
+
+void DanceComposer::set_motions(std::vector<CanonicalMotion> canonical) {
+  if (has_library()) guide_.set_library(*analysis_, std::move(canonical));
+}
+
+Status DanceComposer::set_blend(const BlendOptions& blend) {
+  if (Status s = validate_blend_options(blend); !s) return s;
+  const bool same = blend.window == blend_.window && blend.cuts == blend_.cuts;
+  blend_ = blend;
+  if (!same && has_library()) {
+    std::vector<std::optional<ComposeCutTerms>> terms = std::move(terms_);
+    dance_changed();  // baked again with the new windows; the cuts and their terms stay
+    terms_ = std::move(terms);
+  }
+  return Ok{};
+}
+
+Status DanceComposer::set_plan(std::optional<ComposePlan> plan) {
+  if (plan) {
+    if (!has_library()) return Error{"no analysis"};
+    std::vector<int32_t> frame_counts;
+    for (const Clip& clip : clips_) frame_counts.push_back(clip.frame_count);
+    if (Status s = validate_compose_plan(*plan, frame_counts); !s) return s;
+    plan_allowed_ = ComposePlan{};
+    plan_allowed_.allowed = plan->allowed;
+  }
+  plan_ = std::move(plan);
+  return Ok{};
+}
+
+PolicyOptions DanceComposer::prepared(const PolicyOptions& options) const {
+  PolicyOptions o = guide_.guided(options);
+  if (o.plan == nullptr && plan_) o.plan = o.kind == PolicyKind::compose ? &*plan_ : &plan_allowed_;
+  return o;
 }
 
 Status DanceComposer::rebuild(const GraphParams& params) {
@@ -101,11 +138,13 @@ std::string DanceComposer::generate_problem() const {
          "): lower Posture" + (walked_mg_ ? "" : " or Style") + " first";
 }
 
-Status DanceComposer::generate(const PolicyOptions& options, int transitions) {
+Status DanceComposer::generate(const PolicyOptions& options, int transitions,
+                               std::optional<double> seconds) {
   if (std::string problem = generate_problem(); !problem.empty()) return Error{problem};
   DanceDurationOptions duration;
-  duration.policy = options;
+  duration.policy = prepared(options);
   duration.transitions = transitions;
+  duration.seconds = seconds;
   Result<ComposedDance> dance = compose_for_duration(walked(), *table_, duration);
   if (!dance) return dance.error();
   if (Status s = editor_->set(std::move(dance->composition)); !s) return s;
@@ -114,8 +153,8 @@ Status DanceComposer::generate(const PolicyOptions& options, int transitions) {
   return Ok{};
 }
 
-Status DanceComposer::regenerate_from(int64_t frame, const PolicyOptions& options,
-                                      int transitions) {
+Status DanceComposer::regenerate_from(int64_t frame, const PolicyOptions& asked, int transitions) {
+  const PolicyOptions options = prepared(asked);
   if (!built_) return Error{"the graphs are not built"};
   const Composition& now = composition();
   if (now.empty()) return generate(options, transitions);
@@ -160,7 +199,8 @@ Status DanceComposer::regenerate_from(int64_t frame, const PolicyOptions& option
 }
 
 Status DanceComposer::take_alternative(int cut, const ui::TransitionAlternative& alternative,
-                                       const PolicyOptions& options) {
+                                       const PolicyOptions& asked) {
+  const PolicyOptions options = prepared(asked);
   if (!built_) return Error{"the graphs are not built"};
   const Composition& now = composition();
   if (cut < 0 || static_cast<size_t>(cut) >= now.transitions.size()) {
@@ -250,7 +290,7 @@ void DanceComposer::dance_changed() {
   dance_.reset();
   bake_error_.clear();
   if (c.empty()) return;
-  Result<Clip> baked = bake_composition(c, clips_, BlendOptions{}, "dance");
+  Result<Clip> baked = bake_composition(c, clips_, blend_, "dance");
   if (baked) {
     dance_ = std::move(baked).value();
   } else {
@@ -261,7 +301,8 @@ void DanceComposer::dance_changed() {
 PreparedComposer prepare_composer(std::shared_ptr<const CachedAnalysis> analysis,
                                   std::span<const LoadedClip> clips,
                                   std::span<const std::string> paths, const GraphParams& params,
-                                  const PolicyOptions& policy, int transitions) {
+                                  const PolicyOptions& policy, int transitions,
+                                  const BlendOptions& blend, int example) {
   PreparedComposer out;
   out.composer = std::make_unique<DanceComposer>();
   out.built_with = params;
@@ -275,6 +316,15 @@ PreparedComposer prepare_composer(std::shared_ptr<const CachedAnalysis> analysis
   if (!set) {
     out.error = "Cannot compose: " + set.error().message;
     return out;
+  }
+  // The style guide reads every clip's joints: here, off the UI thread. A library without it
+  // still plays the paper's posture and similarity rules; problem() says why the others cannot.
+  Result<std::vector<CanonicalMotion>> canonical =
+      canonical_in_analysis_order(*analysis, clips, paths);
+  if (canonical) out.composer->set_motions(std::move(canonical).value());
+  if (example >= 0) (void)out.composer->set_example(example);
+  if (Status b = out.composer->set_blend(blend); !b) {
+    out.error = "Cannot bake with the project's blend: " + b.error().message;
   }
   if (Status built = out.composer->rebuild(params); !built) {
     out.error = built.error().message;

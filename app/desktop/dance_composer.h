@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/desktop/composer_guide.h"
 #include "core/base/result.h"
 #include "core/graph/motion_graph.h"
 #include "core/io/analysis_cache.h"
@@ -19,6 +20,7 @@
 #include "core/motion/clip_loader.h"
 #include "core/synthesis/composition.h"
 #include "core/synthesis/policy.h"
+#include "core/synthesis/transition_blend.h"
 #include "ui/transition_alternatives.h"
 
 namespace ks::desktop {
@@ -42,6 +44,26 @@ class DanceComposer {
   /// clips_in_analysis_order); the graphs are built by the next rebuild(). The dance and its
   /// history are cleared. On error nothing is kept.
   Status set_library(std::shared_ptr<const CachedAnalysis> analysis, std::vector<Clip> clips);
+  /// Gives the library's clips' canonical joints (analysis order, see
+  /// canonical_in_analysis_order), from which the style guide of compose, global and example is
+  /// built (a worker's job on a big library). Without them those policies cannot run.
+  void set_motions(std::vector<CanonicalMotion> canonical);
+  /// The style guide and the example clip the policies read.
+  const ComposerGuide& guide() const { return guide_; }
+  /// Makes library clip `clip` the example of example and global (−1: none); see
+  /// ComposerGuide::set_example.
+  Status set_example(int clip) { return guide_.set_example(clip); }
+  /// Follows `plan` (checked against the library first; on error nothing changes) in the edits
+  /// from now on; nullopt drops it. compose reads all of it; the other rules only the clips it
+  /// allows, so that switching the rule never refuses the plan.
+  Status set_plan(std::optional<ComposePlan> plan);
+  /// The plan followed, or nullptr.
+  const ComposePlan* plan() const { return plan_ ? &*plan_ : nullptr; }
+  /// The blend windows the dance is baked with.
+  const BlendOptions& blend() const { return blend_; }
+  /// Bakes the dance with `blend` from now on (checked first; on error nothing changes). The
+  /// dance itself stays; its baked clip changes, and so does dance_version() when it differs.
+  Status set_blend(const BlendOptions& blend);
   /// True once set_library succeeded.
   bool has_library() const { return analysis_ != nullptr; }
   /// The analysis in use, or nullptr.
@@ -81,8 +103,11 @@ class DanceComposer {
   /// Why no dance can be generated on the graphs as built, before trying: no graph yet, or
   /// the walked graph keeps no cut (the thresholds leave nothing usable). Empty when it can.
   std::string generate_problem() const;
-  /// Replaces the dance with a new one of `transitions` cuts (one undo step).
-  Status generate(const PolicyOptions& options, int transitions);
+  /// Replaces the dance with a new one of `transitions` cuts, or `seconds` long when given (one
+  /// undo step). Here and in the other edits, options without a guide get the composer's own
+  /// (ComposerGuide::guided), and options without a plan the plan set (set_plan).
+  Status generate(const PolicyOptions& options, int transitions,
+                  std::optional<double> seconds = std::nullopt);
   /// Keeps the dance up to dance frame `frame` and composes the rest anew, `transitions` cuts in
   /// all (at least one after the playhead); the first new cut comes after `frame`.
   Status regenerate_from(int64_t frame, const PolicyOptions& options, int transitions);
@@ -121,6 +146,8 @@ class DanceComposer {
 
  private:
   void dance_changed();
+  // `options` with the composer's guide and plan where they bring none.
+  PolicyOptions prepared(const PolicyOptions& options) const;
   // The terms of the dance's first `cuts` cuts (none for those it lacks).
   std::vector<std::optional<ComposeCutTerms>> terms_before(size_t cuts) const;
   // A dance composed by an edit, with the composer's terms of its cuts.
@@ -148,6 +175,10 @@ class DanceComposer {
   // The composer's terms of each cut of the dance, when the composer chose it in this session
   // (none for a cut the user picked, a paper policy's, or one restored by undo or from a file).
   std::vector<std::optional<ComposeCutTerms>> terms_;
+  ComposerGuide guide_;
+  BlendOptions blend_;
+  std::optional<ComposePlan> plan_;
+  ComposePlan plan_allowed_;  // plan_'s allowed flags alone, for the rules other than compose
 };
 
 /// A composer made ready from a finished analysis, off the UI thread (see prepare_composer).
@@ -165,12 +196,14 @@ struct PreparedComposer {
 
 /// Everything a new analysis needs before the dance can play: matches the loaded clips to it
 /// (clips_in_analysis_order), gives them to a new composer, builds the graphs with `params` and
-/// composes a first dance of `transitions` cuts with `policy`. For a big library this takes a
-/// good part of a second, so the program runs it on a worker thread; `clips` and `paths` must
-/// not change meanwhile.
+/// composes a first dance of `transitions` cuts with `policy`, baked with `blend`; the style
+/// guide is built from the clips first, and the example picked when `example` ≥ 0. For a big
+/// library this takes a good part of a second, so the program runs it on a worker thread; `clips`
+/// and `paths` must not change meanwhile.
 PreparedComposer prepare_composer(std::shared_ptr<const CachedAnalysis> analysis,
                                   std::span<const LoadedClip> clips,
                                   std::span<const std::string> paths, const GraphParams& params,
-                                  const PolicyOptions& policy, int transitions);
+                                  const PolicyOptions& policy, int transitions,
+                                  const BlendOptions& blend = {}, int example = -1);
 
 }  // namespace ks::desktop

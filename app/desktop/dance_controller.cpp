@@ -85,10 +85,80 @@ const Clip* DanceController::shown_clip() const {
 }
 
 PolicyOptions DanceController::policy_options() const {
-  PolicyOptions options;
+  PolicyOptions options = base_policy_;
   options.kind = settings_.policy;
   options.seed = settings_.seed;
+  options.guide = nullptr;  // the composer's own (the library's style, the example picked)
+  options.plan = nullptr;   // the composer's own too (the plan followed)
+  if (plan_settings_) {
+    options.start_clip = plan_settings_->dance.policy.start_clip;
+    options.start_frame = plan_settings_->dance.policy.start_frame;
+  }
   return options;
+}
+
+Status DanceController::use_plan(const PlanSpec& spec) {
+  if (Status valid = validate_plan(spec); !valid) {
+    dance_message_ = valid.error().message;
+    return valid;
+  }
+  plan_spec_ = spec;
+  plan_settings_.reset();
+  if (!composer_->has_library()) return Ok{};  // resolved once the analysis is ready
+  if (Status s = apply_plan(); !s) return s;
+  generate_dance();
+  if (!dance_message_.empty()) return Error{dance_message_};
+  return Ok{};
+}
+
+void DanceController::clear_plan() {
+  plan_spec_.reset();
+  plan_settings_.reset();
+  (void)composer_->set_plan(std::nullopt);
+}
+
+// Resolves the plan in use against the composer's library and follows it.
+Status DanceController::apply_plan() {
+  plan_settings_.reset();
+  (void)composer_->set_plan(std::nullopt);
+  Result<DesktopPlan> resolved = resolve_desktop_plan(*plan_spec_, *composer_);
+  Status followed =
+      resolved ? composer_->set_plan(std::move(resolved->plan)) : Status(resolved.error());
+  if (!followed) {
+    dance_message_ = "The plan is not followed: " + followed.error().message;
+    std::fprintf(stderr, "kinesphere: %s\n", dance_message_.c_str());
+    return followed;
+  }
+  const PlanSpec& spec = *plan_spec_;
+  const PlanSettings& set = resolved->settings;
+  if (spec.policy) settings_.policy = set.dance.policy.kind;
+  if (spec.seed) settings_.seed = set.dance.policy.seed;
+  if (spec.transitions) settings_.transitions = std::clamp(set.dance.transitions, 1, 200);
+  if (spec.blend || !spec.cut_blends.empty()) {
+    blend_ = set.blend;
+    if (Status b = composer_->set_blend(blend_); !b) dance_message_ = b.error().message;
+  }
+  plan_settings_ = set;
+  return Ok{};
+}
+
+void DanceController::set_dance_options(const PolicyOptions& policy, const BlendOptions& blend) {
+  base_policy_ = policy;
+  if (Status valid = validate_blend_options(blend); !valid) {
+    dance_message_ = "The project's blend is not used: " + valid.error().message;
+    return;
+  }
+  blend_ = blend;
+  if (Status s = composer_->set_blend(blend_); !s) dance_message_ = s.error().message;
+}
+
+// The example clip the panel picked, given to the composer when it changed (milliseconds).
+void DanceController::sync_example() {
+  if (!composer_->has_library() || composer_->guide().example() == settings_.example_clip) return;
+  if (Status s = composer_->set_example(settings_.example_clip); !s) {
+    dance_message_ = "Cannot follow that clip: " + s.error().message;
+    settings_.example_clip = composer_->guide().example();
+  }
 }
 
 bool DanceController::adopt_analysis() {
@@ -99,13 +169,15 @@ bool DanceController::adopt_analysis() {
     const GraphParams params = settings_.params;
     const PolicyOptions policy = policy_options();
     const int transitions = settings_.transitions;
+    const BlendOptions blend = blend_;
+    const int example = settings_.example_clip;
     const std::string made_with = pending_ ? pending_made_with_ : std::string();
     // The library is not changed while this runs (dropped files wait, see preparing()).
-    preparing_ =
-        std::async(std::launch::async, [this, result, params, policy, transitions, made_with] {
+    preparing_ = std::async(
+        std::launch::async, [this, result, params, policy, transitions, blend, example, made_with] {
           const ClipLibrary& clips = library_.library();
-          PreparedComposer ready =
-              prepare_composer(result, clips.clips(), clips.paths(), params, policy, transitions);
+          PreparedComposer ready = prepare_composer(result, clips.clips(), clips.paths(), params,
+                                                    policy, transitions, blend, example);
           ready.pending_stale = stale_reason(made_with);  // reads every input: off the UI thread
           return ready;
         });
@@ -130,6 +202,7 @@ void DanceController::take_over(PreparedComposer ready) {
   }
   recipes_.clear();
   recipes_.remember(composer_->composition(), preparing_with_);  // the worker's first dance
+  const bool restoring = pending_ && !pending_->composition.empty();
   restore_pending_dance(ready.pending_stale);  // an opened project's dance, with its history
   clip_names_.clear();
   for (const LibraryClip& clip : composer_->analysis()->clips) clip_names_.push_back(clip.name);
@@ -148,6 +221,9 @@ void DanceController::take_over(PreparedComposer ready) {
                composer_->lma().stats.transitions_kept, 100.0 * composer_->lma().stats.coverage);
   // Sliders moved while the worker ran: the graphs follow them now (milliseconds).
   if (settings_.params != ready.built_with) rebuild_graphs();
+  // A plan given before the analysis was ready: followed now; a restored dance stays as it was.
+  if (plan_spec_ && apply_plan() && !restoring) generate_dance();
+  settings_.example_clip = composer_->guide().example();  // -1 when the one asked was refused
   if (composer_->composition().empty()) {
     dance_message_ = ready.error + " (try lower Posture or Style thresholds in the Graph panel)";
     std::fprintf(stderr, "kinesphere: %s\n", ready.error.c_str());
@@ -207,6 +283,7 @@ void DanceController::reset() {
   graph_message_.clear();
   dance_message_.clear();
   pending_.reset();
+  plan_settings_.reset();  // the plan in use is resolved again against the next library
 }
 
 void DanceController::rebuild_graphs() {
@@ -215,7 +292,14 @@ void DanceController::rebuild_graphs() {
 }
 
 void DanceController::generate_dance() {
-  const Status made = composer_->generate(policy_options(), settings_.transitions);
+  const std::optional<double> seconds =
+      plan_settings_ ? plan_settings_->dance.seconds : std::optional<double>();
+  const Status made = composer_->generate(policy_options(), settings_.transitions, seconds);
+  // A dance of so many seconds has as many cuts as it took: regenerating keeps that many.
+  if (made && seconds) {
+    settings_.transitions =
+        std::clamp(static_cast<int>(composer_->composition().transitions.size()), 1, 200);
+  }
   dance_message_ = made ? ""
                         : "Could not compose a dance: " + made.error().message +
                               " (try lower Posture or Style thresholds in the Graph panel)";
@@ -294,10 +378,22 @@ ui::GraphView DanceController::graph_view() {
   }
   const Composition& dance = composer_->composition();
   graph.made_with = made_with_text(dance, recipes_.find(dance), settings_);
+  for (size_t k = 0; k < policy_problems_.size(); ++k) {
+    policy_problems_[k] = composer_->has_library()
+                              ? composer_->guide().problem(static_cast<PolicyKind>(k))
+                              : std::string();
+  }
+  graph.policy_problems = policy_problems_;
+  const std::string& rule = policy_problems_[static_cast<size_t>(settings_.policy)];
+  if (graph.cannot_generate.empty() && !rule.empty()) {
+    graph.cannot_generate = std::string("the rule ") + policy_name(settings_.policy) + ": " + rule;
+  }
+  graph.clip_names = clip_names_;
   return graph;
 }
 
 void DanceController::after_graph_panel(const ui::GraphRequest& asked) {
+  sync_example();
   if (asked.generate && composer_->generate_problem().empty()) generate_dance();
   sync_dance();
 }
@@ -349,8 +445,9 @@ int DanceController::ghost_frame(int* cut_frame) const {
   const auto next = std::upper_bound(starts.begin() + 1, starts.end() - 1, now);
   if (next == starts.end() - 1 || *next - now > kGhostLead) return -1;
   if (cut_frame != nullptr) *cut_frame = static_cast<int>(*next);
-  return static_cast<int>(
-      std::min<int64_t>(*next + BlendOptions{}.window, composer_->dance()->frame_count - 1));
+  return static_cast<int>(std::min<int64_t>(
+      *next + composer_->blend().window_of(static_cast<int32_t>(next - starts.begin() - 1)),
+      composer_->dance()->frame_count - 1));
 }
 
 }  // namespace ks::desktop

@@ -6,6 +6,7 @@
 // The viewport itself (stage, transport, camera) is the program's: it is reached through
 // ClipViewport.
 
+#include <array>
 #include <cstdint>
 #include <future>
 #include <memory>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "app/desktop/dance_composer.h"
+#include "app/desktop/dance_plan.h"
 #include "app/desktop/dance_recipes.h"
 #include "core/base/result.h"
 #include "core/io/project_file.h"
@@ -120,6 +122,26 @@ class DanceController {
   /// in `cut_frame`); -1 for no ghost.
   int ghost_frame(int* cut_frame = nullptr) const;
 
+  /// The policy options and blend windows of the project (its intervals, minimum segment,
+  /// novelty memory, the composer's weights; the graph panel's rule and seed replace its kind and
+  /// seed): every dance from now on is composed with them and baked with `blend`. A blend the
+  /// dance cannot be baked with is refused (dance_message() says why) and the last one kept.
+  void set_dance_options(const PolicyOptions& policy, const BlendOptions& blend);
+  /// Follows `spec` (a plan file's, or the Plan panel's): resolved against the library now, or
+  /// once the analysis is ready; the rule, seed, cuts and blend the plan sets replace the
+  /// panel's, and a new dance is composed with it. A plan that does not resolve is kept for the
+  /// panel but not followed; the error names the field, and dance_message() shows it.
+  Status use_plan(const PlanSpec& spec);
+  /// Stops following a plan (the dance stays as it is).
+  void clear_plan();
+  /// The plan in use (followed, or waiting for the analysis), or nullopt.
+  const std::optional<PlanSpec>& plan() const { return plan_spec_; }
+  /// True when the plan in use is resolved and followed by the composer.
+  bool plan_followed() const { return plan_settings_.has_value(); }
+  /// The options every dance is composed with: the project's, with the panel's rule and seed.
+  PolicyOptions policy_options() const;
+  /// The blend windows dances are baked with.
+  const BlendOptions& blend() const { return blend_; }
   /// The graph panel's settings.
   ui::GraphSettings& settings() { return settings_; }
   /// The composer (never null; without a library before the first analysis).
@@ -138,7 +160,8 @@ class DanceController {
   const DanceRecipes& recipes() const { return recipes_; }
 
  private:
-  PolicyOptions policy_options() const;
+  void sync_example();
+  Status apply_plan();
   void take_over(PreparedComposer ready);
   void restore_pending_dance(const std::string& stale);
   const std::vector<ui::TransitionAlternative>& alternatives(int cut);
@@ -150,6 +173,11 @@ class DanceController {
   std::unique_ptr<DanceComposer> composer_ = std::make_unique<DanceComposer>();
   const CachedAnalysis* adopted_ = nullptr;  // the analysis the composer was given
   ui::GraphSettings settings_;
+  PolicyOptions base_policy_;  // the project's; kind and seed come from settings_
+  BlendOptions blend_;
+  std::optional<PlanSpec> plan_spec_;
+  std::optional<PlanSettings> plan_settings_;  // set while plan_spec_ is followed
+  std::array<std::string, ui::kPolicyCount> policy_problems_;
   DanceRecipes recipes_;
   ui::GraphSettings preparing_with_;  // the settings a composer being made ready was given
   std::optional<ProjectComposition> pending_;

@@ -3,6 +3,7 @@
 // wiring of the controllers (which hold the state and make the decisions) to the panels. The
 // loop and the viewport are in app.cpp, the panels' wiring in app_panels.cpp.
 
+#include <optional>
 #include <string>
 
 #include <imgui.h>
@@ -25,6 +26,7 @@
 #include "ui/export_dialog.h"
 #include "ui/file_dialog.h"
 #include "ui/panel_layout.h"
+#include "ui/plan_panel.h"
 #include "ui/transport.h"
 #include "ui/viewport_input.h"
 
@@ -72,6 +74,10 @@ class DesktopApp final : public ClipViewport {
   void draw_project_menu();
   void draw_file_dialogs();
   void write_state();
+  // plan_panel_wiring.cpp: the plan file of --plan, the Plan panel, --dump-state.
+  void follow_plan_file(const std::string& path);
+  void draw_plan();
+  void dump_state();
 
   GLFWwindow* window_;
   Stage stage_;
@@ -104,6 +110,9 @@ class DesktopApp final : public ClipViewport {
                              recent_projects_file(),
                              options_.screenshot.has_value()};
   StateReport state_report_;  // --state-out
+  ui::PlanPanelState plan_panel_;
+  std::string plan_message_;            // why the plan was not followed, opened or saved
+  std::optional<PlanSpec> plan_shown_;  // the plan in use the panel was last given
 };
 
 }  // namespace ks::desktop

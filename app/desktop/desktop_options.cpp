@@ -3,6 +3,8 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <optional>
+#include <string>
 #include <string_view>
 
 namespace ks::desktop {
@@ -24,12 +26,21 @@ bool is_project_file(std::string_view arg) {
   return ext == ".json";
 }
 
+// The member an option naming a file sets, or nullptr for another option.
+std::optional<std::string>* file_option(std::string_view arg, DesktopOptions& options) {
+  if (arg == "--state-out") return &options.state_out;
+  if (arg == "--screenshot") return &options.screenshot;
+  if (arg == "--plan") return &options.plan;
+  if (arg == "--dump-state") return &options.dump_state;
+  return nullptr;
+}
+
 }  // namespace
 
 const char* usage() {
   return "usage: kinesphere [PROJECT.json | INPUT...] [--screenshot OUT.png] [--frames N]\n"
          "                  [--window WxH] [--sweep-sliders] [--state-out FILE]\n"
-         "                  [--autosave-seconds S]\n"
+         "                  [--autosave-seconds S] [--plan P.json] [--dump-state FILE]\n"
          "  PROJECT.json       a project to open (its library, sliders and dances)\n"
          "  INPUT              BVH files or folders (searched for *.bvh); default: the CMU\n"
          "                     samples in /usr/share/assimp/models/BVH\n"
@@ -42,7 +53,11 @@ const char* usage() {
          "                     long the graph rebuilds took\n"
          "  --state-out FILE   write what the window shows (title, messages, prompt, dance,\n"
          "                     where some controls are) to FILE as JSON whenever it changes\n"
-         "  --autosave-seconds S  autosave a changed session every S seconds (default 30)\n";
+         "  --autosave-seconds S  autosave a changed session every S seconds (default 30)\n"
+         "  --plan P.json      follow this plan (the format synth --plan reads) once the\n"
+         "                     library is analysed\n"
+         "  --dump-state FILE  at exit, write the session (each dancer's method, rule, plan\n"
+         "                     and segments, the sliders) to FILE as JSON\n";
 }
 
 Result<DesktopOptions> parse_options(int argc, const char* const* argv) {
@@ -56,10 +71,10 @@ Result<DesktopOptions> parse_options(int argc, const char* const* argv) {
       options.help = true;
     } else if (arg == "--sweep-sliders") {
       options.sweep_sliders = true;
-    } else if (arg == "--state-out") {
+    } else if (std::optional<std::string>* file = file_option(arg, options)) {
       const char* path = value();
-      if (path == nullptr) return Error{"--state-out needs a file name"};
-      options.state_out = path;
+      if (path == nullptr) return Error{std::string(arg) + " needs a file name"};
+      *file = path;
     } else if (arg == "--autosave-seconds") {
       const char* text = value();
       double seconds = 0.0;
@@ -71,10 +86,6 @@ Result<DesktopOptions> parse_options(int argc, const char* const* argv) {
                      std::string(t) + "'"};
       }
       options.autosave_seconds = seconds;
-    } else if (arg == "--screenshot") {
-      const char* path = value();
-      if (path == nullptr) return Error{"--screenshot needs a file name"};
-      options.screenshot = path;
     } else if (arg == "--frames") {
       const char* text = value();
       if (text == nullptr) return Error{"--frames needs a number"};

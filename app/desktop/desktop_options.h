@@ -1,7 +1,7 @@
 #pragma once
 // The command line of the desktop program: kinesphere [PROJECT.json | INPUT...]
 // [--screenshot OUT.png] [--frames N] [--window WxH] [--sweep-sliders] [--state-out FILE]
-// [--autosave-seconds S].
+// [--autosave-seconds S] [--plan P.json] [--dump-state FILE].
 
 #include <optional>
 #include <string>
@@ -37,6 +37,10 @@ struct DesktopOptions {
   /// controls are) to this JSON file whenever it changes, for tests that drive it with real
   /// input (app/desktop/state_report.h).
   std::optional<std::string> state_out;
+  /// A plan file to follow (core/io/plan_file.h) once the library is analysed.
+  std::optional<std::string> plan;
+  /// When set, the session (app/desktop/session_dump.h) is written to this JSON file at exit.
+  std::optional<std::string> dump_state;
   /// Seconds between autosaves of a changed session.
   double autosave_seconds = 30.0;
   /// True when the user asked for the usage text.

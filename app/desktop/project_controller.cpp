@@ -63,8 +63,9 @@ SessionState ProjectController::session_state() const {
   s.analysis = library_.job().cache_file();
   s.mirror = library_.mirror();
   s.graph = dance_.settings();
-  s.blend = project_.blend;
+  s.blend = dance_.blend();
   s.evaluation = evaluation_.settings();
+  s.plan = dance_.plan();
   const CompositionEditor* editor = dance_.composer().editor();
   if (editor != nullptr && !editor->composition().empty()) {
     s.dance = ProjectComposition{dance_name_, editor->composition(), editor->undo_history(),
@@ -113,6 +114,8 @@ void ProjectController::new_project() {
   path_.clear();
   dance_name_ = kDefaultDanceName;
   dance_.settings() = ui::GraphSettings{};
+  dance_.set_dance_options(PolicyOptions{}, BlendOptions{});
+  dance_.clear_plan();
   evaluation_.set_settings(ui::EvaluationSettings{});
   library_.set_mirror(false);
   settle_ = Settle::saved;
@@ -142,6 +145,9 @@ void ProjectController::apply_project(const Project& project, const std::string&
   reset_session();
   SessionState s = session_from_project(project);
   dance_.settings() = s.graph;
+  dance_.set_dance_options(project.policy, project.blend);  // its intervals, weights and blend
+  dance_.clear_plan();
+  if (s.plan) (void)dance_.use_plan(*s.plan);  // followed once the analysis is ready
   s.evaluation.folded_at_start = evaluation_.settings().folded_at_start;
   evaluation_.set_settings(s.evaluation);
   project_ = project;

@@ -37,6 +37,8 @@ struct SessionState {
   ui::EvaluationSettings evaluation;
   /// Blend window of baked dances.
   BlendOptions blend;
+  /// The plan the dance follows, or none.
+  std::optional<PlanSpec> plan;
   /// The dance being edited, with its history (see CompositionEditor), when there is one.
   std::optional<ProjectComposition> dance;
 };

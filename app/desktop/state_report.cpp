@@ -21,6 +21,10 @@ std::string state_json(const ObservedState& s) {
                                     {"dance_cuts", s.dance_cuts},
                                     {"dance_frames", s.dance_frames},
                                     {"made_with", s.made_with},
+                                    {"policy", s.policy},
+                                    {"plan_followed", s.plan_followed},
+                                    {"plan_targets", s.plan_targets},
+                                    {"plan_message", s.plan_message},
                                     {"items", std::move(items)}};
   return j.dump(1) + "\n";
 }

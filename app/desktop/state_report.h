@@ -40,6 +40,14 @@ struct ObservedState {
   int64_t dance_frames = 0;
   /// What the graph panel says the dance was made with, or empty.
   std::string made_with;
+  /// The rule the graph panel composes with ("compose", ...).
+  std::string policy;
+  /// True when the dance follows a plan (see DanceController::plan_followed).
+  bool plan_followed = false;
+  /// Targets in the Plan panel's style schedule.
+  int plan_targets = 0;
+  /// The Plan panel's message (why the plan was not followed, opened or saved), or empty.
+  std::string plan_message;
   /// Where the noted controls were drawn this frame.
   std::vector<ui::NotedItem> items;
 };

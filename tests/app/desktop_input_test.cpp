@@ -182,3 +182,61 @@ TEST_CASE("quit-then-save writes the dance made a moment ago before the program 
   CHECK(saved_cuts(folder / "p.json") == 4);
   CHECK_MESSAGE(ks::test::contains(s.log(), "Saved "), s.log());
 }
+
+TEST_CASE("plan-panel: a plan from --plan gains a target by mouse, composes, saves and dumps") {
+  // Issue 13: the Plan panel, Ctrl+S and --dump-state with real input.
+  KS_REQUIRE_CMU();
+  const fs::path folder = project_folder("input_plan");
+  const fs::path plan = folder / "plan.json";
+  {
+    std::ofstream out(plan);
+    out << R"({"transitions": 3, "policy": "compose", "seed": 2,
+               "schedule": [{"clip": "01_03", "seconds": 20}]})";
+  }
+  const fs::path dump = folder / "dump.json";
+  ks::test::XSessionOptions o = session_options(folder, "600");
+  o.arguments.insert(o.arguments.end(), {"--plan", plan.string(), "--dump-state", dump.string()});
+  XSession s(KS_DESKTOP_APP, o);
+  REQUIRE_MESSAGE(s.ok(), s.failure());
+  REQUIRE(s.wait_for(
+      "a first dance following the plan's one target",
+      [](const json& j) {
+        return has_dance(j) && j.value("plan_followed", false) && j.value("plan_targets", 0) == 1 &&
+               j.value("policy", "") == "compose" && j.value("dance_cuts", 0) == 3;
+      },
+      25.0));
+  REQUIRE(s.click("plan.Add target"));
+  REQUIRE(s.wait_for("a second target in the panel",
+                     [](const json& j) { return j.value("plan_targets", 0) == 2; }));
+  REQUIRE(s.click("plan.Compose"));
+  REQUIRE(s.wait_for("the dance composed anew with the plan, unsaved", [](const json& j) {
+    return j.value("title", "").ends_with(" *") && j.value("plan_followed", false) &&
+           j.value("plan_message", "x").empty();
+  }));
+  s.key("ctrl+s");
+  REQUIRE(s.wait_for("the project saved", [](const json& j) {
+    return starts_with(j, "status", "Saved ") && !j.value("status_failed", true);
+  }));
+  const ks::Result<ks::Project> saved = ks::load_project((folder / "p.json").string());
+  REQUIRE_MESSAGE(saved.ok(), (saved.ok() ? "" : saved.error().message));
+  REQUIRE(saved->plan.has_value());
+  REQUIRE(saved->plan->schedule.size() == 2);
+  CHECK(saved->plan->schedule[0].source == "01_03");
+  CHECK(saved->plan->seed == 2u);
+
+  s.key("ctrl+q");
+  REQUIRE(s.wait_for_exit() == 0);
+  std::ifstream in(dump);
+  REQUIRE_MESSAGE(in.good(), "no --dump-state file: " << s.log());
+  const json d = json::parse(in);
+  REQUIRE(d["dancers"].size() == 1);
+  const json& dancer = d["dancers"][0];
+  CHECK(dancer["policy"] == "compose");
+  CHECK(dancer["plan"]["schedule"].size() == 2);
+  CHECK(dancer["segments"].size() == 4);  // three cuts
+  for (const json& seg : dancer["segments"]) {
+    CHECK((seg["clip"] == "01_01" || seg["clip"] == "01_03"));
+    CHECK(seg["first"].get<int>() <= seg["last"].get<int>());
+  }
+  CHECK(d["sliders"]["t_mg"] == saved->graph.t_mg);
+}

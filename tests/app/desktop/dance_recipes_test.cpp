@@ -44,7 +44,7 @@ TEST_CASE("made-with text names only the settings that differ from the panel's")
   now.params.t_mg = 0.95;
   now.policy = ks::PolicyKind::random;
   CHECK(made_with_text(sixty, &made, now) ==
-        "The dance on the timeline was made with 60 cuts, Posture 0.900, rule highest and seed 4. "
+        "The dance on the timeline was made with 60 cuts, Posture 0.900, rule compose and seed 4. "
         "Generate uses the settings above.");
   // A dance opened from a project: only what the dance itself shows, its cuts.
   CHECK(made_with_text(sixty, nullptr, now) ==
@@ -102,7 +102,7 @@ TEST_CASE("undo-back-to-60-cuts: the graph panel says the dance was made with 60
   const std::string said = c.dance.graph_view().made_with;
   CHECK(ks::test::contains(said, "60 cuts"));
   CHECK(ks::test::contains(said, "seed 4"));
-  CHECK(ks::test::contains(said, "rule highest"));
+  CHECK(ks::test::contains(said, "rule compose"));   // the default rule
   CHECK_FALSE(ks::test::contains(said, "Posture"));  // the thresholds did not change
   // The sliders are the user's: an undo leaves them alone.
   CHECK(s.transitions == 12);

@@ -122,3 +122,19 @@ TEST_CASE("--state-out names the file of what the window shows, --autosave-secon
   CHECK_FALSE(parse({"--autosave-seconds"}).ok());
   CHECK_FALSE(parse({"--state-out"}).ok());
 }
+
+TEST_CASE("--plan names a plan to follow and --dump-state the session file, beside a project") {
+  const auto set = parse({"p.json", "--plan", "two_targets.json", "--dump-state", "/tmp/s.json"});
+  REQUIRE(set.ok());
+  CHECK(set->project == "p.json");  // the plan's .json is the option's value, not a project
+  CHECK(set->plan == "two_targets.json");
+  CHECK(set->dump_state == "/tmp/s.json");
+  const auto none = parse({});
+  REQUIRE(none.ok());
+  CHECK_FALSE(none->plan.has_value());
+  CHECK_FALSE(none->dump_state.has_value());
+  const auto missing = parse({"--plan"});
+  REQUIRE_FALSE(missing.ok());
+  CHECK(missing.error().message == "--plan needs a file name");
+  CHECK_FALSE(parse({"--dump-state"}).ok());
+}
