@@ -55,27 +55,35 @@ void file_row(PlanPanelState& state, PlanPanelRequest& request) {
   ImGui::EndDisabled();
 }
 
-// How long the dance is: seconds or a number of cuts.
+// How long the dance is: the Graph panel's cuts (the plan leaves it open), seconds or cuts.
 void length_row(PlanSpec& spec) {
-  bool by_seconds = spec.seconds.has_value() || !spec.transitions.has_value();
-  if (ImGui::RadioButton("Seconds", by_seconds)) by_seconds = true;
-  ImGui::SameLine();
-  if (ImGui::RadioButton("Cuts", !by_seconds)) by_seconds = false;
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
-  if (by_seconds) {
-    double seconds = spec.seconds.value_or(60.0);
-    ImGui::InputDouble("##seconds", &seconds, 10.0, 60.0, "%.0f");
-    spec.seconds = std::clamp(seconds, 1.0, 24.0 * 3600.0);
+  const int mode = spec.seconds ? 1 : spec.transitions ? 2 : 0;
+  if (ImGui::RadioButton("Graph panel's cuts", mode == 0)) {
+    spec.seconds.reset();
     spec.transitions.reset();
-  } else {
-    int cuts = spec.transitions.value_or(12);
-    ImGui::InputInt("##cuts", &cuts);
-    spec.transitions = std::clamp(cuts, 0, 200);
+  }
+  ImGui::SameLine();
+  if (ImGui::RadioButton("Seconds", mode == 1) && mode != 1) {
+    spec.seconds = 60.0;
+    spec.transitions.reset();
+  }
+  ImGui::SameLine();
+  if (ImGui::RadioButton("Cuts", mode == 2) && mode != 2) {
+    spec.transitions = 12;
     spec.seconds.reset();
   }
   note_item("plan.Length");
-  hover_tip("How long the dance is: in seconds, or as a number of cuts.");
+  hover_tip(
+      "How long the dance is: as many cuts as the Graph panel says, a number of seconds, "
+      "or a number of cuts.");
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
+  if (spec.seconds) {
+    ImGui::InputDouble("seconds##length", &*spec.seconds, 10.0, 60.0, "%.0f");
+    spec.seconds = std::clamp(*spec.seconds, 1.0, 24.0 * 3600.0);
+  } else if (spec.transitions) {
+    ImGui::InputInt("cuts##length", &*spec.transitions);
+    spec.transitions = std::clamp(*spec.transitions, 0, 200);
+  }
 }
 
 // Where the dance starts: a clip and, optionally, a frame of it; "Here" takes the playhead's.
