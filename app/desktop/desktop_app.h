@@ -17,6 +17,7 @@
 #include "app/desktop/library_controller.h"
 #include "app/desktop/project_controller.h"
 #include "app/desktop/recent_projects.h"
+#include "app/desktop/soak_run.h"
 #include "app/desktop/stage.h"
 #include "app/desktop/state_report.h"
 #include "app/desktop/telemetry.h"
@@ -78,6 +79,8 @@ class DesktopApp final : public ClipViewport {
   void follow_plan_file(const std::string& path);
   void draw_plan();
   void dump_state();
+  // app_soak.cpp: --soak, the program driving itself.
+  void soak_frame(double now);
 
   GLFWwindow* window_;
   Stage stage_;
@@ -113,6 +116,10 @@ class DesktopApp final : public ClipViewport {
   ui::PlanPanelState plan_panel_;
   std::string plan_message_;            // why the plan was not followed, opened or saved
   std::optional<PlanSpec> plan_shown_;  // the plan in use the panel was last given
+  std::optional<SoakRun> soak_;         // --soak, once the first graphs are ready
+  double soak_start_ = 0.0;             // glfwGetTime() when the soak began
+  double soak_last_frame_ = 0.0;        // glfwGetTime() of the frame before
+  bool soak_done_ = false;              // the soak ran its time: the window closes
 };
 
 }  // namespace ks::desktop
