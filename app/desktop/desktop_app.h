@@ -27,6 +27,7 @@
 #include "ui/export_dialog.h"
 #include "ui/file_dialog.h"
 #include "ui/panel_layout.h"
+#include "ui/plan_panel.h"
 #include "ui/transport.h"
 #include "ui/viewport_input.h"
 
@@ -74,6 +75,10 @@ class DesktopApp final : public ClipViewport {
   void draw_project_menu();
   void draw_file_dialogs();
   void write_state();
+  // plan_panel_wiring.cpp: the plan file of --plan, the Plan panel, --dump-state.
+  void follow_plan_file(const std::string& path);
+  void draw_plan();
+  void dump_state();
   // app_soak.cpp: --soak, the program driving itself.
   void soak_frame(double now);
   // view_menu.cpp: the View menu, framing the dancer, and a saved layout that no longer fits.
@@ -113,11 +118,14 @@ class DesktopApp final : public ClipViewport {
                              heatmap_,
                              recent_projects_file(),
                              options_.screenshot.has_value()};
-  StateReport state_report_;      // --state-out
-  std::optional<SoakRun> soak_;   // --soak, once the first graphs are ready
-  double soak_start_ = 0.0;       // glfwGetTime() when the soak began
-  double soak_last_frame_ = 0.0;  // glfwGetTime() of the frame before
-  bool soak_done_ = false;        // the soak ran its time: the window closes
+  StateReport state_report_;  // --state-out
+  ui::PlanPanelState plan_panel_;
+  std::string plan_message_;            // why the plan was not followed, opened or saved
+  std::optional<PlanSpec> plan_shown_;  // the plan in use the panel was last given
+  std::optional<SoakRun> soak_;         // --soak, once the first graphs are ready
+  double soak_start_ = 0.0;             // glfwGetTime() when the soak began
+  double soak_last_frame_ = 0.0;        // glfwGetTime() of the frame before
+  bool soak_done_ = false;              // the soak ran its time: the window closes
 };
 
 }  // namespace ks::desktop
