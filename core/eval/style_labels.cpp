@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
-#include <regex>
 
 #include "core/base/read_file.h"
 #include "core/base/text.h"
+#include "core/eval/label_regex.h"
 
 namespace ks {
 
@@ -101,16 +101,8 @@ Result<LabelRule> parse_label_spec(const std::string& spec) {
     LabelRule rule;
     rule.kind = LabelRule::Kind::regex;
     rule.pattern = spec.substr(prefix.size());
-    if (rule.pattern.empty()) return Error{"labels: empty regular expression"};
-    try {
-      const std::regex re(rule.pattern);
-      if (re.mark_count() < 1) {
-        return Error{"labels: regular expression '" + rule.pattern +
-                     "' has no capture group (the first group is the label)"};
-      }
-    } catch (const std::regex_error& e) {
-      return Error{"labels: bad regular expression '" + rule.pattern + "': " + e.what()};
-    }
+    Result<std::regex> re = compile_label_regex(rule.pattern);
+    if (!re) return re.error();
     return rule;
   }
   if (spec.empty()) return Error{"labels: empty label spec (regex:PATTERN or a CSV file)"};
@@ -123,18 +115,13 @@ Result<ClipLabels> label_clips(const LabelRule& rule, const std::vector<std::str
   std::vector<std::string> raw(clip_paths.size());
   ClipLabels out;
   if (rule.kind == LabelRule::Kind::regex) {
-    std::regex re;
-    try {
-      re = std::regex(rule.pattern);
-    } catch (const std::regex_error& e) {
-      return Error{"labels: bad regular expression '" + rule.pattern + "': " + e.what()};
-    }
+    Result<std::regex> re = compile_label_regex(rule.pattern);
+    if (!re) return re.error();
     for (size_t c = 0; c < clip_paths.size(); ++c) {
-      const std::string name = file_name(clip_paths[c]);
-      std::smatch m;
-      if (std::regex_search(name, m, re) && m.size() > 1 && m[1].matched && m[1].length() > 0) {
-        raw[c] = m[1].str();
-      }
+      Result<std::optional<std::string>> label =
+          search_label(*re, rule.pattern, file_name(clip_paths[c]));
+      if (!label) return label.error();
+      if (*label) raw[c] = std::move(**label);
     }
   } else {
     // Index the clips by every name a row may use; a row may match several clips (the same
