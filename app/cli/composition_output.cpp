@@ -36,7 +36,8 @@ Status store_in_project(const std::string& path, const AnalysedLibrary& library,
                         const SynthDescription& d, const std::string& name) {
   namespace fs = std::filesystem;
   Project project;
-  if (fs::exists(path)) {
+  std::error_code ec;  // a path the system refuses (a name too long) is not there: saving says why
+  if (fs::exists(path, ec)) {
     Result<Project> loaded = load_project(path);
     if (!loaded) return Error{loaded.error().message + " (not overwritten)"};
     project = std::move(*loaded);

@@ -5,8 +5,11 @@
 
 #include "app/cli/command_table.h"
 #include "core/base/atomic_file.h"
+#include "core/base/escaped_exception.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_cli(int argc, char** argv) {
   using ks::cli::print_usage;
   ks::report_file_size_limit_as_error();  // a save past `ulimit -f` fails with a message
   if (argc < 2) {
@@ -24,4 +27,11 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "kinesphere-cli: unknown command '%s'\n", name.c_str());
   print_usage(stderr);
   return 2;
+}
+
+}  // namespace
+
+// No exception leaves main: one that nothing else caught ends as a one-line error, exit 1.
+int main(int argc, char** argv) {
+  return ks::run_catching_escapes("kinesphere-cli", [&] { return run_cli(argc, argv); });
 }

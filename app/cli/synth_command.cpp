@@ -214,8 +214,10 @@ Outcome<SynthOptions> parse_synth_options(const Args& args) {
 
 Outcome<SynthReport> run_synth(const SynthOptions& o) {
   // A --project that exists must be a valid project (it is updated, never overwritten blindly);
-  // said before any work.
-  if (o.project && std::filesystem::exists(*o.project)) {
+  // said before any work. (A path the system refuses, such as a name too long, is not there:
+  // the save says why; the throwing std::filesystem::exists used to abort the program.)
+  std::error_code ec;
+  if (o.project && std::filesystem::exists(*o.project, ec)) {
     if (Result<Project> p = load_project_reporting(*o.project); !p) {
       return file_failure(p.error().message + " (not overwritten)");
     }

@@ -23,9 +23,14 @@ TerminalProgress::TerminalProgress(const AnalysisProgress& progress, bool enable
     : progress_(progress) {
   if (!enabled || !::isatty(STDERR_FILENO)) return;
   thread_ = std::thread([this] {
-    while (!stop_.load()) {
-      draw();
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    try {
+      while (!stop_.load()) {
+        draw();
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      }
+    } catch (...) {
+      // The bar is a courtesy: out of memory for its text, it stops drawing (an exception
+      // leaving the thread would abort the whole program).
     }
     std::fprintf(stderr, "\r\033[K");
   });

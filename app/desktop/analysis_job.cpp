@@ -8,6 +8,7 @@
 
 #include "app/desktop/analysis_cache_location.h"
 #include "core/base/atomic_file.h"
+#include "core/base/escaped_exception.h"
 
 namespace ks::desktop {
 
@@ -124,10 +125,10 @@ RunOutcome<AnalysisJob::Found> AnalysisJob::work(const AnalysisRequest& request,
         error = analysed.error().message;
       }
     }
-  } catch (const std::exception& e) {
+  } catch (...) {
     // The analysis reports bad input as values; this is for running out of memory.
     analysis.reset();
-    error = std::string("the analysis stopped: ") + e.what();
+    error = "the analysis stopped: " + escaped_exception_message();
   }
   if (!analysis) notes.cache_file.clear();  // nothing was loaded or written
   notes.seconds = seconds_since(notes.started);

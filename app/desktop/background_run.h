@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/escaped_exception.h"
 #include "core/base/result.h"
 #include "core/jobs/progress.h"
 
@@ -160,8 +161,8 @@ class BackgroundRun {
       } else {
         run.value = std::make_unique<R>(std::move(*outcome).value());
       }
-    } catch (const std::exception& e) {
-      run.error = e.what();
+    } catch (...) {
+      run.error = escaped_exception_message();  // never past the thread, which would abort
     }
     {
       std::lock_guard lock(run.mutex);

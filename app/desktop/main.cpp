@@ -6,8 +6,11 @@
 #include "app/desktop/app.h"
 #include "app/desktop/desktop_options.h"
 #include "core/base/atomic_file.h"
+#include "core/base/escaped_exception.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_program(int argc, char** argv) {
   ks::report_file_size_limit_as_error();  // a save past `ulimit -f` fails with a message
   const auto options = ks::desktop::parse_options(argc, argv);
   if (!options) {
@@ -20,4 +23,11 @@ int main(int argc, char** argv) {
     return 0;
   }
   return ks::desktop::run_desktop(*options);
+}
+
+}  // namespace
+
+// No exception leaves main: one that nothing else caught ends as a one-line error, exit 1.
+int main(int argc, char** argv) {
+  return ks::run_catching_escapes("kinesphere", [&] { return run_program(argc, argv); });
 }

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <new>
 #include <stdexcept>
 #include <thread>
 
@@ -68,6 +69,17 @@ TEST_CASE("an exception thrown by the work becomes the error message") {
   CHECK(runs.state() == RunState::failed);
   CHECK(runs.message() == "out of memory for the map");
   CHECK(runs.result() == nullptr);
+}
+
+TEST_CASE("an exception that is no std::exception fails the run instead of aborting") {
+  BackgroundRun<int> runs;
+  runs.start([](StageProgress&, const CancelFlag&) -> RunOutcome<int> { throw 42; });
+  REQUIRE(runs.wait(30.0));
+  CHECK(runs.state() == RunState::failed);
+  CHECK(runs.message() == "an unknown exception");
+  runs.start([](StageProgress&, const CancelFlag&) -> RunOutcome<int> { throw std::bad_alloc(); });
+  REQUIRE(runs.wait(30.0));
+  CHECK(runs.message() == "out of memory");
 }
 
 TEST_CASE("cancel stops the run, which reports itself cancelled") {

@@ -1,0 +1,45 @@
+// kinesphere-cli never ends by an exception escaping main: a path the system refuses used to
+// abort synth --project (a throwing std::filesystem::exists), and running out of memory ends,
+// like every other failure, in one line on stderr and exit code 1 (core/base/escaped_exception).
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+
+#include "tests/app/cli/synth_fixtures.h"
+#include "tests/fault_support.h"
+#include "tests/test_support.h"
+
+using namespace ks;
+namespace fs = std::filesystem;
+
+TEST_CASE("cli: a --project whose file name is too long is refused in one line, not aborted") {
+  KS_REQUIRE_CMU();
+  const fs::path dir = test::fresh_folder("cli_long_name");
+  const std::string project = (dir / (std::string(300, 'n') + ".json")).string();
+  const test::CommandResult r = test::run_cli(
+      {"synth", test::cmu_library(), "--transitions", "3", "--name", "solo", "--project", project});
+  CHECK(r.exit_code == 1);  // was 134: std::filesystem::filesystem_error escaped main
+  CHECK(r.err == project + ": cannot save: File name too long\n");
+  CHECK(test::files_besides(dir, {}).empty());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("cli: out of memory ends in one line and exit code 1, not an abort") {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  MESSAGE("skipped: a sanitizer's shadow memory does not fit under an address space limit");
+#else
+  KS_REQUIRE_CMU();
+  const fs::path dir = test::fresh_folder("cli_out_of_memory");
+  // 200 MB of address space: enough to start, too little for the threads' stacks and the
+  // analysis of two clips.
+  const test::CommandResult r = test::run_program(
+      {"sh", "-c", "ulimit -v 200000 && exec \"$0\" \"$@\"", KS_CLI, "analyze",
+       test::cmu_bvh("01_01.bvh"), test::cmu_bvh("01_03.bvh"), "-o", (dir / "lib.ksa").string()});
+  CHECK(r.exit_code == 1);
+  CHECK(test::contains(r.err, "kinesphere-cli: stopped by an unexpected error: "));
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK_FALSE(fs::exists(dir / "lib.ksa"));
+  fs::remove_all(dir);
+#endif
+}
