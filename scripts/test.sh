@@ -1,8 +1,9 @@
 #!/bin/sh
 # Installs what is missing, builds and runs the whole test suite in Release, runs every test but
-# the GL end-to-end one again under AddressSanitizer + UndefinedBehaviorSanitizer, then fuzzes
-# the BVH parser for a bounded time. Warnings are errors in every build here.
-#   KS_FUZZ_SECONDS  fuzzing time (default 60; 0 skips)
+# the GL end-to-end one again under AddressSanitizer + UndefinedBehaviorSanitizer, the tests of
+# threaded code under ThreadSanitizer, then fuzzes every file format for a bounded time
+# (scripts/fuzz.sh). Warnings are errors in every build here.
+#   KS_FUZZ_SECONDS  fuzzing time of each format (default 10; 0 skips)
 #   KS_JOBS          build and test parallelism (default: number of cores)
 set -eu
 cd "$(dirname "$0")/.."
@@ -40,19 +41,20 @@ echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   run_suite build/asan -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" -DKS_SANITIZE=ON
 
-seconds="${KS_FUZZ_SECONDS:-60}"
+echo "== ThreadSanitizer: thread pool, analysis, style library, graph rebuild, background jobs"
+# One test program of the tests of threaded code (tsan_tests, listed in tests/CMakeLists.txt and
+# docs/RELIABILITY.md), at -O1; only it and the core are built. A race fails the test that ran
+# into it (halt_on_error); tests/tsan.supp holds suppressions for system libraries only.
+cmake -S . -B build/tsan -G Ninja -DKS_WERROR=ON -DCMAKE_UNITY_BUILD=ON \
+  -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" \
+  -DKS_TSAN=ON -DKS_BUILD_APP=OFF >/dev/null
+timed "build build/tsan" cmake --build build/tsan -j "$jobs" --target tsan_tests
+TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$(pwd)/tests/tsan.supp" \
+  timed "tests build/tsan" ctest --test-dir build/tsan --output-on-failure -j "$jobs"
+
+seconds="${KS_FUZZ_SECONDS:-10}"
 if [ "$seconds" -gt 0 ]; then
-  echo "== Fuzzing the BVH parser for ${seconds} s"
-  CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DKS_FUZZ=ON \
-    -DKS_BUILD_APP=OFF -DKS_BUILD_TESTS=OFF >/dev/null
-  timed "build build/fuzz" cmake --build build/fuzz -j "$jobs" --target bvh_fuzzer
-  corpus="build/fuzz/corpus"
-  mkdir -p "$corpus"
-  cp tests/data/good/* tests/data/bad/* "$corpus"/
-  fuzzer=build/fuzz/tests/fuzz/bvh_fuzzer
-  $fuzzer -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=512 \
-    -artifact_prefix=build/fuzz/ "$corpus" 2>build/fuzz/fuzz.log ||
-    { tail -40 build/fuzz/fuzz.log; echo "fuzzer found a failure (see build/fuzz/)"; exit 1; }
-  tail -1 build/fuzz/fuzz.log
+  echo "== Fuzzing every file format for ${seconds} s each"
+  timed "fuzzing" env KS_FUZZ_SECONDS="$seconds" KS_JOBS="$jobs" ./scripts/fuzz.sh
 fi
 echo "== All tests passed"

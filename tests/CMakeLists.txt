@@ -18,6 +18,22 @@ target_link_libraries(ks_test_main PUBLIC ks_base doctest::doctest)
 target_compile_definitions(ks_test_main PUBLIC ${KS_TEST_PATHS}
   KS_CLI="$<TARGET_FILE:kinesphere-cli>")
 
+if(KS_TSAN)
+  # The ThreadSanitizer suite (scripts/test.sh, docs/RELIABILITY.md): the tests of the code that
+  # runs threads, in one program so that only it and the core are built: the thread pool, the
+  # library analysis and style library (tiles on the pool), the graph rebuild, and the desktop
+  # program's background jobs (their shared BackgroundRun, and the analysis job).
+  set(tsan_sources core/jobs/thread_pool_test.cpp core/jobs/progress_test.cpp
+      core/analysis/library_analysis_test.cpp core/analysis/style_library_test.cpp
+      core/analysis/posture_tiles_test.cpp core/graph/motion_graph_test.cpp
+      app/desktop/background_run_test.cpp)
+  list(TRANSFORM tsan_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+  add_executable(tsan_tests ${tsan_sources})
+  target_link_libraries(tsan_tests PRIVATE ks_test_main kinesphere_core)
+  doctest_discover_tests(tsan_tests TEST_PREFIX "tsan: ")
+  return()
+endif()
+
 # ks_test_suite(NAME FOLDER LIBRARY...): the executable NAME_tests of FOLDER's *_test.cpp files.
 function(ks_test_suite name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
@@ -41,6 +57,13 @@ ks_test_suite(workflow core/workflow ks_workflow)
 # End to end through the real kinesphere-cli (some tests read its outputs back with the core).
 ks_test_suite(cli app/cli kinesphere_core)
 add_dependencies(cli_tests kinesphere-cli)
+
+# The fuzz targets of tests/fuzz, compiled without libFuzzer, over every seed and regression file.
+file(GLOB fuzz_targets CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*_fuzzer.cpp)
+add_executable(fuzz_regressions_tests fuzz/fuzz_regressions_test.cpp ${fuzz_targets})
+target_compile_definitions(fuzz_regressions_tests PRIVATE KS_FUZZ_TARGET_ONLY)
+target_link_libraries(fuzz_regressions_tests PRIVATE ks_test_main kinesphere_core)
+doctest_discover_tests(fuzz_regressions_tests TEST_PREFIX "fuzz: ")
 
 # The source checks: includes against the layers, file and function sizes, test names.
 foreach(check check_layers check_sizes check_test_names)

@@ -10,14 +10,15 @@
 #include "core/motion/joint_map.h"
 #include "core/motion/resample.h"
 #include "core/motion/unit_scale.h"
+#include "tests/fuzz/fuzz_target.h"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+void ks::fuzz::bvh(const std::uint8_t* data, std::size_t size) {
   ks::BvhLimits limits;
   limits.max_frames = 10'000;  // keeps every run fast; the limit logic itself is what is tested
   limits.max_samples = 200'000;
   std::string_view text(reinterpret_cast<const char*>(data), size);
   ks::Result<ks::BvhData> parsed = ks::parse_bvh(text, "fuzz.bvh", limits);
-  if (!parsed) return 0;
+  if (!parsed) return;
   ks::Clip clip = ks::clip_from_bvh(*parsed, "fuzz.bvh");
   ks::JointMap map = ks::guess_joint_map(clip.skeleton);
   (void)ks::detect_scale(ks::rest_height(clip.skeleton, map));
@@ -29,5 +30,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!written) std::abort();  // a parsed skeleton is always valid
   ks::Result<ks::BvhData> again = ks::parse_bvh(*written, "rewritten.bvh", limits);
   if (!again) std::abort();  // what Kinesphere writes, it must read
-  return 0;
 }
+
+KS_FUZZ_ENTRY(bvh)

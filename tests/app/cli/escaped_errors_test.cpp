@@ -31,15 +31,28 @@ TEST_CASE("cli: out of memory ends in one line and exit code 1, not an abort") {
 #else
   KS_REQUIRE_CMU();
   const fs::path dir = test::fresh_folder("cli_out_of_memory");
-  // 200 MB of address space: enough to start, too little for the threads' stacks and the
-  // analysis of two clips.
-  const test::CommandResult r = test::run_program(
-      {"sh", "-c", "ulimit -v 200000 && exec \"$0\" \"$@\"", KS_CLI, "analyze",
-       test::cmu_bvh("01_01.bvh"), test::cmu_bvh("01_03.bvh"), "-o", (dir / "lib.ksa").string()});
-  CHECK(r.exit_code == 1);
-  CHECK(test::contains(r.err, "kinesphere-cli: stopped by an unexpected error: "));
-  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
-  CHECK_FALSE(fs::exists(dir / "lib.ksa"));
+  // Address space limits in steps of 5 MB, from too little to load the shared libraries (about
+  // 165 MB here: the loader refuses, exit 127) to enough for the analysis of two clips. At each
+  // the program works, or fails with exit code 1 and no abort: the analysis reports a clip it
+  // had no memory for as a value, and what runs out elsewhere escapes to main, which says so in
+  // one line. Where memory runs out depends on the libraries' sizes, hence every step.
+  int out_of_memory = 0;
+  for (int kib = 160000; kib <= 400000; kib += 5000) {
+    CAPTURE(kib);
+    const test::CommandResult r = test::run_program(
+        {"sh", "-c", "ulimit -v " + std::to_string(kib) + " && exec \"$0\" \"$@\"", KS_CLI,
+         "analyze", test::cmu_bvh("01_01.bvh"), test::cmu_bvh("01_03.bvh"), "-o",
+         (dir / "lib.ksa").string()});
+    CAPTURE(r.err);
+    if (r.exit_code == 0) break;
+    if (r.exit_code == 127) continue;  // the loader could not map a library
+    CHECK(r.exit_code == 1);           // an exception escaping main would abort: 134
+    CHECK_FALSE(test::contains(r.err, "terminate called"));
+    CHECK_FALSE(fs::exists(dir / "lib.ksa"));
+    if (r.err == "kinesphere-cli: stopped by an unexpected error: out of memory\n") ++out_of_memory;
+  }
+  CHECK(out_of_memory >= 1);
+  CHECK(fs::exists(dir / "lib.ksa"));  // and with enough memory, the analysis is saved
   fs::remove_all(dir);
 #endif
 }
