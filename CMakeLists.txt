@@ -18,6 +18,7 @@ option(KS_BUILD_TESTS "Build the test suite" ON)
 option(KS_BUILD_BENCHMARKS "Build the benchmark programs (see docs/PERFORMANCE.md)" OFF)
 option(KS_WERROR "Treat warnings as errors (the CI builds)" OFF)
 option(KS_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+option(KS_TSAN "Build with ThreadSanitizer; the test target is then tsan_tests (tests/CMakeLists)" OFF)
 
 # Flags for project code only: third-party headers come in as SYSTEM includes.
 add_library(ks_flags INTERFACE)
@@ -44,6 +45,11 @@ if(KS_SANITIZE)
   target_compile_options(ks_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                             -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
   target_link_options(ks_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(KS_TSAN)
+  target_compile_options(ks_flags INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(ks_flags INTERFACE -fsanitize=thread)
 endif()
 
 find_package(Threads REQUIRED)
