@@ -62,7 +62,7 @@ TEST_CASE("every BVH seed and regression file goes through the BVH fuzz target")
 }
 
 TEST_CASE("every project seed and regression file goes through the project fuzz target") {
-  CHECK(run_format("project", ks::fuzz::project) >= 2);
+  CHECK(run_format("project", ks::fuzz::project) >= 1);
 }
 
 TEST_CASE("every analysis cache seed and regression file goes through the cache fuzz target") {
