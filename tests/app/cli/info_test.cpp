@@ -36,12 +36,14 @@ TEST_CASE("a folder is searched: good files reported, bad ones named on stderr, 
   test::CommandResult r = test::run_cli({"info", "--json", test::test_data("")});
   CHECK(r.exit_code == 1);
   json j = json::parse(r.out);
-  REQUIRE(j["files"].size() == 1);  // tests/data/good/two_joints.bvh parses (its map is partial)
+  // tests/data/good/two_joints.bvh parses (its map is partial), and so do the BVH fuzz seeds
+  // (tests/data/seeds/bvh: a copy of it and a few frames of a CMU clip, which maps whole).
+  REQUIRE(j["files"].size() == 3);
   CHECK(j["files"][0]["mapping"]["head"].is_null());
-  // One line per bad file, plus one for the unmappable good file.
+  // One line per bad file, plus one for each copy of the unmappable good file.
   const auto bad = std::distance(std::filesystem::directory_iterator(test::test_data("bad")),
                                  std::filesystem::directory_iterator());
-  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == bad + 1);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == bad + 2);
 }
 
 TEST_CASE("every malformed file: exit 1 and one line on stderr naming the file") {
