@@ -8,8 +8,11 @@
 #include "app/desktop/freed_memory.h"
 #include "core/base/atomic_file.h"
 #include "core/base/cpu_isa.h"
+#include "core/base/escaped_exception.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_program(int argc, char** argv) {
   ks::desktop::limit_allocator_arenas();
   ks::report_file_size_limit_as_error();  // a save past `ulimit -f` fails with a message
   if (ks::Status isa = ks::check_isa_environment(); !isa) {
@@ -27,4 +30,11 @@ int main(int argc, char** argv) {
     return 0;
   }
   return ks::desktop::run_desktop(*options);
+}
+
+}  // namespace
+
+// No exception leaves main: one that nothing else caught ends as a one-line error, exit 1.
+int main(int argc, char** argv) {
+  return ks::run_catching_escapes("kinesphere", [&] { return run_program(argc, argv); });
 }
