@@ -189,6 +189,18 @@ Status write_dance(const SynthOptions& o, const AnalysedLibrary& lib, const Synt
   return Ok{};
 }
 
+// A --project that exists must be a valid project (it is updated, never overwritten blindly);
+// said before any work. (A path the system refuses, such as a name too long, is not there: the
+// save says why; the throwing std::filesystem::exists used to abort the program.)
+Status check_project_target(const std::optional<std::string>& project) {
+  std::error_code ec;
+  if (!project || !std::filesystem::exists(*project, ec)) return Ok{};
+  if (Result<Project> p = load_project_reporting(*project); !p) {
+    return Error{p.error().message + " (not overwritten)"};
+  }
+  return Ok{};
+}
+
 }  // namespace
 
 Outcome<SynthOptions> parse_synth_options(const Args& args) {
@@ -232,14 +244,8 @@ Outcome<SynthOptions> parse_synth_options(const Args& args) {
 }
 
 Outcome<SynthReport> run_synth(const SynthOptions& o) {
-  // A --project that exists must be a valid project (it is updated, never overwritten blindly);
-  // said before any work. (A path the system refuses, such as a name too long, is not there:
-  // the save says why; the throwing std::filesystem::exists used to abort the program.)
-  std::error_code ec;
-  if (o.project && std::filesystem::exists(*o.project, ec)) {
-    if (Result<Project> p = load_project_reporting(*o.project); !p) {
-      return file_failure(p.error().message + " (not overwritten)");
-    }
+  if (Status target = check_project_target(o.project); !target) {
+    return file_failure(target.error().message);
   }
   // The clips are read even for JSON output: their skeletons decide which transitions a baked
   // dance can use (and the guide reads their style vectors).
