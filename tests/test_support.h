@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -33,6 +34,17 @@ inline std::string test_data(const std::string& rel) {
 }
 inline bool exists(const std::string& path) {
   return std::filesystem::exists(path);
+}
+/// The malformed BVH files of tests/data/bad, sorted (its folders hold other formats' inputs
+/// that once broke their readers, for the fuzz targets).
+inline std::vector<std::string> bad_bvh_files() {
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(test_data("bad"))) {
+    if (entry.is_regular_file() && entry.path().extension() == ".bvh")
+      files.push_back(entry.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
 }
 /// Whether a path lies in the shared mocap folder, the only data a test may skip without.
 inline bool is_shared_mocap(const std::string& path) {

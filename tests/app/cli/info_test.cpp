@@ -41,14 +41,12 @@ TEST_CASE("a folder is searched: good files reported, bad ones named on stderr, 
   REQUIRE(j["files"].size() == 3);
   CHECK(j["files"][0]["mapping"]["head"].is_null());
   // One line per bad file, plus one for each copy of the unmappable good file.
-  const auto bad = std::distance(std::filesystem::directory_iterator(test::test_data("bad")),
-                                 std::filesystem::directory_iterator());
+  const auto bad = static_cast<std::ptrdiff_t>(test::bad_bvh_files().size());
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == bad + 2);
 }
 
 TEST_CASE("every malformed file: exit 1 and one line on stderr naming the file") {
-  for (const auto& entry : std::filesystem::directory_iterator(test::test_data("bad"))) {
-    const std::string path = entry.path().string();
+  for (const std::string& path : test::bad_bvh_files()) {
     CAPTURE(path);
     test::CommandResult r = test::run_cli({"info", "--json", path});
     CHECK(r.exit_code == 1);

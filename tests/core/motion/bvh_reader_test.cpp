@@ -38,16 +38,16 @@ bool has_line_number(const std::string& m, const std::string& path) {
 
 TEST_CASE("rejects every file of the bad-input corpus with file and line") {
   int checked = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(test::test_data("bad"))) {
-    const std::string path = entry.path().string();
+  for (const std::string& path : test::bad_bvh_files()) {
     CAPTURE(path);
     Result<BvhData> r = read_bvh(path);
     REQUIRE_FALSE(r.ok());
     const std::string& m = r.error().message;
     CHECK(m.rfind(path, 0) == 0);              // starts with the file name
     CHECK(m.find('\n') == std::string::npos);  // one line
-    const bool empty = entry.path().filename().string().find("empty") != std::string::npos ||
-                       entry.path().filename().string().find("whitespace") != std::string::npos;
+    const std::string name = std::filesystem::path(path).filename().string();
+    const bool empty =
+        name.find("empty") != std::string::npos || name.find("whitespace") != std::string::npos;
     if (!empty) CHECK(has_line_number(m, path));
     ++checked;
   }
