@@ -176,7 +176,14 @@ Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string
     c.source_fps = r.get<double>();
     c.scale = r.get<double>();
     if (has_mirror) c.mirror = r.get<uint8_t>() != 0;
+    if (c.frames < 0) return Error{name + ": corrupt analysis file (a clip's frame count)"};
     out.clips.push_back(std::move(c));
+  }
+  int64_t frames = 0;
+  for (const LibraryClip& c : out.clips) frames += c.frames;
+  if (frames > kMaxLibraryFrames) {
+    return Error{name + ": holds " + std::to_string(frames) + " frames, more than the " +
+                 std::to_string(kMaxLibraryFrames) + " a library may have"};
   }
   for_each_column(out.candidates, [&](auto& col) {
     col = r.get_array<typename std::decay_t<decltype(col)>::value_type>();

@@ -56,6 +56,11 @@ struct CachedAnalysis {
   std::vector<std::string> warnings;
 };
 
+/// The most frames a library's analysis may hold in all: 10 million, about 92 hours at 30 fps,
+/// 23 times the largest library measured (docs/PERFORMANCE.md). A cache claiming more is refused
+/// before a graph sized by its frames is allocated.
+inline constexpr int64_t kMaxLibraryFrames = 10'000'000;
+
 /// Version of the file layout written; bump it when the layout changes. Version 2 files (before
 /// mirrored copies) are still read.
 inline constexpr uint32_t kAnalysisCacheVersion = 3;

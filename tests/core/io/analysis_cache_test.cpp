@@ -46,6 +46,22 @@ TEST_CASE("what is not a cache is refused: missing, empty, foreign, other versio
   CHECK(r.error().message.find("version") != std::string::npos);
 }
 
+TEST_CASE("a cache claiming more frames than a library may hold, or fewer than none, is refused") {
+  KS_REQUIRE_CMU();
+  LibraryAnalysis huge = cmu_analysis();
+  REQUIRE(huge.clips.size() == 3);
+  for (auto& c : huge.clips) c.frames = 4'000'000;  // 12 million in all
+  Result<CachedAnalysis> r = decode_analysis(encode_analysis(huge, cmu_recipe(), 1), "h.ksa");
+  REQUIRE_FALSE(r.ok());
+  CHECK(r.error().message ==
+        "h.ksa: holds 12000000 frames, more than the 10000000 a library may have");
+  LibraryAnalysis negative = cmu_analysis();
+  negative.clips[1].frames = -5;
+  r = decode_analysis(encode_analysis(negative, cmu_recipe(), 1), "n.ksa");
+  REQUIRE_FALSE(r.ok());
+  CHECK(r.error().message == "n.ksa: corrupt analysis file (a clip's frame count)");
+}
+
 TEST_CASE("encode then decode gives back every column bit for bit") {
   KS_REQUIRE_CMU();
   const LibraryAnalysis& a = cmu_analysis();
