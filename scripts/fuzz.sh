@@ -10,6 +10,8 @@
 #   KS_FUZZ_TARGETS  the targets to fuzz (default: all, in the order below)
 #   KS_JOBS          build parallelism (default: number of cores)
 #   KS_FUZZ_BUILD    the build folder (default build/fuzz)
+#   KS_FUZZ_SEED     libFuzzer's random seed (default 1, so that CI tries the same inputs on
+#                    every run; set another for a long run)
 set -eu
 cd "$(dirname "$0")/.."
 seconds="${KS_FUZZ_SECONDS:-10}"
@@ -17,6 +19,7 @@ targets="${KS_FUZZ_TARGETS:-bvh project analysis_cache plan joint_map label_rule
 label_distances audio}"
 jobs="${KS_JOBS:-$(nproc)}"
 dir="${KS_FUZZ_BUILD:-build/fuzz}"
+seed="${KS_FUZZ_SEED:-1}"
 
 CC=clang CXX=clang++ cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DKS_FUZZ=ON \
   -DKS_BUILD_APP=OFF -DKS_BUILD_TESTS=OFF -DCMAKE_UNITY_BUILD=ON \
@@ -38,7 +41,7 @@ for target in $targets; do
   # (an hour of audio is 700 MB of samples, which the reader allows) is a leak or a bomb.
   # shellcheck disable=SC2086
   if ! "$dir/tests/fuzz/${target}_fuzzer" -max_total_time="$seconds" -max_len=65536 \
-    -timeout=10 -rss_limit_mb=1024 -print_final_stats=1 -artifact_prefix="$dir/$target-" \
+    -timeout=10 -rss_limit_mb=1024 -seed="$seed" -print_final_stats=1 -artifact_prefix="$dir/$target-" \
     "$corpus" $inputs >"$log" 2>&1; then
     tail -40 "$log"
     echo "fuzzing $target found a failure: the input is $dir/$target-* (log: $log)"

@@ -128,6 +128,37 @@ std::string encode_analysis(const LibraryAnalysis& a, const AnalysisRecipe& reci
   return w.take();
 }
 
+namespace {
+
+// What a decoded cache must hold beyond its layout: clips of zero frames or more, no more frames
+// in all than a library may have (a graph is sized by them), and a rectangular candidate table
+// that refers to existing clips and frames.
+Status check_contents(const CachedAnalysis& out, const std::string& name) {
+  int64_t frames = 0;
+  for (const LibraryClip& c : out.clips) {
+    if (c.frames < 0) return Error{name + ": corrupt analysis file (a clip's frame count)"};
+    frames += c.frames;
+  }
+  if (frames > kMaxLibraryFrames) {
+    return Error{name + ": holds " + std::to_string(frames) + " frames, more than the " +
+                 std::to_string(kMaxLibraryFrames) + " a library may have"};
+  }
+  const CandidateTable& t = out.candidates;
+  const auto clips = static_cast<int64_t>(out.clips.size());
+  bool consistent = true;
+  for_each_column(t, [&](const auto& col) { consistent &= col.size() == t.size(); });
+  for (size_t k = 0; consistent && k < t.size(); ++k) {
+    consistent = t.src_clip[k] >= 0 && t.src_clip[k] < clips && t.dst_clip[k] >= 0 &&
+                 t.dst_clip[k] < clips && t.src_frame[k] >= 0 &&
+                 t.src_frame[k] < out.clips[t.src_clip[k]].frames && t.dst_frame[k] >= 0 &&
+                 t.dst_frame[k] < out.clips[t.dst_clip[k]].frames;
+  }
+  if (!consistent) return Error{name + ": corrupt analysis file (candidate table)"};
+  return Ok{};
+}
+
+}  // namespace
+
 Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string& name) {
   if (bytes.size() < kHeaderSize || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
     return Error{name + ": not a Kinesphere analysis file"};
@@ -176,14 +207,7 @@ Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string
     c.source_fps = r.get<double>();
     c.scale = r.get<double>();
     if (has_mirror) c.mirror = r.get<uint8_t>() != 0;
-    if (c.frames < 0) return Error{name + ": corrupt analysis file (a clip's frame count)"};
     out.clips.push_back(std::move(c));
-  }
-  int64_t frames = 0;
-  for (const LibraryClip& c : out.clips) frames += c.frames;
-  if (frames > kMaxLibraryFrames) {
-    return Error{name + ": holds " + std::to_string(frames) + " frames, more than the " +
-                 std::to_string(kMaxLibraryFrames) + " a library may have"};
   }
   for_each_column(out.candidates, [&](auto& col) {
     col = r.get_array<typename std::decay_t<decltype(col)>::value_type>();
@@ -201,18 +225,7 @@ Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string
   const uint64_t warnings = r.get<uint64_t>();
   for (uint64_t i = 0; i < warnings && r.ok(); ++i) out.warnings.push_back(r.get_string());
   if (!r.ok() || !r.at_end()) return Error{name + ": corrupt analysis file (layout)"};
-
-  // The table must be rectangular and refer to existing clips and frames.
-  const CandidateTable& t = out.candidates;
-  bool consistent = true;
-  for_each_column(t, [&](const auto& col) { consistent &= col.size() == t.size(); });
-  for (size_t k = 0; consistent && k < t.size(); ++k) {
-    consistent = t.src_clip[k] >= 0 && t.src_clip[k] < static_cast<int64_t>(clips) &&
-                 t.dst_clip[k] >= 0 && t.dst_clip[k] < static_cast<int64_t>(clips) &&
-                 t.src_frame[k] >= 0 && t.src_frame[k] < out.clips[t.src_clip[k]].frames &&
-                 t.dst_frame[k] >= 0 && t.dst_frame[k] < out.clips[t.dst_clip[k]].frames;
-  }
-  if (!consistent) return Error{name + ": corrupt analysis file (candidate table)"};
+  if (Status checked = check_contents(out, name); !checked) return checked.error();
   return out;
 }
 
