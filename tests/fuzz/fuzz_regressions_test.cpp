@@ -20,16 +20,12 @@ namespace {
 namespace fs = std::filesystem;
 using Target = void (*)(const std::uint8_t*, std::size_t);
 
-// The regular files directly in `folder` whose names end in `suffix`, sorted.
-std::vector<fs::path> files_in(const fs::path& folder, const std::string& suffix = "") {
+// The regular files directly in `folder` but its README, sorted.
+std::vector<fs::path> files_in(const fs::path& folder) {
   std::vector<fs::path> out;
   std::error_code ec;
   for (const fs::directory_entry& e : fs::directory_iterator(folder, ec)) {
-    const std::string name = e.path().filename().string();
-    if (e.is_regular_file() && name != "README.md" && name.size() >= suffix.size() &&
-        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
-      out.push_back(e.path());
-    }
+    if (e.is_regular_file() && e.path().filename() != "README.md") out.push_back(e.path());
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -52,9 +48,9 @@ size_t run_format(const std::string& format, Target target) {
 
 TEST_CASE("every BVH seed and regression file goes through the BVH fuzz target") {
   size_t n = run_format("bvh", ks::fuzz::bvh);
-  for (const fs::path& p : files_in(ks::test::test_data("bad"), ".bvh")) {
-    INFO("input: " << p.string());
-    const std::string bytes = ks::test::read_text(p.string());
+  for (const std::string& p : ks::test::bad_bvh_files()) {
+    INFO("input: " << p);
+    const std::string bytes = ks::test::read_text(p);
     ks::fuzz::bvh(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
     ++n;
   }
