@@ -2,6 +2,8 @@
 
 #include <sndfile.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -13,8 +15,15 @@ namespace {
 
 // Frames decoded per call.
 constexpr sf_count_t kBlockFrames = 16384;
-// Longer tracks are refused: an hour of 48 kHz audio is already 700 MB of samples.
-constexpr double kMaxSeconds = 3600.0;
+// Longer tracks are refused: an hour of 48 kHz audio, 700 MB of samples (fewer seconds at
+// higher rates).
+constexpr size_t kMaxSamples = size_t{3600} * 48000;
+// Higher sample rates are refused: beats need far less.
+constexpr int kMaxSampleRate = 96000;
+// Decoded frames reserved per byte of the file at most. A header's frame count is only a claim:
+// a 46-byte file may declare twenty minutes. Real compressed audio decodes to fewer than ~4 mono
+// frames per byte; beyond this the samples grow as they are decoded.
+constexpr std::uintmax_t kMaxReservedFramesPerByte = 16;
 // A decoded length under this share of the header's is a file cut short. (MP3 lengths from a
 // header without a frame count are estimates: a few per cent of slack keeps them readable.)
 constexpr double kMinDeclaredShare = 0.98;
@@ -63,23 +72,38 @@ bool starts_like_mpeg(const std::string& path) {
   return n >= 2 && head[0] == 0xFF && (head[1] & 0xE0) == 0xE0;
 }
 
-// Decodes every frame of an open file into the mono mix of `track`.
-Status decode_frames(SNDFILE* file, const SF_INFO& info, AudioTrack& track) {
+// Room for `more` samples in `samples`, growing by doubling up to kMaxSamples (so that no
+// allocation exceeds the longest track's); false when the track would be longer than that.
+bool make_room(std::vector<float>& samples, size_t more) {
+  const size_t needed = samples.size() + more;
+  if (needed > kMaxSamples) return false;
+  if (needed > samples.capacity()) {
+    samples.reserve(std::min(std::max(needed, 2 * samples.capacity()), kMaxSamples));
+  }
+  return true;
+}
+
+// Decodes every frame of an open file of `file_bytes` bytes into the mono mix of `track`.
+Status decode_frames(SNDFILE* file, const SF_INFO& info, std::uintmax_t file_bytes,
+                     AudioTrack& track) {
   const int channels = info.channels;
   const bool length_known = info.frames > 0 && info.frames != SF_COUNT_MAX;
-  if (length_known && info.frames <= static_cast<sf_count_t>(kMaxSeconds * info.samplerate)) {
-    track.samples.reserve(static_cast<size_t>(info.frames));
+  if (length_known) {
+    track.samples.reserve(static_cast<size_t>(
+        std::min({static_cast<std::uintmax_t>(info.frames), kMaxSamples,
+                  std::min(file_bytes, kMaxSamples) * kMaxReservedFramesPerByte})));
   }
   std::vector<float> block(static_cast<size_t>(kBlockFrames) * channels);
   for (sf_count_t n; (n = sf_readf_float(file, block.data(), kBlockFrames)) > 0;) {
+    if (!make_room(track.samples, static_cast<size_t>(n))) {
+      return Error{track.path + ": longer than the longest track read (an hour at 48 kHz, " +
+                   seconds_text(static_cast<double>(kMaxSamples) / info.samplerate) +
+                   " at this file's rate)"};
+    }
     for (sf_count_t f = 0; f < n; ++f) {
       float sum = 0.0f;
       for (int c = 0; c < channels; ++c) sum += block[f * channels + c];
       track.samples.push_back(sum / static_cast<float>(channels));
-    }
-    if (track.seconds() > kMaxSeconds) {
-      return Error{track.path + ": longer than " + seconds_text(kMaxSeconds) +
-                   ", the longest track read"};
     }
   }
   if (sf_error(file) != SF_ERR_NO_ERROR) {
@@ -116,11 +140,18 @@ Result<AudioTrack> read_audio_file(const std::string& path) {
   if (info.channels <= 0 || info.samplerate <= 0) {
     return Error{path + ": no audio channels or no sample rate"};
   }
+  if (info.samplerate > kMaxSampleRate) {
+    return Error{path + ": sample rate " + std::to_string(info.samplerate) + " Hz is above " +
+                 std::to_string(kMaxSampleRate) + " Hz, the highest read"};
+  }
   AudioTrack track;
   track.path = path;
   track.sample_rate = info.samplerate;
   track.channels = info.channels;
-  if (Status s = decode_frames(file.get(), info, track); !s) return s.error();
+  const std::uintmax_t file_bytes = std::filesystem::file_size(path, ec);
+  if (Status s = decode_frames(file.get(), info, ec ? 0 : file_bytes, track); !s) {
+    return s.error();
+  }
   return track;
 }
 

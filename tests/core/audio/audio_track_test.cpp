@@ -5,7 +5,12 @@
 
 #include <sndfile.h>
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <fstream>
 #include <numbers>
 
 #include "core/audio/audio_track.h"
@@ -50,6 +55,22 @@ std::string read_error(const std::string& path) {
   CHECK(m.rfind(path + ": ", 0) == 0);
   CHECK(m.find('\n') == std::string::npos);
   return m;
+}
+
+// A FLAC file of a STREAMINFO header and no audio frames, whose header declares `frames` frames
+// of 16-bit mono at `rate` (the bit layout of the FLAC format's STREAMINFO block).
+std::string flac_header_only(const std::string& name, unsigned rate, std::uint64_t frames) {
+  std::string bytes = "fLaC";
+  bytes += std::string("\x80\x00\x00\x22", 4);  // the last metadata block: STREAMINFO, 34 bytes
+  bytes += std::string("\x10\x00\x10\x00", 4);  // block sizes 4096 … 4096
+  bytes += std::string(6, '\0');                // frame sizes unknown
+  // 20 bits of rate, 3 of channels − 1 (mono: 0), 5 of bits − 1 (15), 36 of total frames.
+  const std::uint64_t packed = (std::uint64_t{rate} << 44) | (std::uint64_t{15} << 36) | frames;
+  for (int shift = 56; shift >= 0; shift -= 8) bytes += static_cast<char>(packed >> shift);
+  bytes += std::string(16, '\0');  // no MD5 signature
+  const std::string path = test::remove_at_exit(test::temp_path(name));
+  std::ofstream(path, std::ios::binary) << bytes;
+  return path;
 }
 
 }  // namespace
@@ -127,4 +148,38 @@ TEST_CASE("writing refuses other extensions and rates, naming the file") {
   Status folder = write_audio_file(test::temp_path("no_such_folder/x.wav"), s, 44100);
   REQUIRE_FALSE(folder.ok());
   CHECK(test::contains(folder.error().message, "no_such_folder/x.wav: cannot write audio"));
+}
+
+TEST_CASE("a header claiming a long stream is refused without reserving the samples it claims") {
+  // 46 bytes declaring 3000 s at 96 kHz: 288 M samples, 1.15 GB of floats if taken at its word.
+  const std::string path = flac_header_only("claims_3000_s.flac", 96000, 288'000'000);
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  MESSAGE("the address space limit is skipped: a sanitizer's shadow memory does not fit under it");
+  CHECK(test::contains(read_error(path), "no audio samples"));
+#else
+  // Read in a child whose address space may grow by 512 MB only: reserving what the header claims
+  // would throw there.
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    rlimit limit{};
+    ::getrlimit(RLIMIT_AS, &limit);
+    std::ifstream status("/proc/self/statm");
+    long pages = 0;
+    status >> pages;
+    limit.rlim_cur = static_cast<rlim_t>(pages) * ::sysconf(_SC_PAGESIZE) + (512L << 20);
+    ::setrlimit(RLIMIT_AS, &limit);
+    const Result<AudioTrack> r = read_audio_file(path);
+    ::_exit(!r.ok() && r.error().message.find("no audio samples") != std::string::npos ? 0 : 1);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+#endif
+}
+
+TEST_CASE("a sample rate above 96 kHz is refused, naming the file and the rate") {
+  const std::string path = flac_header_only("rate_487424.flac", 487424, 1000);
+  CHECK(test::contains(read_error(path), "sample rate 487424 Hz is above 96000 Hz"));
 }
