@@ -25,7 +25,8 @@ add_library(ks_flags INTERFACE)
 target_compile_options(ks_flags INTERFACE -Wall -Wextra -fno-math-errno)
 if(KS_NATIVE)
   # GCC 12's own AVX-512 intrinsic headers, inlined through Eigen, trip -Wmaybe-uninitialized.
-  target_compile_options(ks_flags INTERFACE -march=native -Wno-maybe-uninitialized)
+  target_compile_options(ks_flags INTERFACE -march=native
+                                            $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endif()
 if(KS_WERROR)
   target_compile_options(ks_flags INTERFACE -Werror)
@@ -43,7 +44,8 @@ if(KS_SANITIZE)
   # The sanitizers' instrumentation makes GCC 12 report "may be used uninitialized" inside
   # libstdc++ itself (std::function in <regex>): a known false positive, not our code.
   target_compile_options(ks_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                            -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
+                                            -fno-sanitize-recover=undefined
+                                            $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(ks_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
