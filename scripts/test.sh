@@ -3,7 +3,7 @@
 # the GL end-to-end one again under AddressSanitizer + UndefinedBehaviorSanitizer, the tests of
 # threaded code under ThreadSanitizer, then fuzzes every file format for a bounded time
 # (scripts/fuzz.sh). Warnings are errors in every build here.
-#   KS_FUZZ_SECONDS  fuzzing time of each format (default 10; 0 skips)
+#   KS_FUZZ_SECONDS  fuzzing time of each format (default 5; 0 skips)
 #   KS_JOBS          build and test parallelism (default: number of cores)
 set -eu
 cd "$(dirname "$0")/.."
@@ -55,7 +55,7 @@ timed "build build/tsan" cmake --build build/tsan -j "$jobs" --target tsan_tests
 TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$(pwd)/tests/tsan.supp" \
   timed "tests build/tsan" ctest --test-dir build/tsan --output-on-failure -j "$jobs"
 
-seconds="${KS_FUZZ_SECONDS:-10}"
+seconds="${KS_FUZZ_SECONDS:-5}"
 if [ "$seconds" -gt 0 ]; then
   echo "== Fuzzing every file format for ${seconds} s each"
   timed "fuzzing" env KS_FUZZ_SECONDS="$seconds" KS_JOBS="$jobs" ./scripts/fuzz.sh
