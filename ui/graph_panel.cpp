@@ -374,6 +374,17 @@ bool dance_controls(GraphSettings& s, const GraphView& view) {
   if (!view.cannot_generate.empty()) {
     wrapped_text(kErrorColour, "Cannot generate: " + view.cannot_generate + ".");
   }
+  if (view.keep_dance != nullptr) {
+    ImGui::Checkbox("Keep dance", view.keep_dance);
+    note_item("Keep dance");
+    hover_tip(
+        "On: moving a slider leaves the dance as it is. Off: the dance from the playhead on "
+        "is composed again with the new settings, the part already danced kept.");
+    if (view.composing) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("composing...");
+    }
+  }
   if (!view.made_with.empty()) ImGui::TextWrapped("%s", view.made_with.c_str());
   return generate && can_generate;
 }

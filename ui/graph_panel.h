@@ -56,6 +56,10 @@ struct GraphView {
   std::span<const std::string> policy_problems;
   /// Names of the library's clips (analysis order), for the example the rule follows.
   std::span<const std::string> clip_names;
+  /// The "keep dance" toggle (nullptr: not shown): while set, slider moves leave the dance.
+  bool* keep_dance = nullptr;
+  /// True while a dance is being composed in the background.
+  bool composing = false;
   /// Called at once when a threshold, weight or the method moves, before the counts are drawn.
   std::function<void()> rebuild;
 };

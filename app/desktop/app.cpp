@@ -90,12 +90,15 @@ int DesktopApp::run() {
     const double frame_start = thread_cpu_ms();
     if (options_.sweep_sliders) telemetry_.sweep_sliders(dance_);
     draw_frame(seconds);
-    telemetry_.record_frame(thread_cpu_ms() - frame_start, dance_.showing_dance());
+    const double frame_ms = thread_cpu_ms() - frame_start;
+    telemetry_.record_frame(frame_ms, dance_.showing_dance());
+    if (options_.sweep_sliders && telemetry_.sweeps() > 0) telemetry_.record_sweep_frame(frame_ms);
     if (options_.soak_seconds > 0.0) soak_frame(now);
     write_state();
     if (options_.screenshot && ++rendered >= options_.frames) {
       library_.stop_analysis();
       std::fputs(telemetry_.report().c_str(), stderr);
+      std::fputs(telemetry_.sweep_json().c_str(), stdout);
       dump_state();
       return save_window_screenshot(window_, *options_.screenshot);
     }
@@ -107,6 +110,7 @@ int DesktopApp::run() {
   project_.autosave(std::numeric_limits<double>::infinity());  // unsaved edits outlive the window
   library_.stop_analysis();
   std::fputs(telemetry_.report().c_str(), stderr);
+  std::fputs(telemetry_.sweep_json().c_str(), stdout);
   dump_state();
   return 0;
 }

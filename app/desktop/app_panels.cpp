@@ -176,6 +176,7 @@ void DesktopApp::draw_panels() {
   }
   dance_.after_graph_panel(
       ui::draw_graph_panel(dance_.settings(), dance_.graph_view(), layout_.graph, relayout_));
+  dance_.set_dragging(ImGui::IsAnyItemActive());  // a slider held: its runs make one undo step
   const TimelineFrame timeline = dance_.timeline();
   dance_.after_timeline(
       ui::draw_timeline_panel(transport_, timeline.view, layout_.timeline, relayout_), timeline);

@@ -83,6 +83,22 @@ class BackgroundRun {
     if (current_) current_->cancel.request();
   }
 
+  /// True while a run, current or cancelled, may still be working.
+  bool busy() const { return current_ != nullptr || !retired_.empty(); }
+
+  /// Cancels every run and waits for its thread; the current run's outcome is dropped. For
+  /// when what the runs read is about to go away.
+  void finish() {
+    cancel();
+    for (auto& run : retired_) run->thread.join();
+    retired_.clear();
+    if (current_) {
+      current_->thread.join();
+      current_.reset();
+      state_ = State::cancelled;
+    }
+  }
+
   /// Joins runs that have ended and takes over the outcome of the current one. Call it every
   /// frame. Returns true when the state changed because a run ended.
   bool poll() {

@@ -157,46 +157,63 @@ Status DanceComposer::generate(const PolicyOptions& options, int transitions,
 Status DanceComposer::regenerate_from(int64_t frame, const PolicyOptions& asked, int transitions) {
   const PolicyOptions options = prepared(asked);
   if (!built_) return Error{"the graphs are not built"};
-  const Composition& now = composition();
-  if (now.empty()) return generate(options, transitions);
-  const MotionGraph& graph = walked();
-  const CompositionLocation at = locate_frame(now, starts_, frame);
-  if (at.segment < 0) return Error{"the playhead is outside the dance"};
-  // The policy continues from a segment's first frame, which must still be in the graph (the
-  // sliders may have moved since the dance was made).
-  int32_t keep = at.segment;
-  while (keep > 0 && !graph.kept(now.segments[static_cast<size_t>(keep)].clip,
-                                 now.segments[static_cast<size_t>(keep)].first)) {
-    --keep;
-  }
-  const CompositionSegment& from = now.segments[static_cast<size_t>(keep)];
-  if (!graph.kept(from.clip, from.first)) {
-    return Error{"the graph as set now no longer reaches this part of the dance: generate anew"};
-  }
-  const int32_t played = keep == at.segment ? at.frame - from.first + 1 : 0;
-  const int more = std::max(transitions - keep, 1);
-  std::vector<std::optional<ComposeCutTerms>> terms = terms_before(static_cast<size_t>(keep));
+  if (composition().empty()) return generate(options, transitions);
+  CutTermsList terms = terms_;
   const Status s = editor_->edit([&](Composition& d) -> Status {
-    d.segments.resize(static_cast<size_t>(keep) + 1);
-    d.transitions.resize(static_cast<size_t>(keep));
-    // The first new cut comes after the playhead: its interval reaches at least that far.
-    PolicyOptions first = options;
-    if (played > first.min_interval) {
-      first.max_interval = played + (options.max_interval - options.min_interval);
-      first.min_interval = played;
-    }
-    PolicyStats stats;
-    if (Status step = extend_composition(graph, *table_, first, 1, d, &stats); !step) {
-      return step;
-    }
-    terms.insert(terms.end(), stats.cut_terms.begin(), stats.cut_terms.end());
-    if (more == 1) return Ok{};
-    Status rest = extend_composition(graph, *table_, options, more - 1, d, &stats);
-    terms.insert(terms.end(), stats.cut_terms.begin(), stats.cut_terms.end());
-    return rest;
+    return compose_rest(walked(), *table_, options, frame, starts_, transitions, d, terms);
   });
   if (s) composed(std::move(terms));
   return s;
+}
+
+Result<RecomposeRequest> DanceComposer::recompose_request(int64_t frame, const PolicyOptions& asked,
+                                                          int transitions,
+                                                          std::optional<double> seconds) const {
+  if (std::string problem = generate_problem(); !problem.empty()) return Error{problem};
+  RecomposeRequest r;
+  r.options = prepared(asked);
+  if (r.options.plan != nullptr) r.plan = *r.options.plan;
+  r.options.plan = nullptr;
+  r.graph = std::make_shared<const MotionGraph>(walked());  // rebuilds go on meanwhile
+  r.table = table_;
+  r.clips = clips_;
+  r.blend = blend_;
+  r.dance = composition();
+  r.starts = starts_;
+  r.terms = terms_;
+  r.frame = composition().empty() ? -1 : frame;
+  r.transitions = transitions;
+  r.seconds = seconds;
+  r.dance_version = dance_version_;
+  return r;
+}
+
+Status DanceComposer::adopt(RecomposedDance made, bool replace) {
+  if (!editor_ || made.dance_version != dance_version_) {
+    return Error{"the dance changed while it was being composed"};
+  }
+  // In place of the last step: the undo step before it stays, the replaced dance goes.
+  const bool undone = replace && editor_->undo();
+  Composition next = std::move(made.dance);
+  const Status s = editor_->edit([&](Composition& d) -> Status {
+    d = std::move(next);
+    return Ok{};
+  });
+  if (!s) {
+    if (undone) editor_->redo();
+    return s;
+  }
+  const bool same_blend = made.blend.window == blend_.window && made.blend.cuts == blend_.cuts;
+  if (!same_blend) {  // the blend changed meanwhile: baked again (milliseconds)
+    dance_changed();
+  } else {
+    ++dance_version_;
+    starts_ = segment_start_frames(composition());
+    dance_ = std::move(made.baked);
+    bake_error_ = std::move(made.bake_error);
+  }
+  terms_ = std::move(made.terms);
+  return Ok{};
 }
 
 Status DanceComposer::take_alternative(int cut, const ui::TransitionAlternative& alternative,

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/desktop/composer_guide.h"
+#include "app/desktop/recompose.h"
 #include "core/base/result.h"
 #include "core/graph/motion_graph.h"
 #include "core/io/analysis_cache.h"
@@ -111,6 +112,16 @@ class DanceComposer {
   /// Keeps the dance up to dance frame `frame` and composes the rest anew, `transitions` cuts in
   /// all (at least one after the playhead); the first new cut comes after `frame`.
   Status regenerate_from(int64_t frame, const PolicyOptions& options, int transitions);
+  /// What a background run needs to do regenerate_from(frame, …) (frame ≥ 0) or generate(…)
+  /// (frame −1, or no dance yet) off this thread: a copy of the walked graph, the dance and the
+  /// policy with the composer's guide and a copy of its plan. Fails as generate would.
+  Result<RecomposeRequest> recompose_request(int64_t frame, const PolicyOptions& options,
+                                             int transitions,
+                                             std::optional<double> seconds = std::nullopt) const;
+  /// Takes the dance a run of recompose_request() made, as one undo step, or with `replace` in
+  /// place of the current dance (the step before it stays: one step for a whole slider drag).
+  /// Fails, changing nothing, when the dance changed since the request.
+  Status adopt(RecomposedDance made, bool replace = false);
   /// Replaces the transition at cut `cut` by `alternative` (from alternatives(cut)) and composes
   /// the rest anew so the dance keeps its number of cuts.
   Status take_alternative(int cut, const ui::TransitionAlternative& alternative,

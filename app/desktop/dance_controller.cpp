@@ -156,6 +156,7 @@ void DanceController::set_dance_options(const PolicyOptions& policy, const Blend
 // The example clip the panel picked, given to the composer when it changed (milliseconds).
 void DanceController::sync_example() {
   if (!composer_->has_library() || composer_->guide().example() == settings_.example_clip) return;
+  if (recompose_.busy()) return;  // a run reads the guide: changed once it ended
   if (Status s = composer_->set_example(settings_.example_clip); !s) {
     dance_message_ = "Cannot follow that clip: " + s.error().message;
     settings_.example_clip = composer_->guide().example();
@@ -192,7 +193,12 @@ bool DanceController::adopt_analysis() {
 }
 
 void DanceController::take_over(PreparedComposer ready) {
+  recompose_.finish();  // a run reads the composer being replaced
+  slider_steps_.clear();
+  slider_step_open_ = false;
+  drag_before_.reset();
   composer_ = std::move(ready.composer);
+  built_params_ = ready.built_with;
   alternatives_cut_ = -2;
   graph_message_.clear();
   dance_message_.clear();
@@ -272,6 +278,10 @@ void DanceController::finish_preparing() {
 
 void DanceController::reset() {
   finish_preparing();
+  recompose_.finish();
+  slider_steps_.clear();
+  slider_step_open_ = false;
+  drag_before_.reset();
   composer_ = std::make_unique<DanceComposer>();
   adopted_ = nullptr;
   showing_dance_ = false;
@@ -293,6 +303,7 @@ void DanceController::reset() {
 void DanceController::rebuild_graphs() {
   const Status built = composer_->rebuild(settings_.params);
   graph_message_ = built ? "" : built.error().message;
+  built_params_ = settings_.params;
 }
 
 void DanceController::generate_dance() {
@@ -346,17 +357,22 @@ const std::vector<ui::TransitionAlternative>& DanceController::alternatives(int 
 
 void DanceController::apply(const ui::TimelineRequest& request, int cut) {
   Status done = Ok{};
-  if (request.undo) composer_->undo();
-  if (request.redo) composer_->redo();
-  if (request.regenerate) {
-    done = composer_->regenerate_from(viewport_.frame(), policy_options(), settings_.transitions);
+  if (request.undo || request.redo || request.regenerate || request.pick >= 0) {
+    recompose_.cancel();  // the dance is edited: a run for the dance as it was is not taken
+    slider_step_open_ = false;
   }
+  if (request.undo) {
+    const Composition from = composer_->composition();
+    if (composer_->undo()) restore_sliders(from, true);
+  }
+  if (request.redo && composer_->redo()) restore_sliders(composer_->composition(), false);
+  if (request.regenerate) start_recompose(true);
   if (request.pick >= 0 && static_cast<size_t>(request.pick) < alternatives_.size()) {
     done = composer_->take_alternative(cut, alternatives_[static_cast<size_t>(request.pick)],
                                        policy_options());
   }
   if (!done) dance_message_ = done.error().message;
-  if (done && (request.regenerate || request.pick >= 0)) {
+  if (done && request.pick >= 0) {
     dance_message_.clear();
     recipes_.remember(composer_->composition(), settings_);
   }
@@ -381,7 +397,9 @@ ui::GraphView DanceController::graph_view() {
   }
   graph.message = &graph_message_;
   if (composer_->has_library()) {
-    graph.rebuild = [this] { rebuild_graphs(); };
+    graph.rebuild = [this] { sliders_moved(); };
+    graph.keep_dance = &keep_dance_;
+    graph.composing = recomposing();
     graph.lma_note = composer_->lma_error();
     if (composer_->has_graphs()) graph.cannot_generate = composer_->generate_problem();
   }
@@ -403,7 +421,8 @@ ui::GraphView DanceController::graph_view() {
 
 void DanceController::after_graph_panel(const ui::GraphRequest& asked) {
   sync_example();
-  if (asked.generate && composer_->generate_problem().empty()) generate_dance();
+  if (asked.generate && composer_->generate_problem().empty()) start_recompose(false);
+  poll_recompose();
   sync_dance();
 }
 

@@ -104,6 +104,27 @@ class DanceController {
   void rebuild_graphs();
   /// Composes a new dance with the settings and plays it from its start.
   void generate_dance();
+  /// A threshold, weight or the method moved: rebuilds the graphs (milliseconds, so the panel's
+  /// counts are current) and, unless the dance is kept, composes the dance again from the
+  /// playhead on in the background; a newer move supersedes a run still going.
+  void sliders_moved();
+  /// Composes the dance in the background: from the playhead on (`from_playhead`, as a slider
+  /// move or "regenerate" asks) or a new one (Generate), with the settings as they are now.
+  /// A run still going is cancelled; its result is never taken.
+  void start_recompose(bool from_playhead, bool slider = false);
+  /// Takes over a finished background composition (one undo step; a slider drag's runs make
+  /// one step together). Call it every frame. True in the frame a run ended.
+  bool poll_recompose();
+  /// Waits up to `seconds` for a background composition and takes it over. For tests and the
+  /// screenshot mode. True when none runs any more.
+  bool wait_for_recompose(double seconds);
+  /// True while a dance is composed in the background.
+  bool recomposing() const { return recompose_.state() == RunState::running; }
+  /// The "keep dance" toggle: while set, slider moves leave the dance as it is.
+  bool& keep_dance() { return keep_dance_; }
+  /// Whether a slider is being dragged now (an item of the window is active): the runs of one
+  /// drag make one undo step.
+  void set_dragging(bool dragging) { dragging_ = dragging; }
   /// After an edit (or undo, redo), shows the new dance in the viewport and the timeline.
   void sync_dance();
   /// Applies the undo, redo, regenerate and pick asked for at `cut` while the dance plays.
@@ -202,6 +223,24 @@ class DanceController {
   std::vector<std::string> single_name_;
   std::vector<ui::TimelineSegment> single_segment_;
   std::vector<int64_t> single_starts_;
+  // A slider change and the dance it recomposed: undo goes back to `before`, redo to `after`.
+  struct SliderStep {
+    Composition made;
+    GraphParams before, after;
+  };
+  void restore_sliders(const Composition& dance, bool undo);
+  GraphParams built_params_;  // what the graphs were last built with
+  bool keep_dance_ = false;
+  bool dragging_ = false;
+  bool slider_step_open_ = false;           // the drag's step exists: its next run replaces it
+  std::optional<GraphParams> drag_before_;  // the sliders before the drag began
+  std::vector<SliderStep> slider_steps_;
+  ui::GraphSettings recompose_settings_;  // the settings of the current run
+  bool recompose_slider_ = false;
+  bool recompose_taken_ = true;  // the current run's outcome was taken over
+  std::optional<double> recompose_seconds_;
+  // The background composition; declared after the composer, so it ends before it goes.
+  BackgroundRun<RecomposedDance> recompose_;
   // The background preparation of a new analysis; declared last, so that it is waited for
   // before anything it reads goes away.
   std::future<PreparedComposer> preparing_;

@@ -45,10 +45,39 @@ void Telemetry::record_sweep(double ms) {
 void Telemetry::sweep_sliders(DanceController& dance) {
   if (!dance.composer().has_graphs()) return;
   set_sweep_sliders(sweeps(), dance.settings().params);
+  const int version = dance.composer().dance_version();
+  if (last_dance_version_ >= 0 && version != last_dance_version_) ++sweep_dances_;
+  last_dance_version_ = version;
   const auto start = std::chrono::steady_clock::now();
-  dance.rebuild_graphs();
+  dance.sliders_moved();
   record_sweep(
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+}
+
+void Telemetry::record_sweep_frame(double ms) {
+  sweep_frame_ms_.push_back(ms);
+}
+
+namespace {
+
+// "{"p50": …, "p90": …, "max": …}" of `ms` (nearest-rank percentiles).
+std::string percentiles_json(std::vector<double> ms) {
+  if (ms.empty()) return "null";
+  std::sort(ms.begin(), ms.end());
+  char text[128];
+  std::snprintf(text, sizeof text, "{\"p50\": %.3f, \"p90\": %.3f, \"max\": %.3f}",
+                ms[(ms.size() - 1) / 2], ms[(ms.size() * 9 + 9) / 10 - 1], ms.back());
+  return text;
+}
+
+}  // namespace
+
+std::string Telemetry::sweep_json() const {
+  if (sweep_frame_ms_.empty()) return "";
+  return "{\"sweep_frames\": " + std::to_string(sweep_frame_ms_.size()) +
+         ", \"ui_thread_ms\": " + percentiles_json(sweep_frame_ms_) +
+         ", \"rebuild_ms\": " + percentiles_json(sweep_ms_) +
+         ", \"recomposed_dances\": " + std::to_string(sweep_dances_) + "}\n";
 }
 
 std::string Telemetry::report() const {

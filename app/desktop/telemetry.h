@@ -28,9 +28,15 @@ class Telemetry {
   void record_frame(double ms, bool dance_playing);
   /// Counts one --sweep-sliders rebuild that took `ms` of wall time.
   void record_sweep(double ms);
-  /// One --sweep-sliders step: moves the sliders of `dance` (set_sweep_sliders), rebuilds its
-  /// graphs as the panel does and times it. Does nothing before the graphs exist.
+  /// One --sweep-sliders step: moves the sliders of `dance` (set_sweep_sliders) and acts as the
+  /// panel does (the graphs rebuilt, the rest of the dance composed again in the background),
+  /// timing the rebuild. Does nothing before the graphs exist.
   void sweep_sliders(DanceController& dance);
+  /// Counts the UI thread time of a frame in which the sliders moved.
+  void record_sweep_frame(double ms);
+  /// The --sweep-sliders figures as one line of JSON: frames, UI thread time per frame and the
+  /// rebuilds' wall time (p50, p90, max), and how many recomposed dances were taken over.
+  std::string sweep_json() const;
   /// Rebuilds timed so far.
   int sweeps() const { return static_cast<int>(sweep_ms_.size()); }
   /// Dance frames counted so far, the first one included.
@@ -42,6 +48,9 @@ class Telemetry {
 
  private:
   std::vector<double> sweep_ms_;
+  std::vector<double> sweep_frame_ms_;
+  int sweep_dances_ = 0;  // recomposed dances taken over while sweeping
+  int last_dance_version_ = -1;
   int dance_frames_ = 0;
   double first_dance_frame_ms_ = 0.0;
   double frame_ms_sum_ = 0.0;

@@ -238,6 +238,7 @@ TEST_CASE("the project's policy options and blend reach the dances the program m
   ks::ui::GraphRequest generate;
   generate.generate = true;
   c.dance.after_graph_panel(generate);
+  REQUIRE(c.dance.wait_for_recompose(120.0));  // Generate composes in the background
   CHECK(c.dance.composer().guide().example() == 1);
   CHECK(c.dance.graph_view().cannot_generate.empty());
   CHECK_MESSAGE(c.dance.dance_message().empty(), c.dance.dance_message());

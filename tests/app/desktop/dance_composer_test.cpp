@@ -7,6 +7,7 @@
 
 #include <doctest/doctest.h>
 
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
@@ -332,4 +333,67 @@ TEST_CASE("a cut's terms in one line") {
   CHECK(ks::ui::describe_terms(t) ==
         "style 0.12, replay 0.00, reuse 0.00, cut 0.31, velocity "
         "0.00, length 0.00, long replay, 2 cuts to a must: cost 0.28");
+}
+
+TEST_CASE("a dance recomposed on another thread is the one regenerating gives, in one undo step") {
+  const std::unique_ptr<DanceComposer> here = composer_fixture().ready();
+  const std::unique_ptr<DanceComposer> there = composer_fixture().ready();
+  ks::PolicyOptions o;
+  REQUIRE(here->generate(o, 6).ok());
+  REQUIRE(there->generate(o, 6).ok());
+  const ks::Composition first = there->composition();
+  REQUIRE(here->composition() == first);
+  const int64_t playhead = there->segment_starts()[2] + 4;
+  o.kind = ks::PolicyKind::random;
+  o.seed = 11;
+  REQUIRE(here->regenerate_from(playhead, o, 6).ok());
+
+  auto request = there->recompose_request(playhead, o, 6);
+  REQUIRE(request.ok());
+  ks::CancelFlag cancel;
+  auto worker =
+      std::async(std::launch::async, [&] { return ks::desktop::recompose(*request, cancel); });
+  auto made = worker.get();
+  REQUIRE_MESSAGE(made.ok(), (made.ok() ? "" : made.error().message));
+  CHECK_FALSE(made->anew);
+  REQUIRE(there->adopt(std::move(*made)).ok());
+  const ks::Composition& now = there->composition();
+  CHECK(now == here->composition());
+  // What was danced before the playhead's segment stays; the first new cut is after the playhead.
+  REQUIRE(now.segments.size() >= 4);
+  for (size_t k = 0; k < 2; ++k) CHECK(now.segments[k] == first.segments[k]);
+  CHECK(now.segments[2].first == first.segments[2].first);
+  CHECK(now.segments[2].last >= first.segments[2].first + 4);
+  CHECK(now.transitions.size() == 6);
+  REQUIRE(there->dance() != nullptr);
+  CHECK(there->dance()->frame_count == now.frame_count());
+  CHECK(there->segment_starts() == here->segment_starts());
+  CHECK(there->undo());  // one step back is the dance before
+  CHECK(there->composition() == first);
+
+  // A result for a dance that changed meanwhile is refused and changes nothing.
+  auto stale = there->recompose_request(playhead, o, 6);
+  REQUIRE(stale.ok());
+  REQUIRE(there->redo());
+  auto late = ks::desktop::recompose(*stale, cancel);
+  REQUIRE(late.ok());
+  const ks::Composition before = there->composition();
+  CHECK_FALSE(there->adopt(std::move(*late)).ok());
+  CHECK(there->composition() == before);
+
+  // In place of the current dance (a slider drag's later runs): the step before stays.
+  o.seed = 12;
+  auto again = there->recompose_request(playhead, o, 6);
+  REQUIRE(again.ok());
+  auto replaced = ks::desktop::recompose(*again, cancel);
+  REQUIRE(replaced.ok());
+  REQUIRE(there->adopt(std::move(*replaced), true).ok());
+  CHECK(there->undo());
+  CHECK(there->composition() == first);
+
+  // Cancelled before baking: nothing is made.
+  cancel.request();
+  auto stopped = ks::desktop::recompose(*again, cancel);
+  REQUIRE_FALSE(stopped.ok());
+  CHECK(stopped.error().message == "cancelled");
 }

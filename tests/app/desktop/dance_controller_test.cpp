@@ -73,6 +73,7 @@ TEST_CASE("the first dance comes from the analysis, and undo after a regenerate 
   ks::ui::TimelineRequest regenerate;
   regenerate.regenerate = true;
   c.dance.after_timeline(regenerate, c.dance.timeline());
+  REQUIRE(c.dance.wait_for_recompose(120.0));  // composed in the background
   CHECK(c.dance.dance_message().empty());
   const ks::Composition& now = c.dance.composer().composition();
   CHECK(now.segments[0].clip == first.segments[0].clip);
