@@ -97,6 +97,11 @@ int DesktopApp::run() {
     write_state();
     if (options_.screenshot && ++rendered >= options_.frames) {
       library_.stop_analysis();
+      // The dance of the last settings, composed in the background, is taken over before the
+      // state is dumped.
+      if (dance_.wait_for_recompose(120.0) && options_.sweep_sliders) {
+        telemetry_.record_sweep_end(dance_.last_recompose_ms());
+      }
       std::fputs(telemetry_.report().c_str(), stderr);
       std::fputs(telemetry_.sweep_json().c_str(), stdout);
       dump_state();

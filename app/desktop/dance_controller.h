@@ -118,6 +118,8 @@ class DanceController {
   /// Waits up to `seconds` for a background composition and takes it over. For tests and the
   /// screenshot mode. True when none runs any more.
   bool wait_for_recompose(double seconds);
+  /// Wall time of the last background composition taken over (composing and baking), ms.
+  double last_recompose_ms() const { return last_recompose_ms_; }
   /// True while a dance is composed in the background.
   bool recomposing() const { return recompose_.state() == RunState::running; }
   /// The "keep dance" toggle: while set, slider moves leave the dance as it is.
@@ -237,7 +239,8 @@ class DanceController {
   std::vector<SliderStep> slider_steps_;
   ui::GraphSettings recompose_settings_;  // the settings of the current run
   bool recompose_slider_ = false;
-  bool recompose_taken_ = true;  // the current run's outcome was taken over
+  bool recompose_taken_ = true;
+  double last_recompose_ms_ = 0.0;  // the current run's outcome was taken over
   std::optional<double> recompose_seconds_;
   // The background composition; declared after the composer, so it ends before it goes.
   BackgroundRun<RecomposedDance> recompose_;

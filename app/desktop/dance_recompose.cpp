@@ -58,6 +58,7 @@ bool DanceController::poll_recompose() {
   } else if (ended && state == RunState::finished) {
     RecomposedDance made = std::move(*recompose_.result());
     const bool anew = made.anew;
+    last_recompose_ms_ = made.ms;
     const bool replace = recompose_slider_ && slider_step_open_;
     if (Status s = composer_->adopt(std::move(made), replace); !s) {
       dance_message_ = s.error().message;

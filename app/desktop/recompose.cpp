@@ -1,6 +1,7 @@
 #include "app/desktop/recompose.h"
 
 #include <algorithm>
+#include <chrono>
 
 #include "core/io/analysis_cache.h"
 #include "core/workflow/dance_duration.h"
@@ -46,6 +47,7 @@ Status compose_rest(const MotionGraph& graph, const CandidateTable& table,
 
 Result<RecomposedDance> recompose(const RecomposeRequest& r, const CancelFlag& cancel) {
   if (!r.graph || r.table == nullptr) return Error{"no graph"};
+  const auto start = std::chrono::steady_clock::now();
   PolicyOptions options = r.options;
   options.plan = r.plan ? &*r.plan : nullptr;
   RecomposedDance out;
@@ -77,6 +79,8 @@ Result<RecomposedDance> recompose(const RecomposeRequest& r, const CancelFlag& c
   } else {
     out.bake_error = baked.error().message;
   }
+  out.ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
 

@@ -73,6 +73,8 @@ struct RecomposedDance {
   BlendOptions blend;
   int dance_version = 0;
   bool anew = false;
+  /// Wall time of the run (composing and baking), milliseconds.
+  double ms = 0.0;
 };
 
 /// Runs `request`: composes, then bakes; the error "cancelled" when `cancel` is set between

@@ -54,6 +54,10 @@ void Telemetry::sweep_sliders(DanceController& dance) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
 }
 
+void Telemetry::record_sweep_end(double compose_ms) {
+  last_compose_ms_ = compose_ms;
+}
+
 void Telemetry::record_sweep_frame(double ms) {
   sweep_frame_ms_.push_back(ms);
 }
@@ -77,7 +81,8 @@ std::string Telemetry::sweep_json() const {
   return "{\"sweep_frames\": " + std::to_string(sweep_frame_ms_.size()) +
          ", \"ui_thread_ms\": " + percentiles_json(sweep_frame_ms_) +
          ", \"rebuild_ms\": " + percentiles_json(sweep_ms_) +
-         ", \"recomposed_dances\": " + std::to_string(sweep_dances_) + "}\n";
+         ", \"recomposed_dances\": " + std::to_string(sweep_dances_) +
+         ", \"last_recompose_ms\": " + std::to_string(last_compose_ms_) + "}\n";
 }
 
 std::string Telemetry::report() const {

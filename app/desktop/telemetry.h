@@ -37,6 +37,9 @@ class Telemetry {
   /// The --sweep-sliders figures as one line of JSON: frames, UI thread time per frame and the
   /// rebuilds' wall time (p50, p90, max), and how many recomposed dances were taken over.
   std::string sweep_json() const;
+  /// After the sweep: the last slider setting's dance was taken over, its composition taking
+  /// `compose_ms` (wall) on the worker.
+  void record_sweep_end(double compose_ms);
   /// Rebuilds timed so far.
   int sweeps() const { return static_cast<int>(sweep_ms_.size()); }
   /// Dance frames counted so far, the first one included.
@@ -51,6 +54,7 @@ class Telemetry {
   std::vector<double> sweep_frame_ms_;
   int sweep_dances_ = 0;  // recomposed dances taken over while sweeping
   int last_dance_version_ = -1;
+  double last_compose_ms_ = -1.0;
   int dance_frames_ = 0;
   double first_dance_frame_ms_ = 0.0;
   double frame_ms_sum_ = 0.0;
