@@ -76,12 +76,32 @@ glm::vec3 OrbitCamera::eye() const {
   return target_ + direction * distance_;
 }
 
+void OrbitCamera::look_from(CameraPreset preset) {
+  switch (preset) {
+    case CameraPreset::front:
+      yaw_ = 0.0f;
+      pitch_ = 0.1f;
+      break;
+    case CameraPreset::side:
+      yaw_ = glm::half_pi<float>();
+      pitch_ = 0.1f;
+      break;
+    case CameraPreset::top:
+      yaw_ = 0.0f;
+      pitch_ = kMaxPitch;
+      break;
+  }
+  keep_above_floor();
+}
+
 CameraMatrices OrbitCamera::matrices(float aspect) const {
   CameraMatrices m;
   m.eye = eye();
   m.view = glm::lookAt(m.eye, target_, glm::vec3(0.0f, 1.0f, 0.0f));
   m.projection = glm::perspective(fov_y_, std::max(aspect, 1e-3f), distance_ * 0.02f,
                                   distance_ * 50.0f + 50.0f);
+  // Mirrored: x flipped after projection, so the picture is the mirror image of the view.
+  if (mirrored_) m.projection[0] = -m.projection[0];
   m.view_projection = m.projection * m.view;
   return m;
 }

@@ -17,6 +17,16 @@ struct CameraMatrices {
   glm::vec3 eye{0.0f};
 };
 
+/// The directions the camera can be put to look from at once.
+enum class CameraPreset {
+  /// From the front (+z), a little above the target.
+  front,
+  /// From the dancer's left (+x), a little above.
+  side,
+  /// From above, as near straight down as the orbit allows.
+  top,
+};
+
 /// A camera on a sphere around a target, y up. Angles are in radians. The eye never goes under
 /// the floor (y = 0): every move keeps it at least kFloorClearance above, by raising the pitch
 /// (and the target, should a pan take it under the floor).
@@ -38,6 +48,14 @@ class OrbitCamera {
   /// Moves the point the camera looks at, keeping direction and distance (and the eye above
   /// the floor).
   void set_target(const glm::vec3& target);
+  /// Looks at the target from `preset`'s direction, keeping the target and the distance.
+  void look_from(CameraPreset preset);
+  /// Shows the view mirrored left to right (a dancer's rehearsal mirror), or not.
+  void set_mirrored(bool mirrored) { mirrored_ = mirrored; }
+  /// True while the view is mirrored.
+  bool mirrored() const { return mirrored_; }
+  /// The yaw: the eye's direction about the vertical axis, 0 on +z.
+  float yaw() const { return yaw_; }
   /// Back to the camera a new program starts with.
   void reset() { *this = OrbitCamera{}; }
   /// Angle of the eye above the target's horizontal plane.
@@ -63,6 +81,7 @@ class OrbitCamera {
   float pitch_ = 0.22f;
   float distance_ = 4.0f;
   float fov_y_ = glm::radians(40.0f);
+  bool mirrored_ = false;
 };
 
 }  // namespace ks::render

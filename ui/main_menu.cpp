@@ -74,6 +74,18 @@ MainMenuRequest draw_main_menu(const MainMenuView& view) {
     if (ImGui::MenuItem("Reset camera")) r.reset_camera = true;
     note_item("menu.Reset camera");
     hover_tip("Back to the camera the program starts with, then frame the dancer.");
+    static const char* const kPresets[3] = {"Front view", "Side view", "Top view"};
+    for (int k = 0; k < 3; ++k) {
+      if (ImGui::MenuItem(kPresets[k])) r.camera_preset = k;
+      note_item(k == 0 ? "menu.Front view" : k == 1 ? "menu.Side view" : "menu.Top view");
+    }
+    hover_tip("Look at the dancer from the front, the side or above, at the same distance.");
+    if (ImGui::MenuItem("Follow the dancer", nullptr, view.following)) r.toggle_follow = true;
+    note_item("menu.Follow the dancer");
+    hover_tip("The camera travels with the dancer across the floor (off: it stays put).");
+    if (ImGui::MenuItem("Mirror the view", nullptr, view.mirrored)) r.toggle_mirror = true;
+    note_item("menu.Mirror the view");
+    hover_tip("Show the view left to right as in a rehearsal-room mirror.");
     ImGui::Separator();
     if (ImGui::MenuItem("Reset layout")) r.reset_layout = true;
     note_item("menu.Reset layout");

@@ -20,6 +20,10 @@ struct MainMenuView {
   const std::string* status = nullptr;
   /// True when `status` reports a failure (drawn in red).
   bool status_failed = false;
+  /// True while the camera follows the dancer.
+  bool following = true;
+  /// True while the view is mirrored.
+  bool mirrored = false;
 };
 
 /// What the user asked for this frame.
@@ -46,6 +50,12 @@ struct MainMenuRequest {
   bool frame_dancer = false;
   /// View > Reset camera: the camera the program starts with.
   bool reset_camera = false;
+  /// View > Front, Side or Top view: the camera looks from there (0, 1, 2), or −1.
+  int camera_preset = -1;
+  /// View > Follow the dancer was toggled.
+  bool toggle_follow = false;
+  /// View > Mirror the view was toggled.
+  bool toggle_mirror = false;
   /// View > Reset layout: every panel back to its default place and size.
   bool reset_layout = false;
 };

@@ -182,7 +182,7 @@ void DesktopApp::draw_frame(double seconds) {
   check_saved_layout();
 
   transport_.advance(seconds);
-  if (dance_.shown_clip() != nullptr) follow_dancer();
+  if (dance_.shown_clip() != nullptr && follow_) follow_dancer();
 
   int width = 0, height = 0;
   glfwGetFramebufferSize(window_, &width, &height);

@@ -122,7 +122,10 @@ void DesktopApp::draw_joint_fix() {
 // The File menu and its dialogs; once per frame, after the panels.
 void DesktopApp::draw_project_menu() {
   const bool can_export = dance_.composer().dance() != nullptr;
-  const ui::MainMenuRequest asked = ui::draw_main_menu(project_.menu_view(can_export));
+  ui::MainMenuView menu = project_.menu_view(can_export);
+  menu.following = follow_;
+  menu.mirrored = camera_.mirrored();
+  const ui::MainMenuRequest asked = ui::draw_main_menu(menu);
   apply_view_menu(asked);
   if (std::optional<FilePurpose> purpose = project_.handle_menu(asked, can_export)) {
     file_dialog_.open(project_.ask_for_file(*purpose));

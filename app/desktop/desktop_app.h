@@ -100,6 +100,7 @@ class DesktopApp final : public ClipViewport {
   bool layout_checked_ = false;  // the saved layout was compared with the window
   ImVec2 display_size_{0.0f, 0.0f};
   glm::vec3 followed_root_{0.0f};
+  bool follow_ = true;  // View > Follow the dancer
   ui::AnalysisPanel analysis_panel_;
   ui::FileDialog file_dialog_;
   ui::ExportDialog export_dialog_;

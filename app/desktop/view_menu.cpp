@@ -1,4 +1,5 @@
-// The View menu (frame the dancer, reset the camera, reset the layout), the framing of a clip
+// The View menu (frame the dancer, front / side / top views, following the dancer, a mirrored
+// view, reset the camera, reset the layout), the framing of a clip
 // when it starts, and placing anew a saved layout that no longer fits the window (issue 14,
 // points 12 and 15).
 
@@ -15,6 +16,18 @@ void DesktopApp::apply_view_menu(const ui::MainMenuRequest& asked) {
   if ((asked.frame_dancer || asked.reset_camera) && dance_.shown_clip() != nullptr) {
     frame_dancer(static_cast<int>(transport_.frame()), 1);
   }
+  if (asked.camera_preset >= 0) {
+    camera_.look_from(static_cast<render::CameraPreset>(asked.camera_preset));
+  }
+  if (asked.toggle_follow) {
+    follow_ = !follow_;
+    // Following again starts from where the dancer is now, so the camera does not jump.
+    if (follow_ && dance_.shown_clip() != nullptr) {
+      followed_root_ = stage_.root_position(transport_.frame());
+    }
+  }
+  if (asked.toggle_mirror) camera_.set_mirrored(!camera_.mirrored());
+  if (asked.reset_camera) follow_ = true;
   if (asked.reset_layout) relayout_next_ = true;
 }
 

@@ -108,3 +108,35 @@ TEST_CASE("resetting the camera brings back the starting view") {
   CHECK(eye.y == doctest::Approx(1.0 + 4.0 * std::sin(0.22)).epsilon(1e-5));
   CHECK(eye.z == doctest::Approx(4.0 * std::cos(0.22) * std::cos(0.6)).epsilon(1e-5));
 }
+
+TEST_CASE("the front, side and top views look from +z, +x and above, at the same distance") {
+  OrbitCamera camera;
+  camera.set_target(glm::vec3(1.0f, 1.0f, 2.0f));
+  camera.zoom(1.5f);  // distance 6
+  const float distance = camera.distance();
+  camera.look_from(ks::render::CameraPreset::front);
+  glm::vec3 eye = camera.eye() - camera.target();
+  CHECK(glm::length(eye) == doctest::Approx(distance));
+  CHECK(eye.x == doctest::Approx(0.0f).epsilon(1e-5));
+  CHECK(eye.z == doctest::Approx(distance * std::cos(0.1f)));  // pitch 0.1 rad above
+  camera.look_from(ks::render::CameraPreset::side);
+  eye = camera.eye() - camera.target();
+  CHECK(eye.x == doctest::Approx(distance * std::cos(0.1f)));
+  CHECK(std::abs(eye.z) < 1e-4f);
+  camera.look_from(ks::render::CameraPreset::top);
+  eye = camera.eye() - camera.target();
+  CHECK(eye.y == doctest::Approx(distance * std::sin(glm::radians(85.0f))));
+  CHECK(camera.target() == glm::vec3(1.0f, 1.0f, 2.0f));
+}
+
+TEST_CASE("a mirrored view shows every point at the opposite side of the picture") {
+  OrbitCamera camera;
+  const glm::vec4 point(0.4f, 1.2f, 0.3f, 1.0f);
+  const glm::vec4 plain = camera.matrices(1.5f).view_projection * point;
+  camera.set_mirrored(true);
+  const glm::vec4 mirrored = camera.matrices(1.5f).view_projection * point;
+  CHECK(mirrored.x / mirrored.w == doctest::Approx(-plain.x / plain.w));
+  CHECK(mirrored.y / mirrored.w == doctest::Approx(plain.y / plain.w));
+  camera.reset();
+  CHECK_FALSE(camera.mirrored());
+}
