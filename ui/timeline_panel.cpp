@@ -8,6 +8,7 @@
 
 #include <imgui.h>
 
+#include "ui/item_probe.h"
 #include "ui/panel_placement.h"
 #include "ui/timeline_keys.h"
 #include "ui/timeline_zoom.h"
@@ -23,6 +24,8 @@ const ImU32 kSelectedMarkerColour = IM_COL32(255, 236, 120, 255);
 const ImU32 kPlayheadColour = IM_COL32(255, 255, 255, 255);
 const ImU32 kPlayheadOutline = IM_COL32(0, 0, 0, 255);
 const ImU32 kLabelColour = IM_COL32(16, 16, 20, 255);
+const ImU32 kLoopShade = IM_COL32(255, 255, 255, 60);
+const ImU32 kLoopMarkColour = IM_COL32(120, 230, 255, 255);
 // A click this close to a cut marker (pixels) lands exactly on the cut.
 constexpr float kMarkerSnap = 4.0f;
 
@@ -165,6 +168,17 @@ void draw_strip(Transport& transport, const TimelineView& view) {
     draw->AddTriangleFilled(ImVec2(x - 5.0f, p0.y - 4.0f), ImVec2(x + 6.0f, p0.y - 4.0f),
                             ImVec2(x + 0.5f, p0.y + 3.0f), colour);
   }
+  // The A-B loop's passage, shaded, with its marks.
+  const int loop_marks[2] = {transport.loop_a(), transport.loop_b()};
+  if (transport.has_loop_range()) {
+    draw->AddRectFilled(ImVec2(scale.x_of(loop_marks[0]), p0.y),
+                        ImVec2(scale.x_of(loop_marks[1] + 1), p1.y), kLoopShade);
+  }
+  for (const int mark : loop_marks) {
+    if (mark < 0) continue;
+    const float mx = std::round(scale.x_of(mark));
+    draw->AddRectFilled(ImVec2(mx - 1.0f, p0.y), ImVec2(mx + 1.0f, p1.y), kLoopMarkColour);
+  }
   // The playhead: white with a black outline, so it shows on every segment colour.
   const float x = std::round(scale.x_of(transport.frame()));
   draw->AddRectFilled(ImVec2(x - 2.0f, p0.y - 5.0f), ImVec2(x + 2.0f, p1.y + 5.0f),
@@ -219,6 +233,17 @@ void alternatives_list(const TimelineView& view, TimelineRequest& request) {
   hover_tip(
       "The cut nearest the playhead. Below are the other ways the dance could go on from "
       "here, the best match first; pick one to take it instead.");
+  if (view.cut_blend > 0) {
+    int window = view.cut_blend;
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
+    if (ImGui::InputInt("Blend of this cut (frames)", &window)) {
+      request.cut_blend = std::clamp(window, 1, 60);
+    }
+    note_item("Blend of this cut");
+    hover_tip(
+        "How many frames this cut blends one movement into the next (1: a plain cut; up "
+        "to 60). The other cuts keep theirs; saved with the project.");
+  }
   if (view.alternatives.empty()) {
     ImGui::TextDisabled("The graph as set now keeps no other cut near this one.");
     return;

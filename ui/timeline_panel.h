@@ -44,6 +44,8 @@ struct TimelineView {
   int selected_cut = -1;
   /// Score of the transition each cut takes now (same order as the cuts).
   std::span<const double> cut_scores;
+  /// The blend window of `selected_cut` in frames, or 0 (not editable here).
+  int cut_blend = 0;
   /// The alternatives at `selected_cut`, best first.
   std::span<const TransitionAlternative> alternatives;
   /// What plays: "Dance" or the clip's name.
@@ -74,6 +76,8 @@ struct TimelineRequest {
   bool regenerate = false;
   /// Index into TimelineView::alternatives of the transition picked for the selected cut, or −1.
   int pick = -1;
+  /// A new blend window (frames, 1 to 60) for the selected cut, or −1.
+  int cut_blend = -1;
   /// Play the composed dance again instead of the single clip.
   bool show_dance = false;
 };

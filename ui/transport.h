@@ -24,6 +24,20 @@ class Transport {
   /// Jumps to a frame (clamped to the clip), keeping play or pause.
   void seek(int frame);
 
+  /// Marks frame A (the playhead, usually) of an A–B loop; while A and B are both set, with A
+  /// before B, playing past B goes back to A (whether Loop is on or not). A frame after B
+  /// clears B.
+  void set_loop_a(int frame);
+  /// Marks frame B of an A–B loop; a frame before A clears A.
+  void set_loop_b(int frame);
+  /// Forgets A and B.
+  void clear_loop_range() { loop_a_ = loop_b_ = -1; }
+  /// Frame A, or −1.
+  int loop_a() const { return loop_a_; }
+  /// Frame B, or −1.
+  int loop_b() const { return loop_b_; }
+  /// True while A and B are both set.
+  bool has_loop_range() const { return loop_a_ >= 0 && loop_b_ > loop_a_; }
   /// Turns looping on or off.
   void set_loop(bool loop) { loop_ = loop; }
   /// Sets the speed factor (1 is as recorded); clamped to [0.05, 4].
@@ -57,6 +71,7 @@ class Transport {
   bool playing_ = true;
   bool loop_ = true;
   double speed_ = 1.0;
+  int loop_a_ = -1, loop_b_ = -1;
 };
 
 }  // namespace ks::ui

@@ -42,6 +42,21 @@ void draw_transport_controls(Transport& transport, std::string_view title) {
   }
 
   ImGui::SameLine();
+  if (button("A", "Mark the playhead as the start of a passage to repeat (A-B loop).")) {
+    transport.set_loop_a(transport.frame());
+  }
+  ImGui::SameLine();
+  if (button("B",
+             "Mark the playhead as the end of the passage: playing past it goes back to "
+             "A.")) {
+    transport.set_loop_b(transport.frame());
+  }
+  if (transport.loop_a() >= 0 || transport.loop_b() >= 0) {
+    ImGui::SameLine();
+    if (button("x##ab", "Forget the A-B marks.")) transport.clear_loop_range();
+  }
+
+  ImGui::SameLine();
   float speed = static_cast<float>(transport.speed());
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
   if (ImGui::SliderFloat("Speed", &speed, 0.1f, 2.0f, "%.2fx")) transport.set_speed(speed);

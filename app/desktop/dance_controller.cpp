@@ -371,6 +371,7 @@ void DanceController::apply(const ui::TimelineRequest& request, int cut) {
     done = composer_->take_alternative(cut, alternatives_[static_cast<size_t>(request.pick)],
                                        policy_options());
   }
+  if (request.cut_blend >= 1 && cut >= 0) done = set_cut_blend(cut, request.cut_blend);
   if (!done) dance_message_ = done.error().message;
   if (done && request.pick >= 0) {
     dance_message_.clear();
@@ -440,6 +441,7 @@ TimelineFrame DanceController::timeline() {
     view.selected_cut = shown.cut;
     view.cut_scores = cut_scores_;
     view.alternatives = alternatives(shown.cut);
+    if (shown.cut >= 0) view.cut_blend = composer_->blend().window_of(shown.cut);
     view.title = "Dance";
     view.is_dance = true;
     view.can_undo = composer_->can_undo();

@@ -145,6 +145,9 @@ class DanceController {
   /// in `cut_frame`); -1 for no ghost.
   int ghost_frame(int* cut_frame = nullptr) const;
 
+  /// Blends cut `cut` of the dance over `window` frames from now on (the others keep theirs);
+  /// the dance is baked again. A window out of [1, 60] is refused.
+  Status set_cut_blend(int cut, int window);
   /// The policy options and blend windows of the project (its intervals, minimum segment,
   /// novelty memory, the composer's weights; the graph panel's rule and seed replace its kind and
   /// seed): every dance from now on is composed with them and baked with `blend`. A blend the

@@ -1,5 +1,6 @@
 // The dance composed in the background: after a slider move (from the playhead on), for
-// "regenerate from here" and for Generate, so the window never waits for the composer.
+// "regenerate from here" and for Generate, so the window never waits for the composer; and the
+// blend of a single cut set on the timeline.
 
 #include <algorithm>
 #include <cstdio>
@@ -97,6 +98,19 @@ bool DanceController::wait_for_recompose(double seconds) {
   poll_recompose();
   sync_dance();
   return !recomposing();
+}
+
+Status DanceController::set_cut_blend(int cut, int window) {
+  BlendOptions blend = blend_;
+  const auto same = [cut](const CutBlend& c) { return c.cut == cut; };
+  blend.cuts.erase(std::remove_if(blend.cuts.begin(), blend.cuts.end(), same), blend.cuts.end());
+  if (window != blend.window) blend.cuts.push_back({cut, window});
+  std::sort(blend.cuts.begin(), blend.cuts.end(),
+            [](const CutBlend& a, const CutBlend& b) { return a.cut < b.cut; });
+  if (Status valid = validate_blend_options(blend); !valid) return valid;
+  if (Status s = composer_->set_blend(blend); !s) return s;
+  blend_ = std::move(blend);
+  return Ok{};
 }
 
 // After an undo from `dance` (or a redo to it) made by a slider change: the sliders go back

@@ -104,3 +104,37 @@ TEST_CASE("reloading an edited clip keeps the playhead, play state, loop and spe
   t.reload(0, 30.0);
   CHECK(t.frame() == 0);
 }
+
+TEST_CASE("an A-B loop plays from A to B again and again, whether Loop is on or not") {
+  Transport t;
+  t.load(100, 30.0);
+  t.set_loop(false);
+  t.seek(20);
+  t.set_loop_a(20);
+  t.set_loop_b(29);  // a passage of 10 frames, 20 to 29
+  REQUIRE(t.has_loop_range());
+  t.advance(9.5 / 30.0);
+  CHECK(t.frame() == 29);  // B is shown for one frame's time
+  t.advance(1.0 / 30.0);   // position 30.5: 10.5 frames past A wraps to 20.5
+  CHECK(t.frame() == 20);
+  t.advance(25.0 / 30.0);  // 20.5 + 25 = 45.5: 25.5 past A, modulo 10, is 5.5
+  CHECK(t.frame() == 25);
+  CHECK(t.playing());
+
+  // A playhead after B (sought there) plays on to the end; marks in the wrong order clear the
+  // other one; a new clip forgets them.
+  t.seek(50);
+  t.advance(10.0 / 30.0);
+  CHECK(t.frame() == 60);
+  t.set_loop_b(10);  // before A
+  CHECK(t.loop_a() == -1);
+  CHECK(t.loop_b() == 10);
+  CHECK_FALSE(t.has_loop_range());
+  t.set_loop_a(5);
+  CHECK(t.has_loop_range());
+  t.reload(8, 30.0);  // the dance got shorter than B
+  CHECK(t.loop_b() == -1);
+  CHECK(t.loop_a() == 5);
+  t.load(100, 30.0);
+  CHECK(t.loop_a() == -1);
+}

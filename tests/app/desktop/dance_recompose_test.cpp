@@ -1,11 +1,12 @@
 // Live sliders in the desktop program: a slider move composes the rest of the dance again in
 // the background, keeping what was danced; a drag's runs supersede each other and give the dance
 // of its final settings in one undo step, which takes the sliders back too; "keep dance" leaves
-// the dance; Generate runs in the background.
+// the dance; Generate runs in the background; one cut's blend length is set on the timeline.
 
 #include <doctest/doctest.h>
 
 #include "app/desktop/dance_controller.h"
+#include "core/synthesis/transition_blend.h"
 #include "tests/app/desktop/controllers_fixture.h"
 #include "tests/test_support.h"
 
@@ -114,5 +115,39 @@ TEST_CASE("keep dance leaves the dance as it is, and Generate composes in the ba
   CHECK_MESSAGE(c.dance.dance_message().empty(), c.dance.dance_message());
   CHECK(c.dance.composer().composition().transitions.size() == 4);
   CHECK(c.viewport.from_starts.back());  // a new dance starts from its beginning
+  c.library.stop_analysis();
+}
+
+TEST_CASE("one cut's blend length is set on the timeline: that cut alone blends anew") {
+  KS_REQUIRE_CMU();
+  Controllers c;
+  REQUIRE(six_cuts_at_third_segment(c));
+  const ks::Composition dance = c.dance.composer().composition();
+  ks::ui::TimelineRequest asked;
+  asked.cut_blend = 30;
+  const ks::desktop::TimelineFrame shown = c.dance.timeline();
+  REQUIRE(shown.cut >= 0);
+  CHECK(shown.view.cut_blend == 10);  // the default window
+  c.dance.after_timeline(asked, shown);
+  CHECK(c.dance.blend().window == 10);
+  CHECK(c.dance.blend().window_of(shown.cut) == 30);
+  CHECK(c.dance.blend().window_of(shown.cut + 1) == 10);
+  CHECK(c.dance.composer().composition() == dance);  // the cuts stay
+
+  ks::BlendOptions expected_blend;
+  expected_blend.cuts = {{shown.cut, 30}};
+  auto expected = ks::bake_composition(dance, c.dance.composer().clips(), expected_blend, "dance");
+  REQUIRE(expected.ok());
+  const ks::Clip* baked = c.dance.composer().dance();
+  REQUIRE(baked != nullptr);
+  REQUIRE(baked->rotations.size() == expected->rotations.size());
+  bool same = true;
+  for (size_t k = 0; k < baked->rotations.size(); ++k) {
+    same = same && baked->rotations[k].coeffs() == expected->rotations[k].coeffs();
+  }
+  CHECK(same);
+  asked.cut_blend = 10;  // back to the dance's window: no entry of its own left
+  c.dance.after_timeline(asked, c.dance.timeline());
+  CHECK(c.dance.blend().cuts.empty());
   c.library.stop_analysis();
 }
