@@ -136,6 +136,10 @@ void DesktopApp::write_state() {
   s.graph_message =
       graph.message != nullptr && !graph.message->empty() ? *graph.message : graph.cannot_generate;
   s.made_with = graph.made_with;
+  s.dance_version = dance_.composer().dance_version();
+  s.recomposing = dance_.recomposing();
+  s.style_threshold = dance_.settings().params.t_lma;
+  s.playing = transport_.playing();
   s.policy = policy_name(dance_.settings().policy);
   s.plan_followed = dance_.plan_followed();
   s.plan_targets = static_cast<int>(plan_panel_.spec.schedule.size());

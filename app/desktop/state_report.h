@@ -38,6 +38,14 @@ struct ObservedState {
   int dance_cuts = -1;
   /// Frames of the dance on the timeline (0 when there is none).
   int64_t dance_frames = 0;
+  /// Increases whenever the dance changes (an edit, undo, a background composition taken).
+  int dance_version = 0;
+  /// True while a dance is being composed in the background.
+  bool recomposing = false;
+  /// The Style threshold (T_LMA) as the graph panel shows it.
+  double style_threshold = 0.0;
+  /// True while the playhead moves.
+  bool playing = false;
   /// What the graph panel says the dance was made with, or empty.
   std::string made_with;
   /// The rule the graph panel composes with ("compose", ...).

@@ -8,6 +8,7 @@
 #define DOCTEST_CONFIG_IMPLEMENT
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -239,4 +240,41 @@ TEST_CASE("plan-panel: a plan from --plan gains a target by mouse, composes, sav
     CHECK(seg["first"].get<int>() <= seg["last"].get<int>());
   }
   CHECK(d["sliders"]["t_mg"] == saved->graph.t_mg);
+}
+
+TEST_CASE(
+    "live-slider: space pauses, a typed Style value recomposes the dance, Ctrl+Z takes both") {
+  // Issue 13: live sliders with real input; the outcome read from --state-out.
+  KS_REQUIRE_CMU();
+  const fs::path folder = project_folder("input_live");
+  XSession s(KS_DESKTOP_APP, session_options(folder, "600"));
+  REQUIRE_MESSAGE(s.ok(), s.failure());
+  REQUIRE(s.wait_for("the graphs and a first dance", has_dance, 25.0));
+  REQUIRE(s.state().value("playing", false));
+  s.key("space");
+  REQUIRE(s.wait_for("the dance paused", [](const json& j) { return !j.value("playing", true); }));
+  const json before = s.state();
+  const double style = before.value("style_threshold", -1.0);
+  const int version = before.value("dance_version", -1);
+  REQUIRE(style > 0.1);
+  const double lowered = style - 0.05;
+  REQUIRE(s.set_slider("Style", std::to_string(lowered)));
+  REQUIRE(s.wait_for("the dance composed again for the new Style value", [&](const json& j) {
+    return std::abs(j.value("style_threshold", 0.0) - lowered) < 1e-4 &&
+           j.value("dance_version", -1) > version && !j.value("recomposing", true);
+  }));
+  const int recomposed = s.state().value("dance_version", -1);
+  s.key("ctrl+z");
+  REQUIRE(s.wait_for("the slider and the dance taken back in one step", [&](const json& j) {
+    return std::abs(j.value("style_threshold", 0.0) - style) < 1e-9 &&
+           j.value("dance_version", -1) > recomposed &&
+           j.value("dance_cuts", -1) == before.value("dance_cuts", -2);
+  }));
+  s.key("ctrl+q");
+  if (s.wait_for(
+          "the unsaved prompt", [](const json& j) { return !j.value("prompt", "").empty(); },
+          5.0)) {
+    REQUIRE(s.click("prompt.Discard"));
+  }
+  CHECK(s.wait_for_exit() == 0);
 }
