@@ -1,8 +1,9 @@
 #pragma once
 // Which settings made each dance of the session: the graph panel's settings at the moment a
 // dance was generated, regenerated or changed by an alternative, so that after an undo the panel
-// can say what the dance on the timeline was made with. The sliders stay where the user left
-// them: an undo goes back in the dance, not in the user's exploration of the settings.
+// can say what the dance on the timeline was made with. An undo goes back in the dance; only the
+// undo of a slider change (whose dance was composed again) takes the sliders back with it (see
+// DanceController::sliders_moved).
 
 #include <cstddef>
 #include <string>
