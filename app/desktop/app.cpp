@@ -90,12 +90,20 @@ int DesktopApp::run() {
     const double frame_start = thread_cpu_ms();
     if (options_.sweep_sliders) telemetry_.sweep_sliders(dance_);
     draw_frame(seconds);
-    telemetry_.record_frame(thread_cpu_ms() - frame_start, dance_.showing_dance());
+    const double frame_ms = thread_cpu_ms() - frame_start;
+    telemetry_.record_frame(frame_ms, dance_.showing_dance());
+    if (options_.sweep_sliders && telemetry_.sweeps() > 0) telemetry_.record_sweep_frame(frame_ms);
     if (options_.soak_seconds > 0.0) soak_frame(now);
     write_state();
     if (options_.screenshot && ++rendered >= options_.frames) {
       library_.stop_analysis();
+      // The dance of the last settings, composed in the background, is taken over before the
+      // state is dumped.
+      if (dance_.wait_for_recompose(120.0) && options_.sweep_sliders) {
+        telemetry_.record_sweep_end(dance_.last_recompose_ms());
+      }
       std::fputs(telemetry_.report().c_str(), stderr);
+      std::fputs(telemetry_.sweep_json().c_str(), stdout);
       dump_state();
       return save_window_screenshot(window_, *options_.screenshot);
     }
@@ -107,6 +115,7 @@ int DesktopApp::run() {
   project_.autosave(std::numeric_limits<double>::infinity());  // unsaved edits outlive the window
   library_.stop_analysis();
   std::fputs(telemetry_.report().c_str(), stderr);
+  std::fputs(telemetry_.sweep_json().c_str(), stdout);
   dump_state();
   return 0;
 }
@@ -127,6 +136,10 @@ void DesktopApp::write_state() {
   s.graph_message =
       graph.message != nullptr && !graph.message->empty() ? *graph.message : graph.cannot_generate;
   s.made_with = graph.made_with;
+  s.dance_version = dance_.composer().dance_version();
+  s.recomposing = dance_.recomposing();
+  s.style_threshold = dance_.settings().params.t_lma;
+  s.playing = transport_.playing();
   s.policy = policy_name(dance_.settings().policy);
   s.plan_followed = dance_.plan_followed();
   s.plan_targets = static_cast<int>(plan_panel_.spec.schedule.size());
@@ -173,7 +186,7 @@ void DesktopApp::draw_frame(double seconds) {
   check_saved_layout();
 
   transport_.advance(seconds);
-  if (dance_.shown_clip() != nullptr) follow_dancer();
+  if (dance_.shown_clip() != nullptr && follow_) follow_dancer();
 
   int width = 0, height = 0;
   glfwGetFramebufferSize(window_, &width, &height);
