@@ -11,6 +11,7 @@
 #include "core/base/atomic_file.h"
 #include "core/base/read_file.h"
 #include "core/io/json_fields.h"
+#include "core/io/project_view.h"
 #include "core/io/transition_json.h"
 
 namespace ks {
@@ -308,11 +309,39 @@ std::optional<PlanSpec> read_project_plan(const json& root) {
   return plan.value();
 }
 
+// Role -> joint name, as under "joint_map".
+JointMapOverrides read_joint_picks(const json& m, const std::string& ptr) {
+  if (!m.is_object())
+    throw FieldError{ptr, std::string("expected an object, got ") + json_type_name(m)};
+  JointMapOverrides picks;
+  for (const auto& [key, value] : m.items()) {
+    Role role;
+    if (!parse_role(key, role)) throw FieldError{child(ptr, key), "unknown joint role"};
+    const std::string name = read_string(value, child(ptr, key));
+    if (name.empty()) throw FieldError{child(ptr, key), "empty joint name"};
+    picks.joints[role] = name;
+  }
+  return picks;
+}
+
+// File -> its picks (version 5); the files are paths like the library's.
+std::map<std::string, JointMapOverrides> read_joint_fixes(const json& m, const fs::path& folder,
+                                                          std::vector<std::string>& outside) {
+  if (!m.is_object())
+    throw FieldError{"/joint_fixes", std::string("expected an object, got ") + json_type_name(m)};
+  std::map<std::string, JointMapOverrides> fixes;
+  for (const auto& [key, value] : m.items()) {
+    const std::string ptr = child("/joint_fixes", key);
+    fixes[read_path(json(key), ptr, folder, outside)] = read_joint_picks(value, ptr);
+  }
+  return fixes;
+}
+
 Project read_project(const json& root, const fs::path& folder) {
-  require_object(
-      root, "",
-      {"format", "version", "library", "analysis", "analysis_options", "joint_map", "label_rule",
-       "graph", "policy", "blend", "evaluation", "dance_cuts", "plan", "compositions"});
+  require_object(root, "",
+                 {"format", "version", "library", "analysis", "analysis_options", "joint_map",
+                  "joint_fixes", "label_rule", "graph", "policy", "blend", "evaluation",
+                  "dance_cuts", "plan", "compositions", "view", "export"});
   if (!root.contains("version")) throw FieldError{"/version", "missing (not a project file?)"};
   const json& v = root["version"];
   if (!v.is_number_integer() || v.get<int64_t>() < 1)
@@ -337,18 +366,12 @@ Project read_project(const json& root, const fs::path& folder) {
     require_object(a, "/analysis_options", {"mirror"});
     if (a.contains("mirror")) p.mirror = read_bool(a["mirror"], "/analysis_options/mirror");
   }
-  if (root.contains("joint_map")) {
-    const json& m = root["joint_map"];
-    if (!m.is_object())
-      throw FieldError{"/joint_map", std::string("expected an object, got ") + json_type_name(m)};
-    for (const auto& [key, value] : m.items()) {
-      Role role;
-      if (!parse_role(key, role)) throw FieldError{child("/joint_map", key), "unknown joint role"};
-      const std::string name = read_string(value, child("/joint_map", key));
-      if (name.empty()) throw FieldError{child("/joint_map", key), "empty joint name"};
-      p.joint_map.joints[role] = name;
-    }
-  }
+  if (root.contains("joint_map")) p.joint_map = read_joint_picks(root["joint_map"], "/joint_map");
+  if (root.contains("joint_fixes"))
+    p.joint_fixes = read_joint_fixes(root["joint_fixes"], folder, p.outside_paths);
+  if (root.contains("view")) p.view = checked(read_project_view(root["view"], "/view"));
+  if (root.contains("export"))
+    p.exporting = checked(read_project_export(root["export"], "/export"));
   if (root.contains("label_rule")) {
     p.label_rule = read_string(root["label_rule"], "/label_rule");
     if (p.label_rule.rfind("csv:", 0) == 0 && p.label_rule.size() > 4)
@@ -429,11 +452,18 @@ ordered_json blend_json(const BlendOptions& b) {
   return out;
 }
 
+ordered_json joint_picks_json(const JointMapOverrides& picks) {
+  ordered_json out = ordered_json::object();
+  for (const auto& [role, name] : picks.joints) out[role_name(role)] = name;
+  return out;
+}
+
 ordered_json project_json(const Project& p, const fs::path& folder) {
   ordered_json library = ordered_json::array();
   for (const std::string& l : p.library) library.push_back(to_disk(l, folder));
-  ordered_json joint_map = ordered_json::object();
-  for (const auto& [role, name] : p.joint_map.joints) joint_map[role_name(role)] = name;
+  ordered_json joint_fixes = ordered_json::object();
+  for (const auto& [file, picks] : p.joint_fixes)
+    joint_fixes[to_disk(file, folder)] = joint_picks_json(picks);
   std::string label_rule = p.label_rule;
   if (label_rule.rfind("csv:", 0) == 0 && label_rule.size() > 4)
     label_rule = "csv:" + to_disk(label_rule.substr(4), folder);
@@ -454,7 +484,8 @@ ordered_json project_json(const Project& p, const fs::path& folder) {
           {"analysis",
            p.analysis.empty() ? ordered_json(nullptr) : ordered_json(to_disk(p.analysis, folder))},
           {"analysis_options", {{"mirror", p.mirror}}},
-          {"joint_map", std::move(joint_map)},
+          {"joint_map", joint_picks_json(p.joint_map)},
+          {"joint_fixes", std::move(joint_fixes)},
           {"label_rule", label_rule},
           {"graph",
            {{"method", graph_method_name(p.graph.method)},
@@ -488,7 +519,9 @@ ordered_json project_json(const Project& p, const fs::path& folder) {
             {"transitions", p.evaluation.transitions}}},
           {"dance_cuts", p.dance_cuts},
           {"plan", project_plan_json(p.plan, folder)},
-          {"compositions", std::move(compositions)}};
+          {"compositions", std::move(compositions)},
+          {"view", project_view_json(p.view)},
+          {"export", project_export_json(p.exporting)}};
 }
 
 }  // namespace

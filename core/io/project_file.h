@@ -15,6 +15,7 @@
 // written by a newer format version is refused rather than half understood.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -23,6 +24,7 @@
 #include "core/base/result.h"
 #include "core/graph/motion_graph.h"
 #include "core/io/plan_file.h"
+#include "core/io/project_view.h"
 #include "core/motion/joint_map.h"
 #include "core/synthesis/composition.h"
 #include "core/synthesis/policy.h"
@@ -32,9 +34,10 @@ namespace ks {
 
 /// Format version written by this build; files with a higher version are refused. Version 2
 /// added the analysis options, version 3 the evaluation's settings and the cuts of the next
-/// dance, version 4 the plan the dance follows; older files are read as having the defaults
-/// (no plan).
-inline constexpr int kProjectFormatVersion = 4;
+/// dance, version 4 the plan the dance follows, version 5 the joints picked per file, the view
+/// and the export choices; older files are read as having the defaults (no plan, no picks, no saved
+/// view).
+inline constexpr int kProjectFormatVersion = 5;
 
 /// The evaluation's settings besides the label rule, as the desktop program's panel holds them.
 struct ProjectEvaluation {
@@ -68,6 +71,10 @@ struct Project {
   std::string analysis;
   /// Joint map corrections applied to every clip.
   JointMapOverrides joint_map;
+  /// Joints the user picked for single files that did not map (file, absolute in memory, to its
+  /// picks; the desktop program's joint editor), version 5. The analysis takes them, with
+  /// joint_map, as one map when they agree and every clip has the joints they name.
+  std::map<std::string, JointMapOverrides> joint_fixes;
   /// Whether the analysis adds a left/right mirrored copy of every clip (clip indices count them).
   bool mirror = false;
   /// How clips get style labels for evaluation, e.g. "regex:..." or "csv:labels.csv"; empty
@@ -92,6 +99,10 @@ struct Project {
   std::optional<PlanSpec> plan;
   /// The named dances.
   std::vector<ProjectComposition> compositions;
+  /// The view as the user left it.
+  ProjectView view;
+  /// The export dialog's choices.
+  ProjectExport exporting;
   /// One line for each path the file gives relative to its folder whose ".." leads out of it
   /// ("p.json: /library/0: ../x.bvh leads out of the project's folder, to /data/x.bvh"). Such a
   /// path is read like any other, but a front end shows these lines: a project from someone else
