@@ -15,7 +15,7 @@ void JointFixController::refresh(std::span<const ui::FailedFile> failed) {
 Status JointFixController::open(const std::string& path) {
   const auto known = fixes_.find(path);
   Result<ui::JointMapFix> fix =
-      ui::make_joint_map_fix(path, known != fixes_.end() ? known->second : JointMapOverrides{});
+      ui::make_joint_map_fix(path, known != fixes_.end() ? known->second : every_clip_);
   if (!fix) return fix.error();
   fix_ = std::move(fix).value();
   open_ = true;
@@ -51,7 +51,7 @@ JointFixOutcome JointFixController::apply(const std::string& path,
 }
 
 JointMapOverrides JointFixController::analysis_overrides(std::span<const LoadedClip> clips) const {
-  JointMapOverrides merged;
+  JointMapOverrides merged = every_clip_;
   for (const auto& [path, fix] : fixes_) {
     for (const auto& [role, name] : fix.joints) {
       const auto [at, inserted] = merged.joints.emplace(role, name);
@@ -64,6 +64,36 @@ JointMapOverrides JointFixController::analysis_overrides(std::span<const LoadedC
     }
   }
   return merged;
+}
+
+void JointFixController::restore(JointMapOverrides every_clip,
+                                 std::map<std::string, JointMapOverrides> fixes) {
+  every_clip_ = std::move(every_clip);
+  fixes_ = std::move(fixes);
+  fix_.reset();
+  open_ = false;
+  fixable_.clear();
+}
+
+std::vector<int> JointFixController::retry_fixed(ClipLibrary& library) {
+  std::vector<int> added;
+  for (size_t k = 0; k < library.failed().size();) {
+    const auto known = fixes_.find(library.failed()[k].path);
+    if (known == fixes_.end() && every_clip_.joints.empty()) {
+      ++k;
+      continue;
+    }
+    LoadOptions load;
+    load.overrides = known != fixes_.end() ? known->second : every_clip_;
+    const int clip = library.retry(k, load);
+    if (clip < 0) {
+      ++k;  // still failing: it stays in the list, with the new message
+    } else {
+      added.push_back(clip);  // it left the list: the next file is at k now
+    }
+  }
+  if (!added.empty()) fixable_.clear();  // indices moved; refresh() reads them again
+  return added;
 }
 
 }  // namespace ks::desktop

@@ -1,7 +1,8 @@
 #pragma once
 // Joint fixing in the desktop program, without any drawing: which failed files the joint
 // editor can fix, the editor of the one being fixed, the joints the user picked for each fixed
-// file, and the one joint map the analysis can take from those picks.
+// file (kept in the project, with its joint map for every clip), and the one joint map the
+// analysis can take from those picks.
 
 #include <cstdint>
 #include <map>
@@ -53,18 +54,29 @@ class JointFixController {
   JointFixOutcome apply(const std::string& path, const JointMapOverrides& overrides,
                         ClipLibrary& library);
 
-  /// The picked joints of every fixed file as one map for the analysis (which reads every file
-  /// with the same overrides): only when the fixes agree and every clip in `clips` has the
-  /// joints they name, since a clip without one of them would fail to map. Otherwise none.
+  /// The picked joints of every fixed file, over the project's map for every clip, as one map
+  /// for the analysis (which reads every file with the same overrides): only when they agree
+  /// and every clip in `clips` has the joints they name, since a clip without one of them would
+  /// fail to map. Otherwise none.
   JointMapOverrides analysis_overrides(std::span<const LoadedClip> clips) const;
   /// The joints picked for each fixed file.
   const std::map<std::string, JointMapOverrides>& fixes() const { return fixes_; }
+  /// The joints a project names for every clip (its "joint_map").
+  const JointMapOverrides& every_clip() const { return every_clip_; }
+
+  /// Starts over with a project's joints: `every_clip` for all files and `fixes` per file (the
+  /// editor closes).
+  void restore(JointMapOverrides every_clip, std::map<std::string, JointMapOverrides> fixes);
+  /// Loads again, with its picks, each failed file of `library` that has picks (or, when the
+  /// project names joints for every clip, each failed file); returns the clip indices added.
+  std::vector<int> retry_fixed(ClipLibrary& library);
 
  private:
   std::vector<uint8_t> fixable_;  // per library failed file: the editor can fix it
   std::optional<ui::JointMapFix> fix_;
   bool open_ = false;
   std::map<std::string, JointMapOverrides> fixes_;
+  JointMapOverrides every_clip_;
 };
 
 }  // namespace ks::desktop

@@ -7,6 +7,7 @@
 #include "app/desktop/desktop_options.h"
 #include "app/desktop/evaluation_controller.h"
 #include "app/desktop/heatmap_controller.h"
+#include "app/desktop/joint_fix_controller.h"
 #include "app/desktop/library_controller.h"
 #include "app/desktop/recent_projects.h"
 
@@ -34,11 +35,13 @@ std::string outside_paths_note(const std::vector<std::string>& lines) {
 
 ProjectController::ProjectController(LibraryController& library, DanceController& dance,
                                      EvaluationController& evaluation, HeatmapController& heatmap,
-                                     std::string recent_file, bool leave_user_files)
+                                     JointFixController& joints, std::string recent_file,
+                                     bool leave_user_files)
     : library_(library),
       dance_(dance),
       evaluation_(evaluation),
       heatmap_(heatmap),
+      joints_(joints),
       recent_file_(std::move(recent_file)),
       leave_user_files_(leave_user_files) {}
 
@@ -66,6 +69,10 @@ SessionState ProjectController::session_state() const {
   s.blend = dance_.blend();
   s.evaluation = evaluation_.settings();
   s.plan = dance_.plan();
+  s.joint_map = joints_.every_clip();
+  s.joint_fixes = joints_.fixes();
+  s.view = view_;
+  s.exporting = exporting_;
   const CompositionEditor* editor = dance_.composer().editor();
   if (editor != nullptr && !editor->composition().empty()) {
     s.dance = ProjectComposition{dance_name_, editor->composition(), editor->undo_history(),
@@ -118,6 +125,11 @@ void ProjectController::new_project() {
   dance_.clear_plan();
   evaluation_.set_settings(ui::EvaluationSettings{});
   library_.set_mirror(false);
+  joints_.restore({}, {});
+  view_ = ProjectView{};
+  opened_view_.reset();
+  exporting_ = ProjectExport{};
+  opened_export_ = ProjectExport{};  // a new project starts with the default choices
   settle_ = Settle::saved;
   status_.clear();
 }
@@ -154,10 +166,17 @@ void ProjectController::apply_project(const Project& project, const std::string&
   path_ = absolute_normal(path);
   dance_name_ = s.dance ? s.dance->name : kDefaultDanceName;
   dance_.set_pending(std::move(s.dance), s.analysis);
-  library_.set_mirror(s.mirror);  // before the clips join, which starts the analysis
+  library_.set_mirror(s.mirror);                // before the clips join, which starts the analysis
+  joints_.restore(s.joint_map, s.joint_fixes);  // so does the analysis read the files
+  view_ = s.view;
+  opened_view_ = s.view;
+  view_ready_ = false;
+  exporting_ = s.exporting;
+  opened_export_ = s.exporting;
   std::fprintf(stderr, "kinesphere: opened project %s (%zu library inputs%s)\n", path_.c_str(),
                s.library.size(), from_autosave ? ", from its autosave" : "");
   dance_.add_clips(s.library);
+  joints_.retry_fixed(library_.library());  // the files fixed by hand join the library again
   remember_recent(path_);
   settle_ = from_autosave ? Settle::changed : Settle::saved;
   status_.clear();
@@ -204,12 +223,26 @@ std::optional<std::string> ProjectController::end_frame(double now) {
     if (settle_ == Settle::saved) tracker_.mark_saved();
     if (settle_ == Settle::changed) tracker_.mark_changed();
     settle_ = Settle::none;
+    view_ready_ = true;
   }
   autosave(now);
   std::string title = window_title(path_, tracker_.dirty());
   if (title == title_) return std::nullopt;
   title_ = title;
   return title;
+}
+
+std::optional<ProjectView> ProjectController::take_opened_view() {
+  if (!view_ready_ || !opened_view_) return std::nullopt;
+  std::optional<ProjectView> view = std::move(opened_view_);
+  opened_view_.reset();
+  return view;
+}
+
+std::optional<ProjectExport> ProjectController::take_opened_export() {
+  std::optional<ProjectExport> choices = std::move(opened_export_);
+  opened_export_.reset();
+  return choices;
 }
 
 }  // namespace ks::desktop

@@ -24,6 +24,7 @@ namespace ks::desktop {
 class DanceController;
 class EvaluationController;
 class HeatmapController;
+class JointFixController;
 class LibraryController;
 
 /// What the file dialog is opened for.
@@ -43,13 +44,13 @@ enum class DropStep { none, new_project, open_project, quit };
 /// The project of the session and the File menu.
 class ProjectController {
  public:
-  /// Opens and saves the session of `library`, `dance` and `evaluation` (and stops `heatmap`
-  /// when the library is replaced). The recent list is kept in `recent_file` (empty: not saved).
-  /// With `leave_user_files` (the screenshot mode) nothing is autosaved, no autosave is offered,
-  /// nothing is asked before dropping the session and the recent list is not written.
+  /// Opens and saves the session of `library`, `dance`, `evaluation` and `joints` (and stops
+  /// `heatmap` when the library is replaced). The recent list is kept in `recent_file` (empty: not
+  /// saved). With `leave_user_files` (the screenshot mode) nothing is autosaved, no autosave is
+  /// offered, nothing is asked before dropping the session and the recent list is not written.
   ProjectController(LibraryController& library, DanceController& dance,
                     EvaluationController& evaluation, HeatmapController& heatmap,
-                    std::string recent_file, bool leave_user_files);
+                    JointFixController& joints, std::string recent_file, bool leave_user_files);
 
   /// Reads the recent list.
   void load_recent();
@@ -122,6 +123,17 @@ class ProjectController {
   const std::vector<std::string>& recent() const { return recent_; }
   /// What a project of the session holds now.
   SessionState session_state() const;
+  /// The view as the program shows it this frame, and the export dialog's choices (saved with
+  /// the project; neither is a change by itself).
+  void set_view(const ProjectView& view, const ProjectExport& exporting) {
+    view_ = view;
+    exporting_ = exporting;
+  }
+  /// Once an opened project's session is ready (its dance shown), the view it was saved with,
+  /// once; none otherwise.
+  std::optional<ProjectView> take_opened_view();
+  /// The export choices an opened project was saved with, once; none otherwise.
+  std::optional<ProjectExport> take_opened_export();
   /// The message in the menu bar, or empty.
   const std::string& status() const { return status_; }
   /// True when the message in the menu bar reports a failure.
@@ -142,6 +154,7 @@ class ProjectController {
   DanceController& dance_;
   EvaluationController& evaluation_;
   HeatmapController& heatmap_;
+  JointFixController& joints_;
   std::string recent_file_;
   bool leave_user_files_;
   Project project_;   // as last opened or saved (kept fields: joint map, labels, ...)
@@ -161,6 +174,11 @@ class ProjectController {
   DropStep after_save_as_ = DropStep::none;  // goes on once Save As has saved
   bool quitting_ = false;
   std::string title_;
+  ProjectView view_;                            // as shown now
+  std::optional<ProjectView> opened_view_;      // the opened project's, until its session settles
+  bool view_ready_ = false;                     // settled: take_opened_view hands it over
+  ProjectExport exporting_;                     // the export dialog's choices now
+  std::optional<ProjectExport> opened_export_;  // the opened project's, until taken
 };
 
 }  // namespace ks::desktop

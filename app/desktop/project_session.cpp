@@ -32,6 +32,11 @@ Project project_from_session(const SessionState& state, const Project& base) {
   p.evaluation.transitions = state.evaluation.transitions;
   p.dance_cuts = state.graph.transitions;
   p.plan = state.plan;
+  p.joint_map = state.joint_map;
+  p.joint_fixes.clear();
+  for (const auto& [file, picks] : state.joint_fixes) p.joint_fixes[absolute_path(file)] = picks;
+  p.view = state.view;
+  p.exporting = state.exporting;
   if (state.dance) {
     if (ProjectComposition* entry = p.find(state.dance->name)) {
       *entry = *state.dance;
@@ -56,6 +61,10 @@ SessionState session_from_project(const Project& project, const std::string& dan
   s.evaluation.distances_path = project.evaluation.distances;
   s.evaluation.runs = project.evaluation.runs;
   s.evaluation.transitions = project.evaluation.transitions;
+  s.joint_map = project.joint_map;
+  s.joint_fixes = project.joint_fixes;
+  s.view = project.view;
+  s.exporting = project.exporting;
   const ProjectComposition* entry = project.find(dance_name);
   if (entry == nullptr && !project.compositions.empty()) entry = &project.compositions.front();
   if (entry != nullptr) {

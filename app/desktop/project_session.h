@@ -1,11 +1,13 @@
 #pragma once
 // The desktop program's side of a project file, without any drawing: what of the running
 // session a project holds (library inputs, sliders, policy, blend, the dance with its full
-// undo/redo history), turning a loaded project back into that, whether the session changed since
-// it was saved, when to autosave and where the autosave goes, and the window title.
+// undo/redo history, the joints picked, the view), turning a loaded project back into that, whether
+// the session changed since it was saved, when to autosave and where the autosave goes, and the
+// window title.
 //
 // Sections: session and project, autosave, change tracking, title.
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,10 +43,18 @@ struct SessionState {
   std::optional<PlanSpec> plan;
   /// The dance being edited, with its history (see CompositionEditor), when there is one.
   std::optional<ProjectComposition> dance;
+  /// The joints named for every clip (a project's joint map; the joint editor's starting picks).
+  JointMapOverrides joint_map;
+  /// The joints the user picked in the joint editor for each file that did not map.
+  std::map<std::string, JointMapOverrides> joint_fixes;
+  /// The camera and the timeline's zoom.
+  ProjectView view;
+  /// The export dialog's choices.
+  ProjectExport exporting;
 };
 
-/// The project of `state`. Fields the program does not edit (joint map, example, the policy's
-/// intervals, other compositions) are kept from `base`, the project last opened
+/// The project of `state`. Fields the program does not edit (example, the policy's intervals,
+/// other compositions) are kept from `base`, the project last opened
 /// or saved (an empty Project for a new one), and so is its analysis file while the library is
 /// the same. Paths are made absolute.
 Project project_from_session(const SessionState& state, const Project& base);

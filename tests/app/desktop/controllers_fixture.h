@@ -52,7 +52,7 @@ class RecordingViewport final : public desktop::ClipViewport {
 struct Controllers {
   /// Project files: the recent list is kept in `recent_file`.
   explicit Controllers(const std::string& recent_file = "")
-      : project(library, dance, evaluation, heatmap, recent_file, false) {}
+      : project(library, dance, evaluation, heatmap, joints, recent_file, false) {}
 
   /// The viewport.
   RecordingViewport viewport;
