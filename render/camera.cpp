@@ -22,6 +22,14 @@ void OrbitCamera::orbit(float yaw_delta, float pitch_delta) {
   keep_above_floor();
 }
 
+void OrbitCamera::restore(float yaw, float pitch, float distance, const glm::vec3& target) {
+  yaw_ = std::remainder(yaw, glm::two_pi<float>());
+  pitch_ = std::clamp(pitch, -kMaxPitch, kMaxPitch);
+  distance_ = std::clamp(distance, kMinDistance, kMaxDistance);
+  target_ = target;
+  keep_above_floor();
+}
+
 void OrbitCamera::set_target(const glm::vec3& target) {
   target_ = target;
   keep_above_floor();

@@ -42,6 +42,11 @@ class OrbitCamera {
   void reset() { *this = OrbitCamera{}; }
   /// Angle of the eye above the target's horizontal plane.
   float pitch() const { return pitch_; }
+  /// Turn of the eye about the vertical axis through the target.
+  float yaw() const { return yaw_; }
+  /// Puts the camera back where it was (a reopened project's view), within the same limits as
+  /// every move: pitch off the poles, distance in range, the eye above the floor.
+  void restore(float yaw, float pitch, float distance, const glm::vec3& target);
 
   /// The point the camera looks at.
   const glm::vec3& target() const { return target_; }

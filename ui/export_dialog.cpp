@@ -17,6 +17,12 @@ namespace {
 constexpr const char* kTitle = "Export dance";
 }  // namespace
 
+void ExportDialog::keep_choices(bool mesh, int fps, bool source_units) {
+  settings_.mesh = mesh;
+  settings_.fps = std::clamp(fps, 1, 240);
+  settings_.source_units = source_units;
+}
+
 void ExportDialog::open(const std::string& path, bool gltf, int frame_count, int fps,
                         double source_units_per_metre) {
   settings_.path = path;

@@ -20,6 +20,11 @@ class ExportDialog {
             double source_units_per_metre = 1.0);
   /// True while the dialog is shown.
   bool is_open() const { return open_; }
+  /// The settings: mesh, rate and units are the choices kept from one export to the next (the
+  /// path and frames are each export's own).
+  const ExportSettings& settings() const { return settings_; }
+  /// Sets the kept choices (a reopened project's); the rate is clamped to 1 … 240.
+  void keep_choices(bool mesh, int fps, bool source_units);
   /// Draws the dialog when open; returns the settings in the frame the user presses Export.
   std::optional<ExportSettings> draw();
   /// Tells the dialog how the export it asked for went: on success it closes, on failure it

@@ -7,6 +7,7 @@
 #include <string>
 
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include "ui/panel_placement.h"
 #include "ui/timeline_keys.h"
@@ -46,10 +47,23 @@ const char* block_name(const TimelineView& view, int32_t clip) {
 // The strip's zoom, kept in ImGui's storage of the panel: the mouse wheel over the strip zooms
 // about the mouse, Shift+wheel (or a sideways wheel) scrolls, and playback keeps the playhead in
 // view.
+// The zoom is kept under the panel window's own ids, so that a project's zoom can be read and
+// set from outside the panel (kept_timeline_zoom).
+struct ZoomStorage {
+  ImGuiStorage* storage = nullptr;
+  ImGuiID zoom_id = 0, scroll_id = 0;
+};
+
+ZoomStorage zoom_storage(ImGuiWindow* timeline) {
+  if (timeline == nullptr) return {};
+  return {&timeline->StateStorage, ImHashStr("##strip_zoom", 0, timeline->ID),
+          ImHashStr("##strip_scroll", 0, timeline->ID)};
+}
+
 TimelineZoom strip_zoom(const Transport& transport, float x, float width) {
-  ImGuiStorage* storage = ImGui::GetStateStorage();
-  const ImGuiID zoom_id = ImGui::GetID("##strip_zoom");
-  const ImGuiID scroll_id = ImGui::GetID("##strip_scroll");
+  const ZoomStorage kept = zoom_storage(ImGui::GetCurrentWindow());
+  ImGuiStorage* storage = kept.storage;
+  const ImGuiID zoom_id = kept.zoom_id, scroll_id = kept.scroll_id;
   TimelineZoom z{storage->GetFloat(zoom_id, 1.0f), storage->GetFloat(scroll_id, 0.0f)};
   const ImGuiIO& io = ImGui::GetIO();
   if (ImGui::IsItemHovered()) {
@@ -322,6 +336,19 @@ TimelineRequest apply_timeline_keys(Transport& transport) {
     }
   }
   return request;
+}
+
+TimelineZoom kept_timeline_zoom() {
+  const ZoomStorage kept = zoom_storage(ImGui::FindWindowByName("Timeline"));
+  if (kept.storage == nullptr) return {};
+  return {kept.storage->GetFloat(kept.zoom_id, 1.0f), kept.storage->GetFloat(kept.scroll_id, 0.0f)};
+}
+
+void keep_timeline_zoom(const TimelineZoom& zoom) {
+  const ZoomStorage kept = zoom_storage(ImGui::FindWindowByName("Timeline"));
+  if (kept.storage == nullptr) return;
+  kept.storage->SetFloat(kept.zoom_id, std::clamp(zoom.zoom, 1.0f, kMaxTimelineZoom));
+  kept.storage->SetFloat(kept.scroll_id, std::max(zoom.scroll, 0.0f));
 }
 
 TimelineRequest draw_timeline_panel(Transport& transport, const TimelineView& view,

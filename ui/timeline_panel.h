@@ -13,6 +13,7 @@
 #include "ui/panel_layout.h"
 #include "ui/segment_colours.h"
 #include "ui/timeline_geometry.h"
+#include "ui/timeline_zoom.h"
 #include "ui/transition_alternatives.h"
 #include "ui/transport.h"
 
@@ -81,6 +82,12 @@ struct TimelineRequest {
 /// Applies the timeline's keyboard shortcuts to `transport` and returns the edits they ask for.
 /// Does nothing while the user types into a field.
 TimelineRequest apply_timeline_keys(Transport& transport);
+
+/// The strip's zoom as the Timeline panel keeps it (no zoom before the panel was first drawn).
+TimelineZoom kept_timeline_zoom();
+/// Makes `zoom` the strip's zoom (a reopened project's); the panel clamps it to its width when
+/// drawn. Does nothing before the panel was first drawn.
+void keep_timeline_zoom(const TimelineZoom& zoom);
 
 /// Draws the timeline panel at `rect` (see place_next_panel); scrubbing and the playback
 /// controls move `transport`.

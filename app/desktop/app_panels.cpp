@@ -141,9 +141,14 @@ void DesktopApp::draw_project_menu() {
       project_.answer_autosave_offer(answer == ui::AutosaveAnswer::restore);
     }
   }
+  const ui::ExportSettings& kept = export_dialog_.settings();
+  project_.set_view(view_shown(), {kept.source_units, kept.mesh, kept.fps});
   if (std::optional<std::string> title = project_.end_frame(glfwGetTime())) {
     glfwSetWindowTitle(window_, title->c_str());
   }
+  if (std::optional<ProjectView> opened = project_.take_opened_view()) restore_view(*opened);
+  if (std::optional<ProjectExport> e = project_.take_opened_export())
+    export_dialog_.keep_choices(e->mesh, e->fps, e->source_units);
 }
 
 // The file dialog and the export dialog it may lead to.

@@ -81,10 +81,13 @@ class DesktopApp final : public ClipViewport {
   void dump_state();
   // app_soak.cpp: --soak, the program driving itself.
   void soak_frame(double now);
-  // view_menu.cpp: the View menu, framing the dancer, and a saved layout that no longer fits.
+  // view_menu.cpp: the View menu, framing the dancer, a saved layout that no longer fits, and
+  // the view a project keeps.
   void apply_view_menu(const ui::MainMenuRequest& asked);
   void frame_dancer(int first_frame, int frames);
   void check_saved_layout();
+  ProjectView view_shown() const;
+  void restore_view(const ProjectView& view);
 
   GLFWwindow* window_;
   Stage stage_;
@@ -116,6 +119,7 @@ class DesktopApp final : public ClipViewport {
                              dance_,
                              evaluation_,
                              heatmap_,
+                             joints_,
                              recent_projects_file(),
                              options_.screenshot.has_value()};
   StateReport state_report_;  // --state-out
