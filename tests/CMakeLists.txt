@@ -84,6 +84,7 @@ add_test(NAME check_isa_symbols_self_test
 if(KS_BUILD_APP)
   ks_test_suite(render render kinesphere_render)
   ks_test_suite(ui ui kinesphere_ui)
-  ks_test_suite(desktop app/desktop ks_desktop_logic)
+  # The framing of previews is checked with the program's camera (render/camera, no GL call).
+  ks_test_suite(desktop app/desktop ks_desktop_logic kinesphere_render)
   add_subdirectory(app)
 endif()

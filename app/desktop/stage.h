@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include "app/desktop/figure_placement.h"
 #include "core/base/result.h"
 #include "core/motion/clip.h"
 #include "core/motion/forward_kinematics.h"
@@ -33,25 +34,16 @@ class Stage {
   /// leads into, shown where the cut happens.
   void draw_ghost(const Clip& clip, int frame, int place_at, const render::CameraMatrices& camera);
 
-  /// World position of the body's anchor at `frame` of the prepared clip: the root joint, or,
-  /// when the root stays put while the body travels (a Bandai reference joint), the first joint
-  /// below it that moves.
-  glm::vec3 root_position(int frame) const;
-  /// The space the dancer's body takes over the whole prepared clip (every joint, relative to
-  /// the root's place on the floor), placed where the root is at `frame`: what the camera
-  /// frames so that no later reach or jump leaves the picture.
-  void body_envelope(int frame, glm::vec3& box_min, glm::vec3& box_max) const;
+  /// World position of the body's anchor at `frame` of the prepared clip (see FigurePlacement).
+  glm::vec3 root_position(int frame) const { return figure_.root_position(frame); }
+  /// Where the body is over the prepared clip: what the camera frames.
+  const FigurePlacement& figure() const { return figure_; }
 
  private:
   render::SkeletonDrawer skeleton_;
   render::FloorGrid floor_;
   render::TrajectoryDrawer trajectory_;
-  std::vector<glm::vec3> positions_;  // every joint at every frame, frame-major
-  int joint_count_ = 0;
-  int anchor_ = 0;  // the joint the camera follows; the joints before it are not drawn
-  float floor_height_ = 0.0f;
-  glm::vec3 envelope_min_{0.0f};  // relative to the root's (x, 0, z)
-  glm::vec3 envelope_max_{0.0f};
+  FigurePlacement figure_;
   Pose pose_;
   Pose ghost_pose_;
 };

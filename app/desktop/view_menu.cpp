@@ -1,12 +1,13 @@
 // The View menu (frame the dancer, reset the camera, reset the layout), the framing of a clip
-// when it starts, and placing anew a saved layout that no longer fits the window (issue 14,
-// points 12 and 15).
+// when it starts, placing anew a saved layout that no longer fits the window (issue 14, points
+// 12 and 15), and the camera and timeline zoom a project keeps (point 6).
 
 #include <algorithm>
 #include <array>
 
 #include "app/desktop/desktop_app.h"
 #include "ui/panel_arrangement.h"
+#include "ui/timeline_panel.h"
 
 namespace ks::desktop {
 
@@ -21,16 +22,8 @@ void DesktopApp::apply_view_menu(const ui::MainMenuRequest& asked) {
 // Aims the camera at the figure over `frames` frames from `first` (its envelope at every fifth
 // of them), keeping the direction it looks from, and fits it in the viewport.
 void DesktopApp::frame_dancer(int first, int frames) {
-  const int last =
-      std::min(first + std::max(frames, 1), static_cast<int>(transport_.frame_count()));
-  glm::vec3 box_min(INFINITY), box_max(-INFINITY);
-  for (int f = std::max(first, 0); f < std::max(last, 1); f += 5) {
-    glm::vec3 lo, hi;
-    stage_.body_envelope(f, lo, hi);
-    box_min = glm::min(box_min, lo);
-    box_max = glm::max(box_max, hi);
-  }
-  if (!(box_min.x <= box_max.x)) return;  // nothing to frame
+  glm::vec3 box_min, box_max;
+  if (!stage_.figure().framing_box(first, frames, box_min, box_max)) return;  // nothing to frame
   const ui::Rect& view = layout_.viewport;
   camera_.frame(box_min, box_max, view.height > 0.0f ? view.width / view.height : 16.0f / 9.0f);
   followed_root_ = stage_.root_position(transport_.frame());
@@ -44,6 +37,34 @@ void DesktopApp::check_saved_layout() {
   constexpr std::array<const char*, 4> kPanels = {"Library", "Analysis", "Graph", "Timeline"};
   const std::vector<ui::Rect> saved = ui::panel_rects(kPanels);
   if (!ui::saved_layout_fits(saved, display_size_.x, display_size_.y)) relayout_next_ = true;
+}
+
+// The camera (its target relative to the dancer's place on the floor, since it follows the
+// dancer) and the timeline's zoom, as a project keeps them.
+ProjectView DesktopApp::view_shown() const {
+  ProjectView v;
+  v.has_camera = dance_.shown_clip() != nullptr;
+  v.yaw = camera_.yaw();
+  v.pitch = camera_.pitch();
+  v.distance = camera_.distance();
+  const glm::vec3 root = stage_.root_position(static_cast<int>(transport_.frame()));
+  const glm::vec3 t = camera_.target() - glm::vec3(root.x, 0.0f, root.z);
+  v.target = {t.x, t.y, t.z};
+  const ui::TimelineZoom zoom = ui::kept_timeline_zoom();
+  v.timeline_zoom = zoom.zoom;
+  v.timeline_scroll = zoom.scroll;
+  return v;
+}
+
+// An opened project's view, once its dance is shown (which framed the dancer).
+void DesktopApp::restore_view(const ProjectView& v) {
+  if (v.has_camera) {
+    const glm::vec3 root = stage_.root_position(static_cast<int>(transport_.frame()));
+    const glm::vec3 t(v.target[0], v.target[1], v.target[2]);
+    camera_.restore(v.yaw, v.pitch, v.distance, t + glm::vec3(root.x, 0.0f, root.z));
+    followed_root_ = root;
+  }
+  ui::keep_timeline_zoom({v.timeline_zoom, v.timeline_scroll});
 }
 
 }  // namespace ks::desktop
