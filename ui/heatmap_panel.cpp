@@ -1,5 +1,7 @@
 #include "ui/heatmap_panel.h"
 
+#include <algorithm>
+
 #include <cfloat>
 #include <cmath>
 #include <string>
@@ -77,9 +79,11 @@ bool clip_picker(const char* label, const char* hint, int& clip, const HeatmapVi
 void mode_toggle(HeatmapMode& mode) {
   int m = static_cast<int>(mode);
   ImGui::RadioButton("Pose", &m, static_cast<int>(HeatmapMode::posture));
+  note_item("heatmap.Pose");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("How alike the body positions are (P).");
   ImGui::SameLine();
   ImGui::RadioButton("Style", &m, static_cast<int>(HeatmapMode::style));
+  note_item("heatmap.Style");
   if (ImGui::IsItemHovered()) {
     ImGui::SetTooltip("How alike the way of moving is (S): body, effort, shape and space.");
   }
@@ -90,7 +94,13 @@ void mode_toggle(HeatmapMode& mode) {
 
 void legend(const HeatmapView& view) {
   ImDrawList* draw = ImGui::GetWindowDrawList();
-  const float w = ImGui::GetFontSize() * 10.0f, h = ImGui::GetTextLineHeight();
+  // The colour bar gives way to the words around it in a narrow panel (at 1000 × 600 it ran
+  // past the panel's edge, under the Graph panel).
+  const float words = ImGui::CalcTextSize("different").x + ImGui::CalcTextSize("alike").x +
+                      2.0f * ImGui::GetStyle().ItemSpacing.x;
+  const float w = std::clamp(ImGui::GetContentRegionAvail().x - words, ImGui::GetFontSize() * 2.0f,
+                             ImGui::GetFontSize() * 10.0f);
+  const float h = ImGui::GetTextLineHeight();
   ImGui::TextUnformatted("different");
   ImGui::SameLine();
   const ImVec2 p = ImGui::GetCursorScreenPos();
@@ -107,12 +117,12 @@ void legend(const HeatmapView& view) {
   }
   ImGui::SameLine();
   ImGui::TextUnformatted("alike");
-  // The markers' key on the next line when the panel is too narrow for it.
+  // The markers' key, each of its two parts on the next line when the panel is too narrow for
+  // it (at 1000 × 600 "left out" ran past the panel's edge, under the Graph panel).
   const std::string kept_text =
       view.graph_name.empty() ? std::string("kept") : "kept in the " + std::string(view.graph_name);
-  same_line_if_fits(ImGui::CalcTextSize((kept_text + "left out").c_str()).x +
-                        ImGui::GetFontSize() * 3.0f + 4.0f * kMarkerRadius,
-                    ImGui::GetFontSize() * 1.5f);
+  const float marker = 2.0f * kMarkerRadius + 2.0f + ImGui::GetStyle().ItemSpacing.x;
+  same_line_if_fits(marker + ImGui::CalcTextSize(kept_text.c_str()).x, ImGui::GetFontSize() * 1.5f);
   ImVec2 m = ImGui::GetCursorScreenPos();
   draw->AddCircleFilled(ImVec2(m.x + kMarkerRadius + 1.0f, m.y + 0.5f * h), kMarkerRadius,
                         kKeptFill);
@@ -121,7 +131,7 @@ void legend(const HeatmapView& view) {
   ImGui::Dummy(ImVec2(2.0f * kMarkerRadius + 2.0f, h));
   ImGui::SameLine();
   ImGui::TextUnformatted(kept_text.c_str());
-  ImGui::SameLine(0.0f, ImGui::GetFontSize());
+  same_line_if_fits(marker + ImGui::CalcTextSize("left out").x, ImGui::GetFontSize());
   m = ImGui::GetCursorScreenPos();
   draw->AddCircle(ImVec2(m.x + kMarkerRadius + 1.0f, m.y + 0.5f * h), kMarkerRadius, kFilteredRing,
                   0, 1.5f);
@@ -326,7 +336,12 @@ HeatmapAction draw_heatmap_panel(HeatmapSettings& settings, const HeatmapView& v
   place_next_panel(rect, relayout);
   HeatmapAction action;
   ImGui::SetNextWindowCollapsed(settings.folded_at_start, ImGuiCond_FirstUseEver);
-  if (ImGui::Begin("Similarity map")) {
+  const bool unfolded = ImGui::Begin("Similarity map");
+  // The fold arrow at the left of the title bar (FramePadding in, a font size wide).
+  const ImVec2 at = ImGui::GetWindowPos(), pad = ImGui::GetStyle().FramePadding;
+  note_point("heatmap.fold", at.x + pad.x + 0.5f * ImGui::GetFontSize(),
+             at.y + pad.y + 0.5f * ImGui::GetFontSize());
+  if (unfolded) {
     if (view.status == HeatmapStatus::no_analysis || view.clip_names.empty()) {
       ImGui::TextWrapped(
           "Analyse the library to compare two clips moment by moment and see where the dance "
@@ -347,7 +362,10 @@ HeatmapAction draw_heatmap_panel(HeatmapSettings& settings, const HeatmapView& v
                       ImGui::GetFontSize() * 1.5f);
     mode_toggle(settings.mode);
     note_item("heatmap.Both");
+    ImGui::BeginGroup();
     legend(view);
+    ImGui::EndGroup();
+    note_item("heatmap.legend");
     const PairHeatmap* h = view.heatmap;
     if (view.status == HeatmapStatus::computing) {
       ImGui::ProgressBar(static_cast<float>(view.progress), ImVec2(-FLT_MIN, 0.0f),
@@ -361,6 +379,7 @@ HeatmapAction draw_heatmap_panel(HeatmapSettings& settings, const HeatmapView& v
       ImGui::TextWrapped("%s down, %s across; %d transitions between them.",
                          name_of(view, h->clip_a), name_of(view, h->clip_b),
                          static_cast<int>(h->candidates.size()));
+      note_item("heatmap.caption");
       ImGui::PopStyleColor();
       if (!h->has_style && settings.mode != HeatmapMode::posture) {
         ImGui::TextDisabled("No style analysis for this library: showing the pose match.");

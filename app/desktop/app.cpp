@@ -135,6 +135,8 @@ void DesktopApp::write_state() {
     s.dance_cuts = static_cast<int>(dance_.composer().composition().transitions.size());
     s.dance_frames = dance->frame_count;
   }
+  for (const char* panel : {"Library", "Analysis", "Graph", "Timeline", "Similarity map"})
+    ui::note_window(panel);
   s.items = ui::take_noted_items();
   if (Status written = state_report_.write(s); !written) {
     std::fprintf(stderr, "kinesphere: %s\n", written.error().message.c_str());

@@ -8,7 +8,8 @@ namespace ks::desktop {
 
 std::string state_json(const ObservedState& s) {
   nlohmann::ordered_json items = nlohmann::ordered_json::object();
-  for (const ui::NotedItem& item : s.items) items[item.name] = {item.x, item.y};
+  for (const ui::NotedItem& item : s.items)
+    items[item.name] = {item.x, item.y, item.width, item.height};
   const nlohmann::ordered_json j = {{"title", s.title},
                                     {"status", s.status},
                                     {"status_failed", s.status_failed},

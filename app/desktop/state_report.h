@@ -48,7 +48,8 @@ struct ObservedState {
   int plan_targets = 0;
   /// The Plan panel's message (why the plan was not followed, opened or saved), or empty.
   std::string plan_message;
-  /// Where the noted controls were drawn this frame.
+  /// Where the noted controls were drawn this frame: [x, y, width, height] by name, (x, y) the
+  /// centre.
   std::vector<ui::NotedItem> items;
 };
 

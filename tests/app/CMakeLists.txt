@@ -24,7 +24,7 @@ set_tests_properties(desktop_screenshot PROPERTIES
 
 # Real X input: the program on its own Xvfb server, driven by xdotool (tests/app/x_session.h).
 add_executable(desktop_input_test desktop_input_test.cpp desktop_layout_input_test.cpp
-  desktop_export_input_test.cpp x_session.cpp)
+  desktop_export_input_test.cpp desktop_heatmap_input_test.cpp x_session.cpp)
 target_link_libraries(desktop_input_test PRIVATE kinesphere_core doctest::doctest ks_flags)
 target_include_directories(desktop_input_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(desktop_input_test PRIVATE
