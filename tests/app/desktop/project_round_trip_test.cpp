@@ -78,6 +78,11 @@ ks::ProjectView moved_view() {
   return v;
 }
 
+// Export choices away from the defaults: metres, no mesh, 60 fps.
+ks::ProjectExport moved_export() {
+  return {false, false, 60};
+}
+
 // Moves every control of the session away from its default (the dance is left to the caller).
 void set_everything(ks::test::Controllers& c, const fs::path& distances) {
   ks::ui::GraphSettings& g = c.dance.settings();
@@ -96,17 +101,10 @@ void set_everything(ks::test::Controllers& c, const fs::path& distances) {
   e.transitions = 321;
 }
 
-}  // namespace
-
-TEST_CASE("save-and-reopen-keeps-every-piece-of-user-state, the label rule and its column too") {
-  KS_REQUIRE_CMU();
-  const fs::path folder = ks::test::fresh_cache_folder("round_trip_user_state");
-  const fs::path first = folder / "first.json", second = folder / "second.json";
-  const fs::path distances = folder / "distances.csv";
-  const std::string renamed = renamed_hand_file(folder);
-  REQUIRE(ks::save_project(starting_project(renamed), first.string()).ok());
-
-  ks::test::Controllers a;
+// Opens `first` in `a`, picks the renamed file's hand, sets everything, makes a dance with
+// history behind and ahead of it, and saves the session as `second`.
+void make_and_save(ks::test::Controllers& a, const fs::path& first, const fs::path& second,
+                   const fs::path& distances, const std::string& renamed) {
   a.project.open_project(first.string());
   REQUIRE(a.library.library().failed().size() == 1);  // the renamed hand does not map
   ks::JointMapOverrides picks;
@@ -125,8 +123,7 @@ TEST_CASE("save-and-reopen-keeps-every-piece-of-user-state, the label rule and i
   a.dance.apply(undo, -1);  // the 5-cut dance, with history behind it and the 3-cut one ahead
   a.dance.settings().transitions = 9;  // Cuts moved after the last Generate
   a.evaluation.refresh(a.library.library());
-  const ks::ProjectExport exporting{false, false, 60};  // metres, no mesh, 60 fps
-  a.project.set_view(moved_view(), exporting);
+  a.project.set_view(moved_view(), moved_export());
   const ks::CompositionEditor& made = *a.dance.composer().editor();
   REQUIRE(made.composition().transitions.size() == 5);
   REQUIRE_FALSE(made.undo_history().empty());
@@ -135,6 +132,50 @@ TEST_CASE("save-and-reopen-keeps-every-piece-of-user-state, the label rule and i
   a.project.write_project(second.string());
   REQUIRE_FALSE(a.project.status_failed());
   CHECK(ks::test::contains(ks::test::read_text(second.string()), "\"label_rule\": \"regex:01_"));
+}
+
+// The plan, the view and the export choices of the reopened session `b`, and what it kept of
+// the file it opened (saved as `second`).
+void check_plan_view_and_kept(ks::test::Controllers& b, const fs::path& second) {
+  // The plan, and the blend it set.
+  REQUIRE(b.dance.plan().has_value());
+  CHECK(b.dance.plan()->blend == 12);
+  CHECK(b.dance.blend().window == 12);
+  // What the program keeps from the file it opened.
+  const ks::Result<ks::Project> saved = ks::load_project(second.string());
+  REQUIRE(saved.ok());
+  CHECK(saved->blend.window == 12);
+  CHECK(saved->policy.min_interval == 70);
+  CHECK(saved->joint_map.joints.at(ks::Role::head) == "Head");
+  CHECK(b.joints.every_clip().joints.at(ks::Role::head) == "Head");
+  CHECK(saved->find("other") != nullptr);
+  // Reopened, nothing is unsaved; once the dance is back, the view it was left with is handed
+  // to the window (the camera and the timeline), and the export choices to the dialog.
+  b.project.end_frame(2.0);
+  CHECK_FALSE(b.project.dirty());
+  const std::optional<ks::ProjectView> view = b.project.take_opened_view();
+  REQUIRE(view.has_value());
+  CHECK(*view == moved_view());
+  CHECK_FALSE(b.project.take_opened_view().has_value());  // once
+  const std::optional<ks::ProjectExport> choices = b.project.take_opened_export();
+  REQUIRE(choices.has_value());
+  CHECK(*choices == moved_export());
+  CHECK(b.project.session_state().view == moved_view());
+}
+
+}  // namespace
+
+TEST_CASE("save-and-reopen-keeps-every-piece-of-user-state, the label rule and its column too") {
+  KS_REQUIRE_CMU();
+  const fs::path folder = ks::test::fresh_cache_folder("round_trip_user_state");
+  const fs::path first = folder / "first.json", second = folder / "second.json";
+  const fs::path distances = folder / "distances.csv";
+  const std::string renamed = renamed_hand_file(folder);
+  REQUIRE(ks::save_project(starting_project(renamed), first.string()).ok());
+
+  ks::test::Controllers a;
+  make_and_save(a, first, second, distances, renamed);
+  const ks::CompositionEditor& made = *a.dance.composer().editor();
 
   ks::test::Controllers b;
   b.project.open_project(second.string());
@@ -169,30 +210,7 @@ TEST_CASE("save-and-reopen-keeps-every-piece-of-user-state, the label rule and i
   CHECK(e.transitions == 321);
   CHECK_FALSE(b.evaluation.clip_labels().empty());
   CHECK(b.evaluation.clip_labels().size() == a.evaluation.clip_labels().size());
-  // The plan, and the blend it set.
-  REQUIRE(b.dance.plan().has_value());
-  CHECK(b.dance.plan()->blend == 12);
-  CHECK(b.dance.blend().window == 12);
-  // What the program keeps from the file it opened.
-  const ks::Result<ks::Project> saved = ks::load_project(second.string());
-  REQUIRE(saved.ok());
-  CHECK(saved->blend.window == 12);
-  CHECK(saved->policy.min_interval == 70);
-  CHECK(saved->joint_map.joints.at(ks::Role::head) == "Head");
-  CHECK(b.joints.every_clip().joints.at(ks::Role::head) == "Head");
-  CHECK(saved->find("other") != nullptr);
-  // Reopened, nothing is unsaved; once the dance is back, the view it was left with is handed
-  // to the window (the camera and the timeline), and the export choices to the dialog.
-  b.project.end_frame(2.0);
-  CHECK_FALSE(b.project.dirty());
-  const std::optional<ks::ProjectView> view = b.project.take_opened_view();
-  REQUIRE(view.has_value());
-  CHECK(*view == moved_view());
-  CHECK_FALSE(b.project.take_opened_view().has_value());  // once
-  const std::optional<ks::ProjectExport> choices = b.project.take_opened_export();
-  REQUIRE(choices.has_value());
-  CHECK(*choices == exporting);
-  CHECK(b.project.session_state().view == moved_view());
+  check_plan_view_and_kept(b, second);
   a.library.stop_analysis();
   b.library.stop_analysis();
   fs::remove_all(folder);
