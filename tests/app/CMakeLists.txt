@@ -34,6 +34,7 @@ target_compile_definitions(desktop_input_test PRIVATE
   ${KS_TEST_PATHS})
 add_dependencies(desktop_input_test kinesphere)
 add_test(NAME desktop_input COMMAND desktop_input_test)
-# 77: Xvfb or xdotool is not installed (the test says so).
+# 77: Xvfb or xdotool is not installed (the test says so). About ten program sessions, each
+# waiting for its window and analysis on a machine other builds share.
 set_tests_properties(desktop_input PROPERTIES
-  RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77 TIMEOUT 120)
+  RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77 TIMEOUT 300)
