@@ -1,5 +1,5 @@
 // The viewport camera: framing keeps a whole box in view without leaving it tiny, and orbit,
-// pan and zoom move the eye the way their names say.
+// pan and zoom move the eye the way their names say, and a restored camera is where it was.
 
 #include <doctest/doctest.h>
 
@@ -107,4 +107,20 @@ TEST_CASE("resetting the camera brings back the starting view") {
   CHECK(eye.x == doctest::Approx(4.0 * std::cos(0.22) * std::sin(0.6)).epsilon(1e-5));
   CHECK(eye.y == doctest::Approx(1.0 + 4.0 * std::sin(0.22)).epsilon(1e-5));
   CHECK(eye.z == doctest::Approx(4.0 * std::cos(0.22) * std::cos(0.6)).epsilon(1e-5));
+}
+
+TEST_CASE("a restored camera is where it was saved, within the limits of every move") {
+  OrbitCamera camera;
+  camera.restore(1.25f, 0.5f, 2.75f, glm::vec3(0.2f, 1.1f, -0.4f));
+  CHECK(camera.yaw() == doctest::Approx(1.25));
+  CHECK(camera.pitch() == doctest::Approx(0.5));
+  CHECK(camera.distance() == doctest::Approx(2.75));
+  CHECK(camera.target() == glm::vec3(0.2f, 1.1f, -0.4f));
+  // Eye = target + 2.75 (cos 0.5 sin 1.25, sin 0.5, cos 0.5 cos 1.25).
+  CHECK(camera.eye().y == doctest::Approx(1.1 + 2.75 * std::sin(0.5)).epsilon(1e-5));
+  // A saved pitch past the pole is held at 85 degrees; a saved eye under the floor is raised.
+  camera.restore(0.0f, 3.0f, 2.0f, glm::vec3(0.0f, 1.0f, 0.0f));
+  CHECK(camera.pitch() == doctest::Approx(85.0 * 3.14159265358979 / 180.0).epsilon(1e-5));
+  camera.restore(0.0f, -1.2f, 3.0f, glm::vec3(0.0f, 0.5f, 0.0f));
+  CHECK(camera.eye().y >= OrbitCamera::kFloorClearance - 1e-5f);
 }
