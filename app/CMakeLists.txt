@@ -14,7 +14,8 @@ if(KS_BUILD_APP)
       evaluation_controller.cpp
       evaluation_job.cpp file_paths.cpp heatmap_controller.cpp heatmap_job.cpp joint_fix_controller.cpp
       library_controller.cpp project_controller.cpp project_menu.cpp project_session.cpp
-      recent_projects.cpp session_dump.cpp soak_run.cpp state_report.cpp telemetry.cpp)
+      recent_projects.cpp session_dump.cpp soak_run.cpp state_report.cpp telemetry.cpp
+      compare_session.cpp ab_study_controller.cpp)
   list(TRANSFORM KS_DESKTOP_LOGIC_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/desktop/)
   add_library(ks_desktop_logic STATIC ${KS_DESKTOP_LOGIC_SOURCES})
   target_link_libraries(ks_desktop_logic PUBLIC kinesphere_ui kinesphere_core)

@@ -80,6 +80,7 @@ MainMenuRequest draw_main_menu(const MainMenuView& view) {
     hover_tip("Put every panel back in its default place and size for this window.");
     ImGui::EndMenu();
   }
+  r.compare = draw_compare_menu(view.compare);
   if (view.status != nullptr && !view.status->empty()) {
     ImGui::Separator();
     if (view.status_failed) ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);

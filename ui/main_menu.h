@@ -6,6 +6,8 @@
 #include <span>
 #include <string>
 
+#include "ui/compare_menu.h"
+
 namespace ks::ui {
 
 /// What the menu shows this frame.
@@ -20,6 +22,8 @@ struct MainMenuView {
   const std::string* status = nullptr;
   /// True when `status` reports a failure (drawn in red).
   bool status_failed = false;
+  /// What the Compare menu shows.
+  CompareMenuView compare;
 };
 
 /// What the user asked for this frame.
@@ -48,6 +52,8 @@ struct MainMenuRequest {
   bool reset_camera = false;
   /// View > Reset layout: every panel back to its default place and size.
   bool reset_layout = false;
+  /// What the Compare menu asked.
+  CompareMenuRequest compare;
 };
 
 /// Draws the menu bar and reads its shortcuts (while no text field has the keyboard).

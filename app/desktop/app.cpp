@@ -59,6 +59,7 @@ void DesktopApp::start() {
                                              : options_.inputs);
   }
   if (options_.plan) follow_plan_file(*options_.plan);
+  ask_to_compare();
 }
 
 int DesktopApp::run() {
@@ -135,6 +136,11 @@ void DesktopApp::write_state() {
     s.dance_cuts = static_cast<int>(dance_.composer().composition().transitions.size());
     s.dance_frames = dance->frame_count;
   }
+  s.dancers = comparing() && compare_.ready() ? 2 : 1;
+  s.compare = compare_mode_ == CompareMode::side_by_side ? "side_by_side"
+              : compare_mode_ == CompareMode::ab_study   ? "ab_study"
+                                                         : "";
+  s.ab_answers = static_cast<int>(ab_.answers().size());
   s.items = ui::take_noted_items();
   if (Status written = state_report_.write(s); !written) {
     std::fprintf(stderr, "kinesphere: %s\n", written.error().message.c_str());
@@ -142,6 +148,7 @@ void DesktopApp::write_state() {
 }
 
 void DesktopApp::show(const Clip& clip, bool from_start) {
+  if (comparing()) return;  // the compared dancers hold the stage; leaving shows the clip again
   stage_.prepare(clip);
   if (from_start) {
     transport_.load(clip.frame_count, clip.fps);
@@ -167,21 +174,26 @@ void DesktopApp::draw_frame(double seconds) {
       ui::default_layout(io.DisplaySize.x, io.DisplaySize.y, ui_scale_, ui::main_menu_height());
 
   const ui::TimelineRequest keys = ui::apply_timeline_keys(transport_);
-  if (dance_.showing_dance()) dance_.apply(keys, -1);
+  if (dance_.showing_dance() && !comparing()) dance_.apply(keys, -1);
   viewport_input_.update(camera_, layout_.viewport);
   draw_panels();
   check_saved_layout();
 
   transport_.advance(seconds);
-  if (dance_.shown_clip() != nullptr) follow_dancer();
+  if (dance_.shown_clip() != nullptr || compare_.ready()) follow_dancer();
 
   int width = 0, height = 0;
   glfwGetFramebufferSize(window_, &width, &height);
   glViewport(0, 0, width, height);
   glClearColor(kBackground[0], kBackground[1], kBackground[2], 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (dance_.shown_clip() != nullptr && io.DisplaySize.x > 0.0f && io.DisplaySize.y > 0.0f) {
-    draw_viewport(width / io.DisplaySize.x, height / io.DisplaySize.y, width, height);
+  if (io.DisplaySize.x > 0.0f && io.DisplaySize.y > 0.0f) {
+    if (comparing() && compare_.ready()) {
+      draw_compared_dancers(width / io.DisplaySize.x, height / io.DisplaySize.y, height);
+      glViewport(0, 0, width, height);
+    } else if (dance_.shown_clip() != nullptr) {
+      draw_viewport(width / io.DisplaySize.x, height / io.DisplaySize.y, width, height);
+    }
   }
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

@@ -122,8 +122,12 @@ void DesktopApp::draw_joint_fix() {
 // The File menu and its dialogs; once per frame, after the panels.
 void DesktopApp::draw_project_menu() {
   const bool can_export = dance_.composer().dance() != nullptr;
-  const ui::MainMenuRequest asked = ui::draw_main_menu(project_.menu_view(can_export));
+  ui::MainMenuView menu = project_.menu_view(can_export);
+  menu.compare = {dance_.composer().has_graphs(), compare_mode_ == CompareMode::side_by_side,
+                  compare_mode_ == CompareMode::ab_study};
+  const ui::MainMenuRequest asked = ui::draw_main_menu(menu);
   apply_view_menu(asked);
+  apply_compare_menu(asked.compare);
   if (std::optional<FilePurpose> purpose = project_.handle_menu(asked, can_export)) {
     file_dialog_.open(project_.ask_for_file(*purpose));
   }
@@ -176,9 +180,12 @@ void DesktopApp::draw_panels() {
   }
   dance_.after_graph_panel(
       ui::draw_graph_panel(dance_.settings(), dance_.graph_view(), layout_.graph, relayout_));
-  const TimelineFrame timeline = dance_.timeline();
-  dance_.after_timeline(
-      ui::draw_timeline_panel(transport_, timeline.view, layout_.timeline, relayout_), timeline);
+  draw_compare();  // while comparing, two lanes take the timeline's place
+  if (!comparing()) {
+    const TimelineFrame timeline = dance_.timeline();
+    dance_.after_timeline(
+        ui::draw_timeline_panel(transport_, timeline.view, layout_.timeline, relayout_), timeline);
+  }
   draw_heatmap();
   draw_evaluation();
   draw_plan();

@@ -3,12 +3,15 @@
 // wiring of the controllers (which hold the state and make the decisions) to the panels. The
 // loop and the viewport are in app.cpp, the panels' wiring in app_panels.cpp.
 
+#include <array>
 #include <optional>
 #include <string>
 
 #include <imgui.h>
 
+#include "app/desktop/ab_study_controller.h"
 #include "app/desktop/analysis_cache_location.h"
+#include "app/desktop/compare_session.h"
 #include "app/desktop/dance_controller.h"
 #include "app/desktop/desktop_options.h"
 #include "app/desktop/evaluation_controller.h"
@@ -24,6 +27,7 @@
 #include "render/camera.h"
 #include "render/rgba_texture.h"
 #include "ui/analysis_panel.h"
+#include "ui/compare_menu.h"
 #include "ui/export_dialog.h"
 #include "ui/file_dialog.h"
 #include "ui/panel_layout.h"
@@ -79,6 +83,17 @@ class DesktopApp final : public ClipViewport {
   void follow_plan_file(const std::string& path);
   void draw_plan();
   void dump_state();
+  // compare_wiring.cpp: two dancers side by side and the blind A/B study.
+  enum class CompareMode { off, side_by_side, ab_study };
+  bool comparing() const { return compare_mode_ != CompareMode::off; }
+  void ask_to_compare();
+  void start_comparing(CompareMode mode);
+  void leave_comparing();
+  void compose_compared();
+  void draw_compare();
+  void draw_ab_study();
+  void apply_compare_menu(const ui::CompareMenuRequest& asked);
+  void draw_compared_dancers(float scale_x, float scale_y, int framebuffer_height);
   // app_soak.cpp: --soak, the program driving itself.
   void soak_frame(double now);
   // view_menu.cpp: the View menu, framing the dancer, and a saved layout that no longer fits.
@@ -122,10 +137,19 @@ class DesktopApp final : public ClipViewport {
   ui::PlanPanelState plan_panel_;
   std::string plan_message_;            // why the plan was not followed, opened or saved
   std::optional<PlanSpec> plan_shown_;  // the plan in use the panel was last given
-  std::optional<SoakRun> soak_;         // --soak, once the first graphs are ready
-  double soak_start_ = 0.0;             // glfwGetTime() when the soak began
-  double soak_last_frame_ = 0.0;        // glfwGetTime() of the frame before
-  bool soak_done_ = false;              // the soak ran its time: the window closes
+  CompareMode compare_mode_ = CompareMode::off;
+  CompareMode compare_asked_ = CompareMode::off;  // --compare, --ab-study: once graphs are built
+  CompareSession compare_;
+  std::array<CompareSideSpec, 2> compare_sides_ = mg_and_lma_sides();  // side by side's
+  AbStudyController ab_;
+  std::optional<Stage> right_stage_;  // the right dancer's (the left one is on stage_)
+  std::string compare_message_;       // why the dancers or the answer failed
+  double ab_shown_at_ = 0.0;          // glfwGetTime() when the pair began to play
+  int compare_tried_ = -1;            // the graph version the dancers were last composed on
+  std::optional<SoakRun> soak_;       // --soak, once the first graphs are ready
+  double soak_start_ = 0.0;           // glfwGetTime() when the soak began
+  double soak_last_frame_ = 0.0;      // glfwGetTime() of the frame before
+  bool soak_done_ = false;            // the soak ran its time: the window closes
 };
 
 }  // namespace ks::desktop

@@ -32,6 +32,8 @@ std::optional<std::string>* file_option(std::string_view arg, DesktopOptions& op
   if (arg == "--screenshot") return &options.screenshot;
   if (arg == "--plan") return &options.plan;
   if (arg == "--dump-state") return &options.dump_state;
+  if (arg == "--compare") return &options.compare;
+  if (arg == "--ab-study") return &options.ab_study;
   return nullptr;
 }
 
@@ -41,7 +43,8 @@ const char* usage() {
   return "usage: kinesphere [PROJECT.json | INPUT...] [--screenshot OUT.png] [--frames N]\n"
          "                  [--window WxH] [--sweep-sliders] [--state-out FILE]\n"
          "                  [--autosave-seconds S] [--plan P.json] [--dump-state FILE]\n"
-         "                  [--soak SECONDS --soak-folder DIR]\n"
+         "                  [--soak SECONDS --soak-folder DIR] [--compare A,B]\n"
+         "                  [--ab-study RESULTS.csv]\n"
          "  PROJECT.json       a project to open (its library, sliders and dances)\n"
          "  INPUT              BVH files or folders (searched for *.bvh); default: the CMU\n"
          "                     samples in /usr/share/assimp/models/BVH\n"
@@ -61,7 +64,10 @@ const char* usage() {
          "                     and segments, the sliders) to FILE as JSON\n"
          "  --soak SECONDS     drive the program for SECONDS (sliders, composing, saving,\n"
          "                     reopening, exporting) and report memory, descriptors, frame\n"
-         "                     times and GL errors; its files go into --soak-folder DIR\n";
+         "                     times and GL errors; its files go into --soak-folder DIR\n"
+         "  --compare A,B      start with two dancers side by side: two methods (mg,lmamg)\n"
+         "                     or two plan files (A.json,B.json)\n"
+         "  --ab-study FILE    start the blind A/B study, appending its answers to FILE (CSV)\n";
 }
 
 Result<DesktopOptions> parse_options(int argc, const char* const* argv) {
@@ -133,6 +139,13 @@ Result<DesktopOptions> parse_options(int argc, const char* const* argv) {
   }
   if (options.soak_seconds > 0.0 && options.soak_folder.empty()) {
     return Error{"--soak needs --soak-folder DIR for its project, exports and samples"};
+  }
+  if (options.compare && options.ab_study) {
+    return Error{"--compare and --ab-study each start a mode of their own: give one of them"};
+  }
+  if (options.compare && options.compare->find(',') == std::string::npos) {
+    return Error{"--compare: expected two methods or plan files such as mg,lmamg, got '" +
+                 *options.compare + "'"};
   }
   options.close_after_frames = frames_given && !options.screenshot;
   return options;

@@ -1,7 +1,8 @@
 #pragma once
 // The command line of the desktop program: kinesphere [PROJECT.json | INPUT...]
 // [--screenshot OUT.png] [--frames N] [--window WxH] [--sweep-sliders] [--state-out FILE]
-// [--autosave-seconds S] [--plan P.json] [--dump-state FILE] [--soak SECONDS --soak-folder DIR].
+// [--autosave-seconds S] [--plan P.json] [--dump-state FILE] [--soak SECONDS --soak-folder DIR]
+// [--compare A,B] [--ab-study RESULTS.csv].
 
 #include <optional>
 #include <string>
@@ -46,6 +47,12 @@ struct DesktopOptions {
   double soak_seconds = 0.0;
   /// See soak_seconds.
   std::string soak_folder;
+  /// When set, the program starts with two dancers side by side once the graphs are built: two
+  /// methods or two plan files, "mg,lmamg" or "A.json,B.json" (app/desktop/compare_session.h).
+  std::optional<std::string> compare;
+  /// When set, the program starts the blind A/B study once the graphs are built, its answers
+  /// appended to this CSV file (core/eval/ab_study.h).
+  std::optional<std::string> ab_study;
   /// Seconds between autosaves of a changed session.
   double autosave_seconds = 30.0;
   /// True when the user asked for the usage text.

@@ -95,6 +95,17 @@ void EvaluationController::count_labels(const CachedAnalysis& analysis) {
   counted_styles_ = static_cast<int>(distinct.size());
 }
 
+std::vector<std::string> EvaluationController::labels_in_analysis_order(
+    const CachedAnalysis& analysis) const {
+  std::vector<std::string> labels;
+  if (!labelled_) return labels;
+  for (const LibraryClip& clip : analysis.clips) {
+    const auto it = label_of_file_.find(same_file_key(clip.path));
+    labels.push_back(it == label_of_file_.end() ? std::string() : it->second);
+  }
+  return labels;
+}
+
 ui::EvaluationView EvaluationController::view(const CachedAnalysis* analysis, int loaded_clips) {
   job_.poll();
   ui::EvaluationView view;

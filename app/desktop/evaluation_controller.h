@@ -48,6 +48,8 @@ class EvaluationController {
   void set_settings(ui::EvaluationSettings settings);
   /// The label of every loaded clip in library order ("" for none); empty without a rule.
   std::span<const std::string> clip_labels() const { return clip_labels_; }
+  /// The label of every clip of `analysis` in its order ("" for none); empty without a rule.
+  std::vector<std::string> labels_in_analysis_order(const CachedAnalysis& analysis) const;
   /// The background job.
   EvaluationJob& job() { return job_; }
 

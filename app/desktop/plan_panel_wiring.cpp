@@ -73,7 +73,7 @@ void DesktopApp::draw_plan() {
 
 void DesktopApp::dump_state() {
   if (!options_.dump_state) return;
-  if (Status s = write_session(dance_, *options_.dump_state); !s) {
+  if (Status s = write_session(dance_, *options_.dump_state, &compare_); !s) {
     std::fprintf(stderr, "kinesphere: %s\n", s.error().message.c_str());
   }
 }

@@ -1,7 +1,7 @@
 #pragma once
 // The session as JSON, written at exit with `kinesphere --dump-state FILE` for tests and
-// scripts: each dancer (one today) with the graph it walks, its rule, the plan it follows and
-// its segments by clip name, and the sliders.
+// scripts: each dancer (two while compared side by side or in the A/B study) with the graph it
+// walks, its rule, the plan it follows and its segments by clip name, and the sliders.
 //
 //   {"dancers": [{"method": "lmamg", "policy": "compose", "seed": 1, "plan": {...} | null,
 //                 "plan_followed": true, "blend": 10, "frames": 912,
@@ -14,15 +14,18 @@
 
 #include <string>
 
+#include "app/desktop/compare_session.h"
 #include "app/desktop/dance_controller.h"
 #include "core/base/result.h"
 
 namespace ks::desktop {
 
-/// The session of `dance` as one JSON object (see the header comment), ending with a newline.
-std::string session_json(const DanceController& dance);
+/// The session of `dance` as one JSON object (see the header comment), ending with a newline;
+/// while `compare` is given and ready, its two dancers instead of the dance.
+std::string session_json(const DanceController& dance, const CompareSession* compare = nullptr);
 
 /// Writes session_json atomically to `path`; errors name it.
-Status write_session(const DanceController& dance, const std::string& path);
+Status write_session(const DanceController& dance, const std::string& path,
+                     const CompareSession* compare = nullptr);
 
 }  // namespace ks::desktop

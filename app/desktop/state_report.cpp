@@ -25,6 +25,9 @@ std::string state_json(const ObservedState& s) {
                                     {"plan_followed", s.plan_followed},
                                     {"plan_targets", s.plan_targets},
                                     {"plan_message", s.plan_message},
+                                    {"dancers", s.dancers},
+                                    {"compare", s.compare},
+                                    {"ab_answers", s.ab_answers},
                                     {"items", std::move(items)}};
   return j.dump(1) + "\n";
 }

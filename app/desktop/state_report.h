@@ -48,6 +48,12 @@ struct ObservedState {
   int plan_targets = 0;
   /// The Plan panel's message (why the plan was not followed, opened or saved), or empty.
   std::string plan_message;
+  /// Dancers on the stage: 2 while compared (side by side or in the A/B study), else 1.
+  int dancers = 1;
+  /// "side_by_side", "ab_study", or empty when not comparing.
+  std::string compare;
+  /// Answers of the A/B study so far (its file's and this session's).
+  int ab_answers = 0;
   /// Where the noted controls were drawn this frame.
   std::vector<ui::NotedItem> items;
 };

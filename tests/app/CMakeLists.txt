@@ -37,3 +37,18 @@ add_test(NAME desktop_input COMMAND desktop_input_test)
 # 77: Xvfb or xdotool is not installed (the test says so).
 set_tests_properties(desktop_input PROPERTIES
   RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# Two dancers compared, side by side and in the blind A/B study, with real X input.
+add_executable(desktop_compare_input_test desktop_compare_input_test.cpp x_session.cpp)
+target_link_libraries(desktop_compare_input_test PRIVATE kinesphere_ui doctest::doctest ks_flags)
+target_include_directories(desktop_compare_input_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(desktop_compare_input_test PRIVATE
+  KS_DESKTOP_APP="$<TARGET_FILE:kinesphere>"
+  KS_CLI="$<TARGET_FILE:kinesphere-cli>"
+  KS_APP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  ${KS_TEST_PATHS})
+add_dependencies(desktop_compare_input_test kinesphere)
+add_test(NAME desktop_compare_input COMMAND desktop_compare_input_test)
+# 77: Xvfb or xdotool is not installed (the test says so).
+set_tests_properties(desktop_compare_input PROPERTIES
+  RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77 TIMEOUT 180)
