@@ -12,9 +12,10 @@
 namespace ks::ui {
 namespace {
 
-// One lane's bar: the lane's colour, a dark line at each cut, the playhead in white.
+// One lane's bar: the lane's colour, a dark line at each cut (unless blind: how often a dance
+// cuts would tell the methods apart), the playhead in white.
 void draw_lane_bar(Transport& transport, const CompareLane& lane, uint32_t colour, int64_t frames,
-                   const char* id) {
+                   const char* id, bool blind) {
   const float width = std::max(ImGui::GetContentRegionAvail().x, 10.0f);
   const float height = ImGui::GetFrameHeight() * 1.2f;
   const ImVec2 at = ImGui::GetCursorScreenPos();
@@ -35,7 +36,7 @@ void draw_lane_bar(Transport& transport, const CompareLane& lane, uint32_t colou
     return at.x + width * static_cast<float>(frame) / static_cast<float>(frames);
   };
   draw->AddRectFilled(at, ImVec2(x_of(total), at.y + height), colour);
-  for (size_t k = 1; k + 1 < lane.starts.size(); ++k) {
+  for (size_t k = 1; !blind && k + 1 < lane.starts.size(); ++k) {
     const float x = x_of(lane.starts[k]);
     draw->AddLine(ImVec2(x, at.y), ImVec2(x, at.y + height), IM_COL32(20, 20, 24, 255), 2.0f);
   }
@@ -89,7 +90,7 @@ CompareLanesRequest draw_compare_lanes(Transport& transport, const CompareLanesV
       ImGui::SameLine();
       ImGui::TextDisabled("%s", lane.figures.c_str());
     }
-    draw_lane_bar(transport, lane, kCompareLaneColours[k], frames, ids[k]);
+    draw_lane_bar(transport, lane, kCompareLaneColours[k], frames, ids[k], view.blind);
   }
   if (!view.message.empty()) wrapped_text(kErrorColour, view.message);
   ImGui::End();

@@ -34,7 +34,8 @@ struct CompareLane {
 struct CompareLanesView {
   /// The two lanes, left dancer first.
   std::array<CompareLane, 2> lanes;
-  /// True in the blind study: no names, figures or editors that would tell the dances apart.
+  /// True in the blind study: no names, figures, cuts or editors that would tell the dances
+  /// apart.
   bool blind = false;
   /// Why the dancers could not be composed, or empty.
   std::string message;

@@ -30,11 +30,13 @@ std::string default_ab_file(const std::string& project) {
 
 std::string figures_text(const CompareFigures& f) {
   char text[160];
-  const int n = f.labelled > 0
-                    ? std::snprintf(text, sizeof text, "same style %.0f %% of %lld cuts · ",
-                                    100.0 * f.same_style_share, static_cast<long long>(f.labelled))
-                    : std::snprintf(text, sizeof text, "%d cuts · ", f.cuts);
-  std::string out(text, static_cast<size_t>(n));
+  if (f.labelled > 0) {
+    std::snprintf(text, sizeof text, "same style %.0f %% of %lld cuts · ",
+                  100.0 * f.same_style_share, static_cast<long long>(f.labelled));
+  } else {
+    std::snprintf(text, sizeof text, "%d cut%s · ", f.cuts, f.cuts == 1 ? "" : "s");
+  }
+  std::string out = text;
   if (f.has_drift) {
     std::snprintf(text, sizeof text, "drift %.3f · ", f.drift);
     out += text;

@@ -5,6 +5,8 @@
 #include <doctest/doctest.h>
 
 #include <initializer_list>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "app/desktop/desktop_options.h"
@@ -152,4 +154,22 @@ TEST_CASE("--soak drives the program for its seconds, writing into --soak-folder
   REQUIRE_FALSE(bad.ok());
   CHECK(bad.error().message.rfind("--soak:", 0) == 0);
   CHECK_FALSE(parse({"--soak-folder"}).ok());
+}
+
+TEST_CASE("--compare takes two sides and --ab-study a results file, not both at once") {
+  auto compare = parse({"lib", "--compare", "mg,lmamg"});
+  REQUIRE(compare.ok());
+  CHECK(compare->compare == std::optional<std::string>("mg,lmamg"));
+  CHECK_FALSE(compare->ab_study.has_value());
+  auto ab = parse({"lib", "--ab-study", "answers.csv"});
+  REQUIRE(ab.ok());
+  CHECK(ab->ab_study == std::optional<std::string>("answers.csv"));
+  CHECK(ab->inputs == std::vector<std::string>{"lib"});  // the CSV is no input
+  auto one_side = parse({"--compare", "mg"});
+  REQUIRE_FALSE(one_side.ok());
+  CHECK(one_side.error().message.find("two methods") != std::string::npos);
+  auto both = parse({"--compare", "mg,lmamg", "--ab-study", "a.csv"});
+  REQUIRE_FALSE(both.ok());
+  CHECK(both.error().message.find("one of them") != std::string::npos);
+  CHECK_FALSE(parse({"--ab-study"}).ok());
 }
