@@ -19,6 +19,11 @@ Status AbStudyController::open(const std::string& path, uint64_t study_seed) {
     if (!read) return read.error();
     answers = std::move(*read);
   }
+  // A study continued keeps its own seed (pair k was shown with seed study seed + k − 1).
+  if (!answers.empty()) {
+    const AbPair& first = answers.front().pair;
+    study_seed = first.seed - static_cast<uint64_t>(first.pair - 1);
+  }
   int32_t last = 0;
   for (const AbAnswer& a : answers) last = std::max(last, a.pair.pair);
   path_ = path;

@@ -20,7 +20,8 @@ inline constexpr double kAbDanceSeconds = 25.0;
 class AbStudyController {
  public:
   /// Starts or continues the study whose answers are in `path` (created with the first answer):
-  /// the answers in it are read, and the next pair is the one after the last answered. On error
+  /// the answers in it are read, and the next pair is the one after the last answered, with the
+  /// file's study seed (its first row's) rather than `study_seed`. On error
   /// (a file that is not a results file, named with its line) nothing changes.
   Status open(const std::string& path, uint64_t study_seed);
   /// True once open succeeded.

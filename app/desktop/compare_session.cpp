@@ -195,7 +195,12 @@ CompareFigures figures_until(const Composition& composition, std::span<const int
       static_cast<int32_t>(std::min<int64_t>(last.last, last.first + (at - starts[segments - 1])));
   f.cuts = static_cast<int>(played.transitions.size());
   f.repeat_share = score_repetition(played).repeat_share();
-  if (!labels.empty()) {
+  // Labels of another library (one opened meanwhile) would not cover the dance's clips.
+  bool labels_cover = !labels.empty();
+  for (const CompositionSegment& seg : played.segments) {
+    labels_cover &= seg.clip >= 0 && static_cast<size_t>(seg.clip) < labels.size();
+  }
+  if (labels_cover) {
     LabelCosts costs;
     std::map<std::string, int32_t> index;
     for (const std::string& label : labels) {

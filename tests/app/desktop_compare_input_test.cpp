@@ -8,12 +8,15 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include <stb/stb_image.h>
 
@@ -55,12 +58,38 @@ bool two_dancers(const json& s, const char* mode) {
   return s.value("dancers", 0) == 2 && s.value("compare", "") == mode;
 }
 
+// True once `holds` is true of the program's state, polled for up to `seconds` (no failure
+// recorded: the caller decides).
+bool holds_within(XSession& s, const std::function<bool(const json&)>& holds, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    if (holds(s.state())) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return holds(s.state());
+}
+
+// Presses `keys` until `holds` (at most three times, 5 s apart): a press and release within one
+// long frame on a loaded machine can reach ImGui as no press at all, and then nothing changed.
+bool press_until(XSession& s, const std::string& keys,
+                 const std::function<bool(const json&)>& holds) {
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    s.key(keys);
+    if (holds_within(s, holds, 5.0)) return true;
+  }
+  return false;
+}
+
 // Quits with Ctrl+Q, discarding unsaved changes if the program asks; true once it exited 0.
 bool quit(XSession& s) {
-  s.key("ctrl+q");
-  if (s.wait_for_exit(4.0) == 0) return true;
-  if (!s.click("prompt.Discard")) return false;
-  return s.wait_for_exit() == 0;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    s.key("ctrl+q");
+    if (s.wait_for_exit(3.0) == 0) return true;
+    if (!s.state().value("prompt", "").empty()) {
+      return s.click("prompt.Discard") && s.wait_for_exit() == 0;
+    }
+  }
+  return false;
 }
 
 json read_json(const fs::path& path) {
@@ -150,10 +179,12 @@ TEST_CASE("compare: F2 and the Compare menu leave and enter side by side") {
   REQUIRE(s.wait_for(
       "two dancers side by side", [](const json& j) { return two_dancers(j, "side_by_side"); },
       30.0));
-  REQUIRE(s.key("F2"));
-  REQUIRE(s.wait_for("one dancer again after F2", [](const json& j) {
-    return j.value("dancers", 0) == 1 && j.value("compare", "x").empty();
-  }));
+  REQUIRE_MESSAGE(press_until(s, "F2",
+                              [](const json& j) {
+                                return j.value("dancers", 0) == 1 &&
+                                       j.value("compare", "x").empty();
+                              }),
+                  "F2 did not leave side by side: " << s.log());
   REQUIRE(s.click("menu.Compare"));
   REQUIRE(s.click("menu.Side by side"));
   REQUIRE(s.wait_for("two dancers again from the menu",

@@ -202,11 +202,21 @@ TEST_CASE("the ab study writes each answer and goes on after the last answered p
   CHECK(study.answers().size() == 1);
 
   ks::desktop::AbStudyController reopened;
-  REQUIRE(reopened.open(path, 4).ok());
+  REQUIRE(reopened.open(path, 99).ok());  // the file's seed, 4, goes on
   CHECK(reopened.pair().pair == 2);
   CHECK(reopened.pair().seed == 5);
   REQUIRE(reopened.answers().size() == 1);
   CHECK(std::string(ks::preferred_method(reopened.answers()[0])) == (lma_left ? "lmamg" : "mg"));
   CHECK(reopened.answers()[0].seconds == doctest::Approx(7.5));
   std::filesystem::remove(path);
+}
+
+TEST_CASE("compare figures leave out labels that do not cover the dance's clips") {
+  // Clip 1 has no entry among one label (a library opened meanwhile): no share, no crash.
+  const ks::Composition ab = two_segments({0, 0, 39}, {1, 10, 49});
+  const std::vector<std::string> one_label{"a"};
+  const ks::desktop::CompareFigures f = ks::desktop::figures_until(
+      ab, ks::segment_start_frames(ab), 79, one_label, nullptr, ks::StyleWeights{});
+  CHECK(f.cuts == 1);
+  CHECK(f.labelled == 0);
 }
