@@ -137,6 +137,12 @@ class DesktopApp final : public ClipViewport {
   ui::PlanPanelState plan_panel_;
   std::string plan_message_;            // why the plan was not followed, opened or saved
   std::optional<PlanSpec> plan_shown_;  // the plan in use the panel was last given
+  std::optional<SoakRun> soak_;         // --soak, once the first graphs are ready
+  double soak_start_ = 0.0;             // glfwGetTime() when the soak began
+  double soak_last_frame_ = 0.0;        // glfwGetTime() of the frame before
+  bool soak_done_ = false;              // the soak ran its time: the window closes
+
+  // Comparing (compare_wiring.cpp).
   CompareMode compare_mode_ = CompareMode::off;
   CompareMode compare_asked_ = CompareMode::off;  // --compare, --ab-study: once graphs are built
   CompareSession compare_;
@@ -146,10 +152,6 @@ class DesktopApp final : public ClipViewport {
   std::string compare_message_;       // why the dancers or the answer failed
   double ab_shown_at_ = 0.0;          // glfwGetTime() when the pair began to play
   int compare_tried_ = -1;            // the graph version the dancers were last composed on
-  std::optional<SoakRun> soak_;       // --soak, once the first graphs are ready
-  double soak_start_ = 0.0;           // glfwGetTime() when the soak began
-  double soak_last_frame_ = 0.0;      // glfwGetTime() of the frame before
-  bool soak_done_ = false;            // the soak ran its time: the window closes
 };
 
 }  // namespace ks::desktop
