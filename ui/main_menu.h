@@ -6,6 +6,8 @@
 #include <span>
 #include <string>
 
+#include "ui/compare_menu.h"
+
 namespace ks::ui {
 
 /// What the menu shows this frame.
@@ -24,6 +26,8 @@ struct MainMenuView {
   bool following = true;
   /// True while the view is mirrored.
   bool mirrored = false;
+  /// What the Compare menu shows.
+  CompareMenuView compare;
 };
 
 /// What the user asked for this frame.
@@ -58,6 +62,8 @@ struct MainMenuRequest {
   bool toggle_mirror = false;
   /// View > Reset layout: every panel back to its default place and size.
   bool reset_layout = false;
+  /// What the Compare menu asked.
+  CompareMenuRequest compare;
 };
 
 /// Draws the menu bar and reads its shortcuts (while no text field has the keyboard).
