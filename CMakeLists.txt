@@ -66,6 +66,8 @@ if(KS_BUILD_APP)
   find_package(glm REQUIRED)
   pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  # Audio output of the desktop program (docs/AUDIO_PLAYBACK.md says why PortAudio).
+  pkg_check_modules(PORTAUDIO REQUIRED IMPORTED_TARGET portaudio-2.0)
   find_package(OpenGL REQUIRED)
   add_subdirectory(third_party)
   add_subdirectory(shaders)
