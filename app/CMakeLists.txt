@@ -13,7 +13,7 @@ if(KS_BUILD_APP)
       audio_clock.cpp composer_guide.cpp dance_composer.cpp dance_controller.cpp dance_plan.cpp dance_recipes.cpp desktop_options.cpp
       evaluation_controller.cpp
       evaluation_job.cpp file_paths.cpp heatmap_controller.cpp heatmap_job.cpp joint_fix_controller.cpp
-      library_controller.cpp music_playback.cpp project_controller.cpp project_menu.cpp project_session.cpp
+      library_controller.cpp music_playback.cpp music_player.cpp project_controller.cpp project_menu.cpp project_session.cpp
       recent_projects.cpp session_dump.cpp soak_run.cpp state_report.cpp telemetry.cpp)
   list(TRANSFORM KS_DESKTOP_LOGIC_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/desktop/)
   add_library(ks_desktop_logic STATIC ${KS_DESKTOP_LOGIC_SOURCES})
