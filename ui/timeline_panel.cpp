@@ -108,8 +108,9 @@ void cut_tooltip(const TimelineView& view, int cut) {
   ImGui::EndTooltip();
 }
 
-// The strip: segments, cut markers and the playhead; click or drag to scrub.
-void draw_strip(Transport& transport, const TimelineView& view) {
+// The strip: segments, cut markers and the playhead; click or drag to scrub. Returns where the
+// frames went, for the music strip below it.
+TimelineScale draw_strip(Transport& transport, const TimelineView& view) {
   const float height = ImGui::GetFrameHeight() * 1.7f;
   const float width = std::max(ImGui::GetContentRegionAvail().x, 1.0f);
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
@@ -177,6 +178,69 @@ void draw_strip(Transport& transport, const TimelineView& view) {
                           ImVec2(x, p1.y), kPlayheadColour);
   draw->PopClipRect();
   ImGui::Dummy(ImVec2(0.0f, 4.0f));
+  return scale;
+}
+
+ImU32 fit_colour(BeatFit fit) {
+  switch (fit) {
+    case BeatFit::on_beat:
+      return IM_COL32(90, 220, 120, 255);
+    case BeatFit::near:
+      return IM_COL32(240, 190, 60, 255);
+    case BeatFit::off:
+      break;
+  }
+  return IM_COL32(235, 80, 70, 255);
+}
+
+// Under the strip, on its scale: the section's waveform, bar lines (bright) and beat ticks,
+// and a marker at every cut coloured by its distance to the nearest beat.
+void draw_music_strip(const TimelineView& view, const TimelineScale& scale, double fps) {
+  const MusicStripView& music = *view.music;
+  const float height = ImGui::GetFrameHeight() * 1.6f;
+  const float width = std::max(ImGui::GetContentRegionAvail().x, 1.0f);
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  ImGui::InvisibleButton("##music_strip", ImVec2(width, height));
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(
+        "The music: its waveform, bars (bright lines) and beats (ticks). Cut markers are green "
+        "within a frame of a beat, amber within three frames, red further.");
+  }
+  const ImVec2 p1(p0.x + width, p0.y + height);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->AddRectFilled(p0, p1, IM_COL32(22, 24, 30, 255));
+  draw->PushClipRect(p0, p1, true);
+  const float mid = 0.5f * (p0.y + p1.y);
+  auto x_at = [&](double seconds) { return scale.x_of(seconds * fps); };
+  if (!music.peaks.empty() && music.seconds > 0.0) {
+    const double per_peak = music.seconds / static_cast<double>(music.peaks.size());
+    for (size_t i = 0; i < music.peaks.size(); ++i) {
+      const float a = x_at(static_cast<double>(i) * per_peak);
+      const float b = std::max(x_at(static_cast<double>(i + 1) * per_peak), a + 1.0f);
+      if (b < p0.x || a > p1.x) continue;
+      const float h = 0.45f * height * std::min(music.peaks[i], 1.0f);
+      draw->AddRectFilled(ImVec2(a, mid - h), ImVec2(b, mid + h), IM_COL32(90, 140, 200, 255));
+    }
+  }
+  for (const double t : music.beats) {
+    const float x = std::round(x_at(t));
+    draw->AddLine(ImVec2(x, p1.y - 0.25f * height), ImVec2(x, p1.y), IM_COL32(200, 200, 210, 200));
+  }
+  for (const double t : music.bars) {
+    const float x = std::round(x_at(t));
+    draw->AddLine(ImVec2(x, p0.y), ImVec2(x, p1.y), IM_COL32(250, 250, 255, 230), 2.0f);
+  }
+  const auto& starts = view.segment_starts;
+  for (size_t k = 1; k + 1 < starts.size(); ++k) {
+    const double t = static_cast<double>(starts[k]) / fps;
+    const ImU32 colour = fit_colour(beat_fit(nearest_beat_offset(music.beats, t), fps));
+    const float x = std::round(x_at(t));
+    draw->AddTriangleFilled(ImVec2(x - 6.0f, p0.y), ImVec2(x + 6.0f, p0.y), ImVec2(x, p0.y + 9.0f),
+                            colour);
+    draw->AddRectFilled(ImVec2(x - 1.0f, p0.y), ImVec2(x + 1.0f, p1.y), colour);
+  }
+  draw->PopClipRect();
+  ImGui::Dummy(ImVec2(0.0f, 2.0f));
 }
 
 void edit_buttons(const TimelineView& view, TimelineRequest& request) {
@@ -334,7 +398,8 @@ TimelineRequest draw_timeline_panel(Transport& transport, const TimelineView& vi
   }
   draw_transport_controls(transport, view.title);
   ImGui::Dummy(ImVec2(0.0f, 2.0f));
-  draw_strip(transport, view);
+  const TimelineScale scale = draw_strip(transport, view);
+  if (view.music != nullptr) draw_music_strip(view, scale, transport.fps());
   if (!view.message.empty()) {
     wrapped_text(kErrorColour, view.message);
   }

@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "ui/music_strip.h"
 #include "ui/panel_layout.h"
 #include "ui/segment_colours.h"
 #include "ui/timeline_geometry.h"
@@ -62,6 +63,8 @@ struct TimelineView {
   bool dance_available = false;
   /// The "ghost of the coming cut" switch the panel edits, or nullptr to offer none.
   bool* ghost = nullptr;
+  /// The music the dance plays to (waveform, beats, bars), or nullptr for none.
+  const MusicStripView* music = nullptr;
 };
 
 /// What the user asked of the dance this frame (the playhead is moved directly).

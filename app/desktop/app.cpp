@@ -1,6 +1,7 @@
 #include "app/desktop/app.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
@@ -59,6 +60,10 @@ void DesktopApp::start() {
                                              : options_.inputs);
   }
   if (options_.plan) follow_plan_file(*options_.plan);
+  if (options_.music) {
+    music_panel_.file = *options_.music;
+    open_music();
+  }
 }
 
 int DesktopApp::run() {
@@ -135,6 +140,13 @@ void DesktopApp::write_state() {
     s.dance_cuts = static_cast<int>(dance_.composer().composition().transitions.size());
     s.dance_frames = dance->frame_count;
   }
+  if (const AudioTrack* track = music_.track()) {
+    s.music_track = track->path;
+    s.music_bpm = music_.timing().beats.grid.bpm;
+    s.music_beats = static_cast<int>(music_.timing().section_beats.size());
+    s.music_seconds = std::round(music_.dance_seconds() * 100.0) / 100.0;  // a write a frame
+    s.music_clock = music_.clock()->on_device() ? "device" : "silent";
+  }
   s.items = ui::take_noted_items();
   if (Status written = state_report_.write(s); !written) {
     std::fprintf(stderr, "kinesphere: %s\n", written.error().message.c_str());
@@ -172,7 +184,12 @@ void DesktopApp::draw_frame(double seconds) {
   draw_panels();
   check_saved_layout();
 
-  transport_.advance(seconds);
+  // With music, the dance's time comes from the music's clock.
+  if (music_.open()) {
+    music_.follow(transport_, seconds);
+  } else {
+    transport_.advance(seconds);
+  }
   if (dance_.shown_clip() != nullptr) follow_dancer();
 
   int width = 0, height = 0;

@@ -176,7 +176,9 @@ void DesktopApp::draw_panels() {
   }
   dance_.after_graph_panel(
       ui::draw_graph_panel(dance_.settings(), dance_.graph_view(), layout_.graph, relayout_));
-  const TimelineFrame timeline = dance_.timeline();
+  draw_music();
+  TimelineFrame timeline = dance_.timeline();
+  timeline.view.music = music_strip();
   dance_.after_timeline(
       ui::draw_timeline_panel(transport_, timeline.view, layout_.timeline, relayout_), timeline);
   draw_heatmap();

@@ -314,6 +314,25 @@ void DanceController::generate_dance() {
   shown_dance_version_ = -1;  // a new dance starts from its beginning, framed anew
 }
 
+void DanceController::generate_to_music(const MusicCuts& music, double seconds) {
+  PolicyOptions options = policy_options();
+  options.kind = PolicyKind::compose;
+  options.music = &music;
+  const Status made = composer_->generate(options, settings_.transitions, seconds);
+  if (made) {
+    settings_.transitions =
+        std::clamp(static_cast<int>(composer_->composition().transitions.size()), 1, 200);
+  }
+  dance_message_ = made ? ""
+                        : "Could not compose a dance to the music: " + made.error().message +
+                              " (try lower Posture or Style thresholds in the Graph panel)";
+  if (made) {
+    showing_dance_ = true;
+    recipes_.remember(composer_->composition(), settings_);
+  }
+  shown_dance_version_ = -1;
+}
+
 void DanceController::sync_dance() {
   if (!showing_dance_ || composer_->dance_version() == shown_dance_version_) return;
   const bool from_start = shown_dance_version_ < 0;

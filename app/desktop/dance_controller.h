@@ -104,6 +104,9 @@ class DanceController {
   void rebuild_graphs();
   /// Composes a new dance with the settings and plays it from its start.
   void generate_dance();
+  /// Composes, with the compose rule and the settings, a new dance of `seconds` whose cuts fall
+  /// on `music`'s cut times (as synth --music does), and plays it from its start.
+  void generate_to_music(const MusicCuts& music, double seconds);
   /// After an edit (or undo, redo), shows the new dance in the viewport and the timeline.
   void sync_dance();
   /// Applies the undo, redo, regenerate and pick asked for at `cut` while the dance plays.

@@ -15,6 +15,7 @@
 #include "app/desktop/heatmap_controller.h"
 #include "app/desktop/joint_fix_controller.h"
 #include "app/desktop/library_controller.h"
+#include "app/desktop/music_player.h"
 #include "app/desktop/project_controller.h"
 #include "app/desktop/recent_projects.h"
 #include "app/desktop/soak_run.h"
@@ -26,6 +27,7 @@
 #include "ui/analysis_panel.h"
 #include "ui/export_dialog.h"
 #include "ui/file_dialog.h"
+#include "ui/music_panel.h"
 #include "ui/panel_layout.h"
 #include "ui/plan_panel.h"
 #include "ui/transport.h"
@@ -79,6 +81,12 @@ class DesktopApp final : public ClipViewport {
   void follow_plan_file(const std::string& path);
   void draw_plan();
   void dump_state();
+  // music_panel_wiring.cpp: the Music panel, --music, the music under the timeline.
+  void open_music();
+  void draw_music();
+  void show_music_notice();
+  void compose_to_music();
+  const ui::MusicStripView* music_strip();
   // app_soak.cpp: --soak, the program driving itself.
   void soak_frame(double now);
   // view_menu.cpp: the View menu, framing the dancer, and a saved layout that no longer fits.
@@ -122,10 +130,14 @@ class DesktopApp final : public ClipViewport {
   ui::PlanPanelState plan_panel_;
   std::string plan_message_;            // why the plan was not followed, opened or saved
   std::optional<PlanSpec> plan_shown_;  // the plan in use the panel was last given
-  std::optional<SoakRun> soak_;         // --soak, once the first graphs are ready
-  double soak_start_ = 0.0;             // glfwGetTime() when the soak began
-  double soak_last_frame_ = 0.0;        // glfwGetTime() of the frame before
-  bool soak_done_ = false;              // the soak ran its time: the window closes
+  MusicPlayer music_;
+  ui::MusicPanelState music_panel_;
+  std::string music_message_;       // why the track could not be read or composed to
+  ui::MusicStripView music_strip_;  // what the timeline shows of the music this frame
+  std::optional<SoakRun> soak_;     // --soak, once the first graphs are ready
+  double soak_start_ = 0.0;         // glfwGetTime() when the soak began
+  double soak_last_frame_ = 0.0;    // glfwGetTime() of the frame before
+  bool soak_done_ = false;          // the soak ran its time: the window closes
 };
 
 }  // namespace ks::desktop

@@ -31,6 +31,7 @@ std::optional<std::string>* file_option(std::string_view arg, DesktopOptions& op
   if (arg == "--state-out") return &options.state_out;
   if (arg == "--screenshot") return &options.screenshot;
   if (arg == "--plan") return &options.plan;
+  if (arg == "--music") return &options.music;
   if (arg == "--dump-state") return &options.dump_state;
   return nullptr;
 }
@@ -41,7 +42,7 @@ const char* usage() {
   return "usage: kinesphere [PROJECT.json | INPUT...] [--screenshot OUT.png] [--frames N]\n"
          "                  [--window WxH] [--sweep-sliders] [--state-out FILE]\n"
          "                  [--autosave-seconds S] [--plan P.json] [--dump-state FILE]\n"
-         "                  [--soak SECONDS --soak-folder DIR]\n"
+         "                  [--soak SECONDS --soak-folder DIR] [--music TRACK]\n"
          "  PROJECT.json       a project to open (its library, sliders and dances)\n"
          "  INPUT              BVH files or folders (searched for *.bvh); default: the CMU\n"
          "                     samples in /usr/share/assimp/models/BVH\n"
@@ -57,6 +58,8 @@ const char* usage() {
          "  --autosave-seconds S  autosave a changed session every S seconds (default 30)\n"
          "  --plan P.json      follow this plan (the format synth --plan reads) once the\n"
          "                     library is analysed\n"
+         "  --music TRACK      play the dance to this audio file (WAV, FLAC, OGG, MP3) and\n"
+         "                     show its waveform and beats on the timeline\n"
          "  --dump-state FILE  at exit, write the session (each dancer's method, rule, plan\n"
          "                     and segments, the sliders) to FILE as JSON\n"
          "  --soak SECONDS     drive the program for SECONDS (sliders, composing, saving,\n"

@@ -37,6 +37,8 @@ struct DesktopOptions {
   /// controls are) to this JSON file whenever it changes, for tests that drive it with real
   /// input (app/desktop/state_report.h).
   std::optional<std::string> state_out;
+  /// An audio file to play the dance to (the Music panel's track) from the start.
+  std::optional<std::string> music;
   /// A plan file to follow (core/io/plan_file.h) once the library is analysed.
   std::optional<std::string> plan;
   /// When set, the session (app/desktop/session_dump.h) is written to this JSON file at exit.

@@ -25,6 +25,11 @@ std::string state_json(const ObservedState& s) {
                                     {"plan_followed", s.plan_followed},
                                     {"plan_targets", s.plan_targets},
                                     {"plan_message", s.plan_message},
+                                    {"music_track", s.music_track},
+                                    {"music_bpm", s.music_bpm},
+                                    {"music_beats", s.music_beats},
+                                    {"music_seconds", s.music_seconds},
+                                    {"music_clock", s.music_clock},
                                     {"items", std::move(items)}};
   return j.dump(1) + "\n";
 }

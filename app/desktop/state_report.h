@@ -48,6 +48,16 @@ struct ObservedState {
   int plan_targets = 0;
   /// The Plan panel's message (why the plan was not followed, opened or saved), or empty.
   std::string plan_message;
+  /// The track the dance plays to, or empty.
+  std::string music_track;
+  /// Tempo of its beat grid, beats per minute (0 without a track).
+  double music_bpm = 0.0;
+  /// Beats in the section danced.
+  int music_beats = 0;
+  /// Dance seconds the music is at.
+  double music_seconds = 0.0;
+  /// What keeps the music's time: "device", "silent" or empty without a track.
+  std::string music_clock;
   /// Where the noted controls were drawn this frame.
   std::vector<ui::NotedItem> items;
 };
