@@ -68,6 +68,9 @@ if(KS_BUILD_APP)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
   # Audio output of the desktop program (docs/AUDIO_PLAYBACK.md says why PortAudio).
   pkg_check_modules(PORTAUDIO REQUIRED IMPORTED_TARGET portaudio-2.0)
+  # Only to quiet the messages of their failed probes (app/desktop/audio_clock.cpp).
+  pkg_check_modules(ALSA REQUIRED IMPORTED_TARGET alsa)
+  pkg_check_modules(JACK REQUIRED IMPORTED_TARGET jack)
   find_package(OpenGL REQUIRED)
   add_subdirectory(third_party)
   add_subdirectory(shaders)

@@ -18,7 +18,7 @@ if(KS_BUILD_APP)
   list(TRANSFORM KS_DESKTOP_LOGIC_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/desktop/)
   add_library(ks_desktop_logic STATIC ${KS_DESKTOP_LOGIC_SOURCES})
   target_link_libraries(ks_desktop_logic PUBLIC kinesphere_ui kinesphere_core
-                        PRIVATE PkgConfig::PORTAUDIO)
+                        PRIVATE PkgConfig::PORTAUDIO PkgConfig::ALSA PkgConfig::JACK)
 
   # The window, the viewport and the wiring of the controllers to the panels.
   file(GLOB KS_DESKTOP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/desktop/*.cpp)

@@ -8,7 +8,7 @@ PACKAGES="
   cmake ninja-build g++ pkg-config
   libglfw3-dev libimgui-dev libglm-dev libeigen3-dev
   libtinygltf-dev nlohmann-json3-dev doctest-dev python3-glad
-  libsndfile1-dev libaubio-dev gunroar-data portaudio19-dev
+  libsndfile1-dev libaubio-dev gunroar-data portaudio19-dev libasound2-dev libjack-jackd2-dev
   assimp-testmodels assimp-utils
   xvfb xauth libgl1-mesa-dri xdotool
   clang libclang-rt-14-dev

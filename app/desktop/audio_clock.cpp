@@ -5,6 +5,8 @@
 #include <mutex>
 #include <span>
 
+#include <alsa/asoundlib.h>
+#include <jack/jack.h>
 #include <portaudio.h>
 
 namespace ks::desktop {
@@ -17,6 +19,11 @@ double SilentClock::seconds() const {
 }
 
 namespace {
+
+// PortAudio probes ALSA and JACK, whose libraries print every failed probe (a dozen lines on a
+// machine without sound); the program says in one line what it found instead.
+void quiet_alsa(const char*, int, const char*, int, const char*, ...) {}
+void quiet_jack(const char*) {}
 
 // PortAudio's default output, mono float samples rendered from the playback in its callback.
 // The clock is the index of the sample at the speaker: the first sample of the last buffer,
@@ -36,6 +43,9 @@ class DeviceClock : public AudioClock {
 
   // Opens and starts the stream; an error names what failed.
   std::string open() {
+    snd_lib_error_set_handler(quiet_alsa);
+    jack_set_error_function(quiet_jack);
+    jack_set_info_function(quiet_jack);
     if (PaError e = Pa_Initialize(); e != paNoError) return Pa_GetErrorText(e);
     initialised_ = true;
     const PaDeviceIndex device = Pa_GetDefaultOutputDevice();

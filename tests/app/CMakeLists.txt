@@ -37,3 +37,17 @@ add_test(NAME desktop_input COMMAND desktop_input_test)
 # 77: Xvfb or xdotool is not installed (the test says so).
 set_tests_properties(desktop_input PROPERTIES
   RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# The dance played to a recorded track with no audio device (the silent clock).
+add_executable(desktop_music_test desktop_music_test.cpp)
+target_link_libraries(desktop_music_test PRIVATE kinesphere_ui doctest::doctest ks_flags)
+target_include_directories(desktop_music_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(desktop_music_test PRIVATE
+  KS_DESKTOP_APP="$<TARGET_FILE:kinesphere>"
+  KS_CLI="$<TARGET_FILE:kinesphere-cli>"
+  KS_APP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  ${KS_TEST_PATHS})
+add_dependencies(desktop_music_test kinesphere)
+add_test(NAME desktop_music COMMAND desktop_music_test)
+set_tests_properties(desktop_music PROPERTIES
+  RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77 TIMEOUT 300)
