@@ -312,7 +312,7 @@ Project read_project(const json& root, const fs::path& folder) {
   require_object(
       root, "",
       {"format", "version", "library", "analysis", "analysis_options", "joint_map", "label_rule",
-       "graph", "policy", "blend", "evaluation", "dance_cuts", "plan", "compositions"});
+       "graph", "policy", "blend", "evaluation", "dance_cuts", "plan", "music", "compositions"});
   if (!root.contains("version")) throw FieldError{"/version", "missing (not a project file?)"};
   const json& v = root["version"];
   if (!v.is_number_integer() || v.get<int64_t>() < 1)
@@ -367,6 +367,11 @@ Project read_project(const json& root, const fs::path& folder) {
   if (root.contains("dance_cuts"))
     p.dance_cuts = static_cast<int>(read_integer(root["dance_cuts"], "/dance_cuts", 0, 200));
   p.plan = read_project_plan(root);
+  if (root.contains("music") && !root["music"].is_null()) {
+    ProjectMusic m = checked(read_project_music(root["music"], "/music"));
+    m.track = resolve_noting(m.track, folder, "/music/track", p.outside_paths);
+    p.music = std::move(m);
+  }
   if (root.contains("compositions")) {
     const json& a = require_array(root["compositions"], "/compositions");
     for (size_t k = 0; k < a.size(); ++k) {
@@ -488,6 +493,8 @@ ordered_json project_json(const Project& p, const fs::path& folder) {
             {"transitions", p.evaluation.transitions}}},
           {"dance_cuts", p.dance_cuts},
           {"plan", project_plan_json(p.plan, folder)},
+          {"music", p.music ? project_music_json(*p.music, to_disk(p.music->track, folder))
+                            : ordered_json(nullptr)},
           {"compositions", std::move(compositions)}};
 }
 

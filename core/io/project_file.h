@@ -23,6 +23,7 @@
 #include "core/base/result.h"
 #include "core/graph/motion_graph.h"
 #include "core/io/plan_file.h"
+#include "core/io/project_music.h"
 #include "core/motion/joint_map.h"
 #include "core/synthesis/composition.h"
 #include "core/synthesis/policy.h"
@@ -32,9 +33,9 @@ namespace ks {
 
 /// Format version written by this build; files with a higher version are refused. Version 2
 /// added the analysis options, version 3 the evaluation's settings and the cuts of the next
-/// dance, version 4 the plan the dance follows; older files are read as having the defaults
-/// (no plan).
-inline constexpr int kProjectFormatVersion = 4;
+/// dance, version 4 the plan the dance follows, version 5 the music; older files are read as
+/// having the defaults (no plan, no music).
+inline constexpr int kProjectFormatVersion = 5;
 
 /// The evaluation's settings besides the label rule, as the desktop program's panel holds them.
 struct ProjectEvaluation {
@@ -90,6 +91,8 @@ struct Project {
   /// none. Its path is the project file's, so relative example paths are read from the
   /// project's folder.
   std::optional<PlanSpec> plan;
+  /// The track the dance is composed and played to, with its settings, or none.
+  std::optional<ProjectMusic> music;
   /// The named dances.
   std::vector<ProjectComposition> compositions;
   /// One line for each path the file gives relative to its folder whose ".." leads out of it

@@ -38,7 +38,7 @@ TEST_CASE("a project's plan survives a save and a load, its examples naming the 
   p.plan = full_plan();
   const ks::Result<std::string> text = ks::encode_project(p, "/work/proj.json");
   REQUIRE_MESSAGE(text.ok(), (text.ok() ? "" : text.error().message));
-  CHECK(nlohmann::json::parse(*text)["version"] == 4);
+  CHECK(nlohmann::json::parse(*text)["version"] >= 4);
   const ks::Result<ks::Project> back = ks::parse_project(*text, "/work/proj.json");
   REQUIRE_MESSAGE(back.ok(), (back.ok() ? "" : back.error().message));
   REQUIRE(back->plan.has_value());
