@@ -85,6 +85,7 @@ class DesktopApp final : public ClipViewport {
   void open_music();
   void draw_music();
   void show_music_notice();
+  void sync_project_music();
   void compose_to_music();
   const ui::MusicStripView* music_strip();
   // app_soak.cpp: --soak, the program driving itself.
@@ -133,6 +134,7 @@ class DesktopApp final : public ClipViewport {
   MusicPlayer music_;
   ui::MusicPanelState music_panel_;
   std::string music_message_;       // why the track could not be read or composed to
+  int music_generation_ = 0;        // the project music the panel was last given
   ui::MusicStripView music_strip_;  // what the timeline shows of the music this frame
   std::optional<SoakRun> soak_;     // --soak, once the first graphs are ready
   double soak_start_ = 0.0;         // glfwGetTime() when the soak began

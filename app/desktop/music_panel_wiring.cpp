@@ -23,7 +23,51 @@ MusicDanceOptions dance_options(const ui::MusicPanelState& p) {
   return o;
 }
 
+// The panel's settings as a project stores them, for the open track.
+ProjectMusic project_music(const ui::MusicPanelState& p, const std::string& track) {
+  ProjectMusic m;
+  m.track = track;
+  m.section_start = p.section_start;
+  if (p.section_end > p.section_start) m.section_end = p.section_end;
+  m.cut_on_bars = p.cut_on_bars;
+  m.beats_per_bar = p.meter;
+  if (p.downbeat_set) m.downbeat = p.downbeat;
+  if (p.bpm_set) m.bpm = p.bpm;
+  m.warp = p.warp;
+  return m;
+}
+
+// The panel as an opened project's music sets it.
+void set_panel(ui::MusicPanelState& p, const ProjectMusic& m) {
+  p.file = m.track;
+  p.section_start = m.section_start;
+  p.section_end = m.section_end.value_or(0.0);
+  p.cut_on_bars = m.cut_on_bars;
+  p.meter = m.beats_per_bar;
+  p.downbeat_set = m.downbeat.has_value();
+  p.downbeat = m.downbeat.value_or(0.0);
+  p.bpm_set = m.bpm.has_value();
+  p.bpm = m.bpm.value_or(120.0);
+  p.warp = static_cast<float>(m.warp);
+}
+
 }  // namespace
+
+// An opened project brings its music (or none); the session's music follows the panel.
+void DesktopApp::sync_project_music() {
+  if (project_.music_generation() != music_generation_) {
+    music_generation_ = project_.music_generation();
+    if (const std::optional<ProjectMusic>& m = project_.music()) {
+      set_panel(music_panel_, *m);
+      open_music();
+    } else if (music_.open()) {
+      music_.close();
+    }
+  }
+  project_.set_music(
+      music_.open() ? std::optional<ProjectMusic>(project_music(music_panel_, music_.track()->path))
+                    : std::nullopt);
+}
 
 void DesktopApp::open_music() {
   const MusicClockKind clock =
@@ -86,6 +130,7 @@ void DesktopApp::draw_music() {
     show_music_notice();
   }
   if (asked.compose) compose_to_music();
+  sync_project_music();
 }
 
 const ui::MusicStripView* DesktopApp::music_strip() {

@@ -57,6 +57,12 @@ void ProjectController::show_status(const std::string& message, bool failed, Cau
   status_cause_ = cause;
 }
 
+void ProjectController::set_music(std::optional<ProjectMusic> music) {
+  if (music == music_) return;
+  music_ = std::move(music);
+  tracker_.mark_changed();
+}
+
 SessionState ProjectController::session_state() const {
   SessionState s;
   s.library = library_.inputs();
@@ -66,6 +72,7 @@ SessionState ProjectController::session_state() const {
   s.blend = dance_.blend();
   s.evaluation = evaluation_.settings();
   s.plan = dance_.plan();
+  s.music = music_;
   const CompositionEditor* editor = dance_.composer().editor();
   if (editor != nullptr && !editor->composition().empty()) {
     s.dance = ProjectComposition{dance_name_, editor->composition(), editor->undo_history(),
@@ -116,6 +123,8 @@ void ProjectController::new_project() {
   dance_.settings() = ui::GraphSettings{};
   dance_.set_dance_options(PolicyOptions{}, BlendOptions{});
   dance_.clear_plan();
+  music_.reset();
+  ++music_generation_;
   evaluation_.set_settings(ui::EvaluationSettings{});
   library_.set_mirror(false);
   settle_ = Settle::saved;
@@ -148,6 +157,8 @@ void ProjectController::apply_project(const Project& project, const std::string&
   dance_.set_dance_options(project.policy, project.blend);  // its intervals, weights and blend
   dance_.clear_plan();
   if (s.plan) (void)dance_.use_plan(*s.plan);  // followed once the analysis is ready
+  music_ = s.music;
+  ++music_generation_;
   s.evaluation.folded_at_start = evaluation_.settings().folded_at_start;
   evaluation_.set_settings(s.evaluation);
   project_ = project;

@@ -53,6 +53,13 @@ class ProjectController {
 
   /// Reads the recent list.
   void load_recent();
+  /// The music of the session as the Music panel has it now (nothing: no track); a change
+  /// counts as unsaved.
+  void set_music(std::optional<ProjectMusic> music);
+  /// The music of the session (an opened project's, or as set_music left it).
+  const std::optional<ProjectMusic>& music() const { return music_; }
+  /// Increases whenever a project (or a new one) replaces the session's music.
+  int music_generation() const { return music_generation_; }
   /// Starts a new, unsaved, empty project: no clips (the library panel offers to add some), the
   /// default settings. Drops the session at once: see ask_to_drop.
   void new_project();
@@ -147,6 +154,8 @@ class ProjectController {
   Project project_;   // as last opened or saved (kept fields: joint map, labels, ...)
   std::string path_;  // absolute; empty while unsaved
   std::string dance_name_ = kDefaultDanceName;
+  std::optional<ProjectMusic> music_;
+  int music_generation_ = 0;
   Settle settle_ = Settle::none;
   ChangeTracker tracker_;
   std::vector<std::string> recent_;

@@ -32,6 +32,7 @@ Project project_from_session(const SessionState& state, const Project& base) {
   p.evaluation.transitions = state.evaluation.transitions;
   p.dance_cuts = state.graph.transitions;
   p.plan = state.plan;
+  p.music = state.music;
   if (state.dance) {
     if (ProjectComposition* entry = p.find(state.dance->name)) {
       *entry = *state.dance;
@@ -52,6 +53,7 @@ SessionState session_from_project(const Project& project, const std::string& dan
   s.graph.seed = project.policy.seed;
   s.blend = project.blend;
   s.plan = project.plan;
+  s.music = project.music;
   s.evaluation.label_rule = project.label_rule;
   s.evaluation.distances_path = project.evaluation.distances;
   s.evaluation.runs = project.evaluation.runs;

@@ -39,6 +39,8 @@ struct SessionState {
   BlendOptions blend;
   /// The plan the dance follows, or none.
   std::optional<PlanSpec> plan;
+  /// The track the dance plays to, with its settings, or none.
+  std::optional<ProjectMusic> music;
   /// The dance being edited, with its history (see CompositionEditor), when there is one.
   std::optional<ProjectComposition> dance;
 };

@@ -308,3 +308,23 @@ TEST_CASE("a project without the Cuts of the next dance (version 2) takes them f
   older.dance_cuts = 9;
   CHECK(session_from_project(older).graph.transitions == 9);
 }
+
+TEST_CASE("the session's music goes into the project file and comes back on reopening") {
+  SessionState state;
+  ks::ProjectMusic music;
+  music.track = ks::test::temp_path("songs") + "/gr1.ogg";
+  music.section_start = 4.0;
+  music.section_end = 30.0;
+  music.cut_on_bars = true;
+  music.bpm = 140.0;
+  music.warp = 0.2;
+  state.music = music;
+  const std::string path = ks::test::temp_path("music_project.json");
+  REQUIRE(ks::save_project(project_from_session(state, ks::Project{}), path));
+  const ks::Result<ks::Project> reopened = ks::load_project(path);
+  REQUIRE(reopened.ok());
+  const SessionState back = session_from_project(*reopened);
+  REQUIRE(back.music.has_value());
+  CHECK(*back.music == music);
+  std::filesystem::remove(path);
+}
