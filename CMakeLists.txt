@@ -66,7 +66,7 @@ if(KS_BUILD_APP)
   find_package(glm REQUIRED)
   pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-  # Audio output of the desktop program (docs/AUDIO_PLAYBACK.md says why PortAudio).
+  # Audio output of the desktop program (docs/ARCHITECTURE.md, "Audio playback", says why PortAudio).
   pkg_check_modules(PORTAUDIO REQUIRED IMPORTED_TARGET portaudio-2.0)
   # Only to quiet the messages of their failed probes (app/desktop/audio_clock.cpp).
   pkg_check_modules(ALSA REQUIRED IMPORTED_TARGET alsa)
