@@ -308,6 +308,15 @@ std::optional<PlanSpec> read_project_plan(const json& root) {
   return plan.value();
 }
 
+// The music under "music" (version 5), its track resolved against the project's folder.
+std::optional<ProjectMusic> read_music(const json& root, const fs::path& folder,
+                                       std::vector<std::string>& outside) {
+  if (!root.contains("music") || root["music"].is_null()) return std::nullopt;
+  ProjectMusic m = checked(read_project_music(root["music"], "/music"));
+  m.track = resolve_noting(m.track, folder, "/music/track", outside);
+  return m;
+}
+
 Project read_project(const json& root, const fs::path& folder) {
   require_object(
       root, "",
@@ -367,11 +376,7 @@ Project read_project(const json& root, const fs::path& folder) {
   if (root.contains("dance_cuts"))
     p.dance_cuts = static_cast<int>(read_integer(root["dance_cuts"], "/dance_cuts", 0, 200));
   p.plan = read_project_plan(root);
-  if (root.contains("music") && !root["music"].is_null()) {
-    ProjectMusic m = checked(read_project_music(root["music"], "/music"));
-    m.track = resolve_noting(m.track, folder, "/music/track", p.outside_paths);
-    p.music = std::move(m);
-  }
+  p.music = read_music(root, folder, p.outside_paths);
   if (root.contains("compositions")) {
     const json& a = require_array(root["compositions"], "/compositions");
     for (size_t k = 0; k < a.size(); ++k) {
