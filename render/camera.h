@@ -54,8 +54,6 @@ class OrbitCamera {
   void set_mirrored(bool mirrored) { mirrored_ = mirrored; }
   /// True while the view is mirrored.
   bool mirrored() const { return mirrored_; }
-  /// The yaw: the eye's direction about the vertical axis, 0 on +z.
-  float yaw() const { return yaw_; }
   /// Back to the camera a new program starts with.
   void reset() { *this = OrbitCamera{}; }
   /// Angle of the eye above the target's horizontal plane.

@@ -189,8 +189,10 @@ void DesktopApp::draw_panels() {
       ui::draw_graph_panel(dance_.settings(), dance_.graph_view(), layout_.graph, relayout_));
   dance_.set_dragging(ImGui::IsAnyItemActive());  // a slider held: its runs make one undo step
   draw_compare();  // while comparing, two lanes take the timeline's place
+  draw_music();
   if (!comparing()) {
-    const TimelineFrame timeline = dance_.timeline();
+    TimelineFrame timeline = dance_.timeline();
+    timeline.view.music = music_strip();
     dance_.after_timeline(
         ui::draw_timeline_panel(transport_, timeline.view, layout_.timeline, relayout_), timeline);
   }

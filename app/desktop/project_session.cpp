@@ -37,6 +37,7 @@ Project project_from_session(const SessionState& state, const Project& base) {
   for (const auto& [file, picks] : state.joint_fixes) p.joint_fixes[absolute_path(file)] = picks;
   p.view = state.view;
   p.exporting = state.exporting;
+  p.music = state.music;
   if (state.dance) {
     if (ProjectComposition* entry = p.find(state.dance->name)) {
       *entry = *state.dance;
@@ -57,6 +58,7 @@ SessionState session_from_project(const Project& project, const std::string& dan
   s.graph.seed = project.policy.seed;
   s.blend = project.blend;
   s.plan = project.plan;
+  s.music = project.music;
   s.evaluation.label_rule = project.label_rule;
   s.evaluation.distances_path = project.evaluation.distances;
   s.evaluation.runs = project.evaluation.runs;

@@ -33,6 +33,11 @@ std::string state_json(const ObservedState& s) {
                                     {"dancers", s.dancers},
                                     {"compare", s.compare},
                                     {"ab_answers", s.ab_answers},
+                                    {"music_track", s.music_track},
+                                    {"music_bpm", s.music_bpm},
+                                    {"music_beats", s.music_beats},
+                                    {"music_seconds", s.music_seconds},
+                                    {"music_clock", s.music_clock},
                                     {"items", std::move(items)}};
   return j.dump(1) + "\n";
 }

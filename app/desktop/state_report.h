@@ -62,6 +62,16 @@ struct ObservedState {
   std::string compare;
   /// Answers of the A/B study so far (its file's and this session's).
   int ab_answers = 0;
+  /// The track the dance plays to, or empty.
+  std::string music_track;
+  /// Tempo of its beat grid, beats per minute (0 without a track).
+  double music_bpm = 0.0;
+  /// Beats in the section danced.
+  int music_beats = 0;
+  /// Dance seconds the music is at.
+  double music_seconds = 0.0;
+  /// What keeps the music's time: "device", "silent" or empty without a track.
+  std::string music_clock;
   /// Where the noted controls were drawn this frame: [x, y, width, height] by name, (x, y) the
   /// centre.
   std::vector<ui::NotedItem> items;

@@ -337,11 +337,20 @@ std::map<std::string, JointMapOverrides> read_joint_fixes(const json& m, const f
   return fixes;
 }
 
+// The music under "music" (version 5), its track resolved against the project's folder.
+std::optional<ProjectMusic> read_music(const json& root, const fs::path& folder,
+                                       std::vector<std::string>& outside) {
+  if (!root.contains("music") || root["music"].is_null()) return std::nullopt;
+  ProjectMusic m = checked(read_project_music(root["music"], "/music"));
+  m.track = resolve_noting(m.track, folder, "/music/track", outside);
+  return m;
+}
+
 Project read_project(const json& root, const fs::path& folder) {
   require_object(root, "",
                  {"format", "version", "library", "analysis", "analysis_options", "joint_map",
                   "joint_fixes", "label_rule", "graph", "policy", "blend", "evaluation",
-                  "dance_cuts", "plan", "compositions", "view", "export"});
+                  "dance_cuts", "plan", "music", "compositions", "view", "export"});
   if (!root.contains("version")) throw FieldError{"/version", "missing (not a project file?)"};
   const json& v = root["version"];
   if (!v.is_number_integer() || v.get<int64_t>() < 1)
@@ -390,6 +399,7 @@ Project read_project(const json& root, const fs::path& folder) {
   if (root.contains("dance_cuts"))
     p.dance_cuts = static_cast<int>(read_integer(root["dance_cuts"], "/dance_cuts", 0, 200));
   p.plan = read_project_plan(root);
+  p.music = read_music(root, folder, p.outside_paths);
   if (root.contains("compositions")) {
     const json& a = require_array(root["compositions"], "/compositions");
     for (size_t k = 0; k < a.size(); ++k) {
@@ -519,6 +529,8 @@ ordered_json project_json(const Project& p, const fs::path& folder) {
             {"transitions", p.evaluation.transitions}}},
           {"dance_cuts", p.dance_cuts},
           {"plan", project_plan_json(p.plan, folder)},
+          {"music", p.music ? project_music_json(*p.music, to_disk(p.music->track, folder))
+                            : ordered_json(nullptr)},
           {"compositions", std::move(compositions)},
           {"view", project_view_json(p.view)},
           {"export", project_export_json(p.exporting)}};
