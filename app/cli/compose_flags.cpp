@@ -21,7 +21,7 @@ Status read_weight(const ParsedArgs& parsed, const std::string& option, double& 
 void add_compose_names(std::set<std::string>& flags, std::set<std::string>& valued) {
   flags.insert("--style-aware");
   valued.insert({"--novelty", "--style-weight", "--cut-weight", "--match-weight",
-                 "--velocity-weight", "--length-weight", "--horizon"});
+                 "--velocity-weight", "--length-weight", "--horizon", "--style-target"});
 }
 
 Status read_compose_flags(const ParsedArgs& parsed, ComposeOptions& o) {
@@ -41,6 +41,15 @@ Status read_compose_flags(const ParsedArgs& parsed, ComposeOptions& o) {
   if (Status s = read_whole_number(parsed, "--horizon", 1, 8, horizon); !s) return s;
   o.horizon = static_cast<int>(horizon);
   o.style_aware = parsed.has("--style-aware");
+  if (auto space = parsed.get("--style-target")) {
+    if (*space == "mean") {
+      o.style_target = StyleTargetSpace::mean;
+    } else if (*space == "residual") {
+      o.style_target = StyleTargetSpace::residual;
+    } else {
+      return Error{"--style-target must be mean or residual, got '" + *space + "'"};
+    }
+  }
   return Ok{};
 }
 

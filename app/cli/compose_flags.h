@@ -1,7 +1,8 @@
 #pragma once
 // The composer's options on the command line (synth and eval): --novelty W scales the replay and
 // reuse weights, --style-weight W sets the style weight, --style-aware weighs style on mg too,
-// --horizon N sets how many cuts it searches ahead.
+// --horizon N sets how many cuts it searches ahead, --style-target mean|residual what the style
+// term measures in (the targets' styles as they are, or movement-normalised).
 
 #include <set>
 #include <string>

@@ -205,6 +205,10 @@ Outcome<EvalReport> run_eval(const EvalOptions& o) {
   Result<StyleRank> rank = style_rank(setup->guide, guide_weights(o.params), setup->labels);
   if (!rank) return command_failure(kEvalName, rank.error().message);
   r.style_rank = *rank;
+  rank =
+      style_rank(setup->guide, guide_weights(o.params), setup->labels, StyleTargetSpace::residual);
+  if (!rank) return command_failure(kEvalName, rank.error().message);
+  r.style_rank_residual = *rank;
   r.labels = setup->labels;
   r.schedule = setup->schedule;
   r.example_frames = setup->example ? setup->example->frame_count : 0;
@@ -253,8 +257,12 @@ void print_eval(const EvalOptions& o, const EvalReport& r) {
       100 * f.edge_reduction_lmamg27);
   std::printf(
       "style rank: S to a clip's mean style puts the windows of its label at percentile %.0f "
-      "percentile (50 is chance; %lld clips)\n",
+      "(50 is chance; %lld clips)\n",
       100 * r.style_rank.same_label, static_cast<long long>(r.style_rank.clips));
+  std::printf(
+      "style rank, movement-normalised (each style minus its clip's nearest clips' mean): "
+      "percentile %.0f\n",
+      100 * r.style_rank_residual.same_label);
   std::printf(
       "first %lld frames of MG run 0: %lld MG / %lld LMA MG candidate transitions "
       "(%.1f %% fewer)\n",

@@ -97,6 +97,8 @@ struct EvalReport {
   std::array<std::pair<double, double>, 3> divergence{};
   /// How S to each clip's mean style ranks the windows of its label (core/eval/style_rank.h).
   StyleRank style_rank;
+  /// The same in the composer's movement-normalised space (StyleTargetSpace::residual).
+  StyleRank style_rank_residual;
   /// With --plan: its schedule's targets.
   std::vector<EvalPlanTarget> plan_targets;
   /// With --plan: each method's plan adherence, mean over runs (none when no frame was scored).

@@ -201,6 +201,7 @@ std::string eval_json(const EvalOptions& o, const EvalReport& r) {
       {"params", graph_params_json(o.params)},
       {"policy", policy_name(o.policy.kind)},
       {"protocol", protocol_name(o.protocol)},
+      {"style_target", style_target_name(o.policy.compose.style_target)},
       {"min_segment", o.policy.min_segment},
       {"runs", o.runs},
       {"transitions", o.transitions},
@@ -209,6 +210,8 @@ std::string eval_json(const EvalOptions& o, const EvalReport& r) {
       {"labels", labels_json(r)},
       {"chance_same_label_share", r.figures.chance},
       {"style_rank", {{"same_label", r.style_rank.same_label}, {"clips", r.style_rank.clips}}},
+      {"style_rank_residual",
+       {{"same_label", r.style_rank_residual.same_label}, {"clips", r.style_rank_residual.clips}}},
       {"mg", method_json(m[0], r.labels, novelty)},
       {"lmamg", method_json(m[1], r.labels, novelty)},
       {"lmamg27", has27 ? method_json(m[2], r.labels, novelty) : nullptr},
@@ -384,7 +387,8 @@ std::string synth_json(const SynthDescription& d) {
                                 {"velocity", w.velocity},
                                 {"length", w.length},
                                 {"horizon", o.compose.horizon},
-                                {"style_aware", o.compose.style_aware}};
+                                {"style_aware", o.compose.style_aware},
+                                {"style_target", style_target_name(o.compose.style_target)}};
     out["stats"].update(compose_stats_json(d));
   }
   return out.dump(2);

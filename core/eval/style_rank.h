@@ -6,9 +6,14 @@
 // rank). The figure is the mean over the clips with at least one other clip of their label: 0.5
 // is chance, 1 means S puts every same-label window first. Labels only score: nothing the
 // composer does reads them.
+//
+// The residual variant ranks in the composer's movement-normalised space
+// (StyleTargetSpace::residual, core/analysis/style_residual.h): the clip's mean style and every
+// window with the mean style of their clip's K nearest clips subtracted.
 
 #include "core/base/result.h"
 #include "core/eval/style_labels.h"
+#include "core/synthesis/compose_options.h"
 #include "core/synthesis/style_guide.h"
 
 namespace ks {
@@ -21,9 +26,10 @@ struct StyleRank {
   int64_t clips = 0;
 };
 
-/// The figure over the guide's library with `weights` (see guide_weights). Fails when the guide
-/// and the labels disagree on the number of clips.
+/// The figure over the guide's library with `weights` (see guide_weights), in `space`. Fails when
+/// the guide and the labels disagree on the number of clips.
 Result<StyleRank> style_rank(const StyleGuide& guide, const StyleWeights& weights,
-                             const ClipLabels& labels);
+                             const ClipLabels& labels,
+                             StyleTargetSpace space = StyleTargetSpace::mean);
 
 }  // namespace ks

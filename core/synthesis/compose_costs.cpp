@@ -5,8 +5,10 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <string>
 
+#include "core/analysis/style_residual.h"
 #include "core/base/quantile.h"
 #include "core/motion/velocity_change.h"
 #include "core/synthesis/style_guide.h"
@@ -30,6 +32,40 @@ std::vector<StyleTarget> schedule_of(const PolicyOptions& o) {
   own.own = true;
   own.frames = std::numeric_limits<int32_t>::max();
   return {own};
+}
+
+// The style vectors the targets are ranked in: the guide's own, or movement-normalised ones.
+struct TargetSpace {
+  const StyleGuide* guide = nullptr;
+  std::optional<StyleNeighbourhood> hood;  // residual only
+  std::vector<StyleVectors> residual;      // residual only, per clip
+
+  const StyleVectors& library(int32_t clip) const {
+    return hood ? residual[static_cast<size_t>(clip)] : guide->library[static_cast<size_t>(clip)];
+  }
+  // A target's style in this space: a library clip's (or the start's) own offset, an example's
+  // that of its nearest library clips.
+  Result<StyleVectors> target(const StyleVectors& style, int32_t clip,
+                              const StyleWeights& weights) const {
+    if (!hood) return style;
+    if (clip >= 0) return subtract_style(style, hood->offsets[static_cast<size_t>(clip)]);
+    Result<std::vector<int32_t>> near = nearest_clips(*hood, style, weights, guide->style, -1);
+    if (!near) return near.error();
+    return subtract_style(style, neighbour_offset(*hood, *near));
+  }
+};
+
+Result<TargetSpace> target_space(const StyleGuide& guide, const StyleWeights& weights,
+                                 StyleTargetSpace kind) {
+  TargetSpace space;
+  space.guide = &guide;
+  if (kind == StyleTargetSpace::mean) return space;
+  Result<StyleNeighbourhood> hood =
+      style_neighbourhood(guide.library, weights, guide.style, -1, guide.takes);
+  if (!hood) return hood.error();
+  space.residual = residual_library(guide.library, *hood);
+  space.hood = std::move(*hood);
+  return space;
 }
 
 }  // namespace
@@ -80,6 +116,8 @@ Status ComposeCosts::score_targets(int32_t start_clip) {
   }
   const StyleWeights weights = guide_weights(graph_->params);
   const int32_t nodes = graph_->node_count();
+  Result<TargetSpace> space = target_space(guide, weights, options_->compose.style_target);
+  if (!space) return Error{"policy compose: " + space.error().message};
   int64_t begin = 0;
   for (const StyleTarget& t : schedule_of(*options_)) {
     StyleVectors own;
@@ -88,11 +126,13 @@ Status ComposeCosts::score_targets(int32_t start_clip) {
       if (!mean) return Error{"policy compose: own style: " + mean.error().message};
       own = std::move(*mean);
     }
-    const StyleVectors& target = t.own ? own : t.style;
+    Result<StyleVectors> target =
+        space->target(t.own ? own : t.style, t.own ? start_clip : t.clip, weights);
+    if (!target) return Error{"policy compose: target " + t.name + ": " + target.error().message};
     std::vector<double> s(static_cast<size_t>(nodes));
     for (int32_t v = 0; v < nodes; ++v) {
       const int32_t clip = graph_->node_clip(v);
-      Result<double> sv = guide_style_similarity(guide, weights, target, 0, guide.library[clip],
+      Result<double> sv = guide_style_similarity(guide, weights, *target, 0, space->library(clip),
                                                  graph_->node_frame(v));
       if (!sv) return Error{"policy compose: target " + t.name + ": " + sv.error().message};
       s[static_cast<size_t>(v)] = *sv;

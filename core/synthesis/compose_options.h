@@ -5,6 +5,7 @@
 //   style     × the style distance of the destination window to the plan's current target: its
 //               rank among all library windows by S to the target (0 the closest, 1 the
 //               farthest), so the term means the same on any library whatever the spread of S;
+//               S of the styles as they are, or of movement-normalised ones (`style_target`);
 //   replay    × the share of the segment's frames, and of the first min_segment frames the cut
 //               lands on, that replay (clip, frame)s the dance already played, each weighted by
 //               how recently: 1 within `memory_seconds`, falling linearly to 0 over the next
@@ -61,6 +62,21 @@ struct ComposeWeights {
   bool operator==(const ComposeWeights&) const = default;
 };
 
+/// What the style term measures the distance to a target in.
+enum class StyleTargetSpace {
+  /// S between the target's mean style and each window's style vectors (LMA_SPEC §8 as is).
+  mean,
+  /// S between movement-normalised styles (core/analysis/style_residual.h): the target's and
+  /// each window's style with the mean style of its clip's K nearest clips subtracted, so that
+  /// the target is the quality that sets its clip apart from clips that move like it.
+  residual,
+};
+
+/// The option's name on the command line and in reports ("mean", "residual").
+inline const char* style_target_name(StyleTargetSpace space) {
+  return space == StyleTargetSpace::residual ? "residual" : "mean";
+}
+
 /// The composer's search and memory.
 struct ComposeOptions {
   /// Weights of the objective.
@@ -87,6 +103,8 @@ struct ComposeOptions {
   /// A target counts as reached once a cut lands on a window among this share of the library's
   /// windows closest to it (in (0, 1]).
   double reach_share = 0.1;
+  /// What the style term and the reach of a target are measured in.
+  StyleTargetSpace style_target = StyleTargetSpace::mean;
   /// Whether both search the same way.
   bool operator==(const ComposeOptions&) const = default;
 };

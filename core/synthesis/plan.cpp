@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "core/analysis/style_residual.h"
+
 namespace ks {
 namespace {
 
@@ -58,19 +60,7 @@ Status validate_compose_plan(const ComposePlan& plan, std::span<const int32_t> f
 }
 
 Result<StyleVectors> mean_style(const StyleVectors& clip) {
-  if (clip.rows() == 0) return Error{"the clip has no window to take a mean style from"};
-  StyleVectors out;
-  out.anchors = {0};
-  for (int c = 0; c < kStyleComponentCount; ++c) {
-    out.unit[c] = clip.unit[c].colwise().mean();
-    const double norm = out.unit[c].norm();
-    if (norm > 1e-12) {
-      out.unit[c] /= norm;
-    } else {
-      out.unit[c].setZero();
-    }
-  }
-  return out;
+  return clip_mean_style(clip);
 }
 
 }  // namespace ks

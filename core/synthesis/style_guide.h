@@ -42,6 +42,10 @@ struct StyleGuide {
   double distance_max = 0.0;
   /// Correlation choices the vectors were made with (mapping, smoothing of S).
   StyleOptions style;
+  /// The take each clip was made from, as an index: a clip and its mirrored copy share one, so
+  /// the movement-normalised style (core/analysis/style_residual.h) does not take one for the
+  /// other's neighbour. Empty: every clip is its own take.
+  std::vector<int32_t> takes;
 
   /// True when an example clip is given (as style vectors, joints or both).
   bool has_example() const { return example.has_value() || example_motion.frame_count > 0; }

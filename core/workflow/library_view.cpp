@@ -1,5 +1,8 @@
 #include "core/workflow/library_view.h"
 
+#include <map>
+#include <string>
+
 namespace ks {
 
 LibraryView library_view(const AnalysedLibrary& library) {
@@ -17,6 +20,12 @@ Result<StyleGuide> make_library_guide(const LibraryView& library, const Canonica
   Result<StyleGuide> guide =
       make_style_guide(library.canonical, a.style_stats, a.distance_min, a.distance_max, example);
   if (!guide) return Error{named + ": " + guide.error().message};
+  // A mirrored copy is read from its original's file: one take per path.
+  std::map<std::string, int32_t> take_of;
+  for (const LibraryClip& c : a.clips) {
+    const auto it = take_of.emplace(c.path, static_cast<int32_t>(take_of.size())).first;
+    guide->takes.push_back(it->second);
+  }
   return guide;
 }
 
