@@ -2,7 +2,7 @@
 // The composer's options on the command line (synth and eval): --novelty W scales the replay and
 // reuse weights, --style-weight W sets the style weight, --style-aware weighs style on mg too,
 // --horizon N sets how many cuts it searches ahead, --style-target mean|residual what the style
-// term measures in (the targets' styles as they are, or movement-normalised).
+// term measures in (the targets' styles as they are, or movement-normalised: the default).
 
 #include <set>
 #include <string>

@@ -103,8 +103,10 @@ struct ComposeOptions {
   /// A target counts as reached once a cut lands on a window among this share of the library's
   /// windows closest to it (in (0, 1]).
   double reach_share = 0.1;
-  /// What the style term and the reach of a target are measured in.
-  StyleTargetSpace style_target = StyleTargetSpace::mean;
+  /// What the style term and the reach of a target are measured in: movement-normalised by
+  /// default (its K is a fixed rule, and on Bandai-1 it keeps every label-free figure within the
+  /// composer's bounds, docs/EVALUATION.md); `mean` is the composer before it.
+  StyleTargetSpace style_target = StyleTargetSpace::residual;
   /// Whether both search the same way.
   bool operator==(const ComposeOptions&) const = default;
 };

@@ -118,3 +118,22 @@ TEST_CASE("synth: every composer weight is set from the command line, and checke
   CHECK(bad.exit_code == 2);
   CHECK(test::contains(bad.err, "--match-weight must be a number from 0 to 1000"));
 }
+
+TEST_CASE("synth: the style target is movement-normalised unless --style-target mean asks") {
+  KS_REQUIRE_CMU();
+  for (const char* space : {"", "mean", "residual"}) {
+    CAPTURE(space);
+    const std::string out = test::temp_path("synth_style_target.json");
+    std::vector<std::string> args = {"synth", test::cmu_library(), "--transitions", "2", "-o", out};
+    if (*space != '\0') args.insert(args.end(), {"--style-target", space});
+    const test::CommandResult r = test::run_cli(args);
+    REQUIRE(r.exit_code == 0);
+    const nlohmann::json j = nlohmann::json::parse(test::read_text(out));
+    std::filesystem::remove(out);
+    CHECK(j["params"]["compose"]["style_target"] == (*space == '\0' ? "residual" : space));
+  }
+  const test::CommandResult bad =
+      test::run_cli({"synth", test::cmu_library(), "--style-target", "movement", "-o", "x.json"});
+  CHECK(bad.exit_code == 2);
+  CHECK(test::contains(bad.err, "--style-target must be mean or residual, got 'movement'"));
+}

@@ -55,3 +55,27 @@ TEST_CASE("style rank: same-label windows first, last, or tied with the rest") {
   CHECK(r->same_label == doctest::Approx((1.0 - 66.0 / 131.0 + 1.0) / 2.0));
   CHECK_FALSE(style_rank(guide_of({0.0, 0.0}), w, labels_of({0, 0, 1}, 2)).ok());
 }
+
+TEST_CASE(
+    "style rank: the movement-normalised variant ranks by quality where S ranks by movement") {
+  // Eight 100-frame clips (66 windows each): two movements in four qualities, labelled by
+  // quality (test::quality_vectors). For clip (m, q), the other 7 clips rank by S: its movement's
+  // 3 other clips (r 0.8), then its quality's clip (0.2, ranks 198 … 263, sharing 198), then the
+  // rest (0): percentile 1 − 198/461. Each clip's 3 nearest clips (√8 → 3) are its movement's
+  // others, so in the residual its quality's clip has r = 1 and the rest −1/3: percentile 1.
+  StyleGuide g;
+  std::vector<int32_t> quality;
+  for (int c = 0; c < 8; ++c) {
+    g.library.push_back(test::quality_vectors(100, c / 4, c % 4));
+    quality.push_back(c % 4);
+  }
+  const StyleWeights w;
+  Result<StyleRank> raw = style_rank(g, w, labels_of(quality, 4));
+  REQUIRE(raw.ok());
+  CHECK(raw->clips == 8);
+  CHECK(raw->same_label == doctest::Approx(1.0 - 198.0 / 461.0));
+  Result<StyleRank> residual = style_rank(g, w, labels_of(quality, 4), StyleTargetSpace::residual);
+  REQUIRE(residual.ok());
+  CHECK(residual->clips == 8);
+  CHECK(residual->same_label == doctest::Approx(1.0));
+}

@@ -78,6 +78,34 @@ inline double angle_similarity(double a, double b) {
   return 0.5 * (1.0 + std::cos(a - b));
 }
 
+/// The k-th (1 … 6) Helmert direction of the first 7 values of a row of `n` (≥ 7): centred, unit
+/// and orthogonal to the others.
+inline Eigen::RowVectorXd helmert_direction(int k, int n) {
+  Eigen::RowVectorXd v = Eigen::RowVectorXd::Zero(n);
+  for (int i = 0; i < k; ++i) v[i] = 1.0;
+  v[k] = -k;
+  return v / std::sqrt(static_cast<double>(k * (k + 1)));
+}
+
+/// Style vectors of a clip of `frame_count` frames that dances movement `movement` (0 or 1,
+/// Helmert directions 1 and 2) in quality `quality` (0 … 3, directions 3 … 6): every window and
+/// component (movement + ½ quality) / √1.25. Raw r between two such clips is 1 for the same
+/// pair, 0.8 for the same movement, 0.2 for the same quality in the other movement, 0 otherwise.
+inline StyleVectors quality_vectors(int frame_count, int movement, int quality) {
+  StyleVectors v;
+  const ComponentLayout layout;
+  const int rows = anchor_count(frame_count);
+  for (int r = 0; r < rows; ++r) v.anchors.push_back(first_anchor() + r);
+  for (int c = 0; c < kStyleComponentCount; ++c) {
+    const int n = layout.begin[c + 1] - layout.begin[c];
+    const Eigen::RowVectorXd row =
+        (helmert_direction(1 + movement, n) + 0.5 * helmert_direction(3 + quality, n)) /
+        std::sqrt(1.25);
+    v.unit[c] = row.replicate(rows, 1);
+  }
+  return v;
+}
+
 /// A motion of `frame_count` frames at 30 fps whose 16 joints stand still in a fixed spread on
 /// the floor plane, lifted by height(f) at frame f. Aligning two such windows leaves x and z
 /// untouched, so D = 16 Σ over the 35 frame pairs of (Δ height)².
