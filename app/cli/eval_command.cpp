@@ -257,11 +257,8 @@ void print_eval(const EvalOptions& o, const EvalReport& r) {
       100 * f.edge_reduction_lmamg27);
   std::printf(
       "style rank: S to a clip's mean style puts the windows of its label at percentile %.0f "
-      "(50 is chance; %lld clips)\n",
-      100 * r.style_rank.same_label, static_cast<long long>(r.style_rank.clips));
-  std::printf(
-      "style rank, movement-normalised (each style minus its clip's nearest clips' mean): "
-      "percentile %.0f\n",
+      "(50 is chance; %lld clips), %.0f movement-normalised\n",
+      100 * r.style_rank.same_label, static_cast<long long>(r.style_rank.clips),
       100 * r.style_rank_residual.same_label);
   std::printf(
       "first %lld frames of MG run 0: %lld MG / %lld LMA MG candidate transitions "

@@ -56,7 +56,9 @@ TEST_CASE("a movement-normalised style target leads to its quality, a mean one t
     o.start_frame = 30;
     o.compose.style_target = space;
     PolicyStats stats;
-    Result<Composition> c = compose(lib.graph, lib.table, o, 6, &stats);
+    // Four cuts: a clip is entered at frames 20 … 200 only, so clips 1 and 5 hold about four
+    // segments that replay nothing; more, and novelty rightly outweighs the style term.
+    Result<Composition> c = compose(lib.graph, lib.table, o, 4, &stats);
     REQUIRE(c.ok());
     for (size_t k = 1; k < c->segments.size(); ++k) {
       const int32_t clip = c->segments[k].clip;
