@@ -12,3 +12,7 @@ target_compile_definitions(graph_benchmark PRIVATE KS_SHARED_MOCAP="${KS_BENCH_M
 add_executable(heatmap_benchmark heatmap_benchmark.cpp)
 target_link_libraries(heatmap_benchmark PRIVATE kinesphere_core)
 target_compile_definitions(heatmap_benchmark PRIVATE KS_SHARED_MOCAP="${KS_BENCH_MOCAP}")
+
+add_executable(make_benchmark_library make_benchmark_library.cpp)
+target_link_libraries(make_benchmark_library PRIVATE kinesphere_core)
+target_compile_definitions(make_benchmark_library PRIVATE KS_SHARED_MOCAP="${KS_BENCH_MOCAP}")

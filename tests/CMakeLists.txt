@@ -25,7 +25,8 @@ if(KS_TSAN)
   # program's background jobs (their shared BackgroundRun, and the analysis job).
   set(tsan_sources core/jobs/thread_pool_test.cpp core/jobs/progress_test.cpp
       core/analysis/library_analysis_test.cpp core/analysis/style_library_test.cpp
-      core/analysis/posture_tiles_test.cpp core/graph/motion_graph_test.cpp
+      core/analysis/posture_tiles_test.cpp core/analysis/posture_budget_test.cpp
+      core/graph/motion_graph_test.cpp
       app/desktop/background_run_test.cpp)
   list(TRANSFORM tsan_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
   add_executable(tsan_tests ${tsan_sources})

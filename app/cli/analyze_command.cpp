@@ -56,6 +56,7 @@ std::string analyze_json(const AnalyzeOptions& o, const AnalyzeReport& r) {
       {"clips", a.clips.size()},
       {"frames", a.frame_count()},
       {"candidates", a.candidates.size()},
+      {"candidates_per_frame", o.analysis.candidates_per_frame},
       {"seconds",
        {{"load", a.seconds.load},
         {"posture", a.seconds.posture},
@@ -82,7 +83,7 @@ std::string analyze_json(const AnalyzeOptions& o, const AnalyzeReport& r) {
 }  // namespace
 
 Outcome<AnalyzeOptions> parse_analyze_options(const Args& args) {
-  std::set<std::string> valued = {"-o", "--threads", "--min-posture"};
+  std::set<std::string> valued = {"-o", "--threads", "--min-posture", "--candidates-per-frame"};
   valued.insert(load_option_names().begin(), load_option_names().end());
   Result<ParsedArgs> parsed = read_args(args, {"--json", "--no-style", "--mirror"}, valued);
   if (!parsed) return usage_failure(kAnalyzeName, parsed.error().message);
@@ -95,11 +96,14 @@ Outcome<AnalyzeOptions> parse_analyze_options(const Args& args) {
   o.analysis.mirror = parsed->has("--mirror");
   o.json = parsed->has("--json");
   int64_t threads = 0;
+  int64_t per_frame = o.analysis.candidates_per_frame;
   for (Status s : {read_whole_number(*parsed, "--threads", 1, 1024, threads),
+                   read_whole_number(*parsed, "--candidates-per-frame", 0, 4096, per_frame),
                    read_min_posture(*parsed, o.analysis.min_posture)}) {
     if (!s) return usage_failure(kAnalyzeName, s.error().message);
   }
   o.threads = static_cast<int>(threads);
+  o.analysis.candidates_per_frame = static_cast<int>(per_frame);
   Outcome<LoadOptions> load = read_load_options(kAnalyzeName, *parsed);
   if (const Failure* f = std::get_if<Failure>(&load)) return *f;
   o.analysis.load = std::move(std::get<LoadOptions>(load));

@@ -8,7 +8,8 @@ const Command kCommands[] = {
      "per file: joints, frames, fps, channels, metres per file unit, canonical joint map",
      info_command},
     {"analyze",
-     "analyze INPUT... -o LIB.ksa [--threads N] [--min-posture X] [--no-style] [--mirror] "
+     "analyze INPUT... -o LIB.ksa [--threads N] [--min-posture X] [--candidates-per-frame K] "
+     "[--no-style] [--mirror] "
      "[--scale X] [--up y|z] [--joint-map MAP.json] [--json]",
      "the whole analysis (posture candidates and LMA style similarities) into a cache file, with "
      "stage timings; --mirror adds a left/right mirrored copy of every clip",

@@ -116,6 +116,7 @@ Status analyze_library_posture(const LibraryAnalysisOptions& options, ThreadPool
   const auto posture_start = std::chrono::steady_clock::now();
   PostureOptions posture;
   posture.min_posture = options.min_posture;
+  posture.candidates_per_frame = options.candidates_per_frame;
   posture.pool = &pool;
   posture.progress = options.progress ? &options.progress->posture : nullptr;
   posture.cancel = options.cancel;

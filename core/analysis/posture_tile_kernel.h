@@ -42,6 +42,8 @@ struct TileOutput {
   double distance_min = std::numeric_limits<double>::infinity();
   /// Largest finite D of the tile.
   double distance_max = -std::numeric_limits<double>::infinity();
+  /// Minima found (forward and backward), counted before a budget empties the lists.
+  int64_t minima = 0;
   /// Unordered cells (a < b) computed.
   int64_t pairs = 0;
   /// Seconds spent in the GEMMs.

@@ -91,7 +91,7 @@ void total_tiles(const PostureLibrary& lib, std::span<const TileBlocks> tiles,
     d_min = std::min(d_min, out.distance_min);
     d_max = std::max(d_max, out.distance_max);
     pairs += out.pairs;
-    minima += static_cast<int64_t>(out.forward.size() + out.backward.size());
+    minima += out.minima;
     result.stats.gemm_thread_seconds += out.gemm_seconds;
     result.stats.tile_thread_seconds += out.tile_seconds;
     const PostureBlock& rb = lib.blocks[tiles[t].first];
@@ -153,6 +153,51 @@ bool merge_minima(const PostureLibrary& lib, std::span<const TileOutput> outputs
         std::sort(mine.begin(), mine.end(), [](const PairRecord& x, const PairRecord& y) {
           return x.src != y.src ? x.src < y.src : x.dst < y.dst;
         });
+        fill_rows(mine, lib, d_min, d_max, table, offset[s]);
+      },
+      options.cancel);
+}
+
+bool merge_budget(const PostureLibrary& lib, const FrameBudget& budget, double d_min, double d_max,
+                  const PostureOptions& options, ThreadPool& pool, CandidateTable& table) {
+  const int64_t nb = static_cast<int64_t>(lib.blocks.size());
+  const double range = d_max - d_min;
+  auto keep = [&](double d) {
+    const double p = range > 0.0 ? 1.0 - (d - d_min) / range : 1.0;
+    return p >= options.min_posture;
+  };
+  auto frames_of = [&](int64_t s) {
+    const PostureBlock& b = lib.blocks[static_cast<size_t>(s)];
+    return std::pair<int64_t, int64_t>(b.anchor_begin, b.anchor_end);
+  };
+  std::vector<size_t> offset(static_cast<size_t>(nb) + 1, 0);
+  const bool counted = pool.parallel_for(
+      nb,
+      [&](int64_t s, int) {
+        size_t count = 0;
+        const auto [begin, end] = frames_of(s);
+        for (int64_t f = begin; f < end; ++f)
+          for (const PairRecord& r : budget.kept(f)) count += keep(r.distance) ? 1 : 0;
+        offset[s + 1] = count;
+      },
+      options.cancel);
+  if (!counted) return false;
+  for (int64_t s = 0; s < nb; ++s) offset[s + 1] += offset[s];
+  size_table(table, offset.back(), pool);
+  std::vector<std::vector<PairRecord>> block_scratch(static_cast<size_t>(pool.thread_count()));
+  return pool.parallel_for(
+      nb,
+      [&](int64_t s, int worker) {
+        std::vector<PairRecord>& mine = block_scratch[static_cast<size_t>(worker)];
+        mine.clear();
+        const auto [begin, end] = frames_of(s);
+        for (int64_t f = begin; f < end; ++f) {
+          const size_t first = mine.size();
+          for (const PairRecord& r : budget.kept(f))
+            if (keep(r.distance)) mine.push_back(r);
+          std::sort(mine.begin() + static_cast<std::ptrdiff_t>(first), mine.end(),
+                    [](const PairRecord& x, const PairRecord& y) { return x.dst < y.dst; });
+        }
         fill_rows(mine, lib, d_min, d_max, table, offset[s]);
       },
       options.cancel);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/analysis/candidates.h"
+#include "core/analysis/posture_budget.h"
 #include "core/analysis/posture_tile_kernel.h"
 #include "core/analysis/posture_tiles.h"
 #include "core/jobs/thread_pool.h"
@@ -31,6 +32,11 @@ void total_tiles(const PostureLibrary& lib, std::span<const TileBlocks> tiles,
 bool merge_minima(const PostureLibrary& lib, std::span<const TileOutput> outputs, double d_min,
                   double d_max, const PostureOptions& options, ThreadPool& pool,
                   CandidateTable& table);
+
+/// Fills `table` with the minima the budget kept whose P reaches `options.min_posture`, sorted by
+/// (source, destination). False when cancelled.
+bool merge_budget(const PostureLibrary& lib, const FrameBudget& budget, double d_min, double d_max,
+                  const PostureOptions& options, ThreadPool& pool, CandidateTable& table);
 
 /// Fills `table` with every computed pair of every tile, sorted by (source, destination).
 void merge_every_pair(const PostureLibrary& lib, std::span<const TileOutput> outputs, double d_min,

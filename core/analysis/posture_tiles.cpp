@@ -6,10 +6,12 @@
 #include <chrono>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/analysis/posture_blocks.h"
+#include "core/analysis/posture_budget.h"
 #include "core/analysis/posture_distance.h"
 #include "core/analysis/posture_tile_kernel.h"
 #include "core/analysis/posture_tile_merge.h"
@@ -30,10 +32,11 @@ PostureAnalysis cancelled_analysis() {
   return r;
 }
 
-// Runs every tile on the pool, each into its own output. False when cancelled.
+// Runs every tile on the pool, each into its own output. With a budget, each tile's minima go
+// to it as soon as the tile is done and the tile's lists are freed. False when cancelled.
 bool run_tiles(const PostureLibrary& lib, const std::vector<TileBlocks>& tiles,
                const PostureOptions& options, Isa isa, ThreadPool& pool,
-               std::vector<TileOutput>& outputs) {
+               std::vector<TileOutput>& outputs, posture_detail::FrameBudget* budget) {
   const posture_detail::PostureKernels& kernels = posture_detail::posture_kernels(isa);
   std::vector<posture_detail::TileScratch> scratch(static_cast<size_t>(pool.thread_count()));
   return pool.parallel_for(
@@ -45,6 +48,13 @@ bool run_tiles(const PostureLibrary& lib, const std::vector<TileBlocks>& tiles,
         posture_detail::run_tile(kernels, lib, lib.blocks[bi], lib.blocks[bj], bi == bj,
                                  options.keep_every_pair, scratch[static_cast<size_t>(worker)],
                                  out);
+        out.minima = static_cast<int64_t>(out.forward.size() + out.backward.size());
+        if (budget != nullptr) {
+          budget->offer(bi, out.forward);
+          budget->offer(bj, out.backward);
+          std::vector<posture_detail::PairRecord>().swap(out.forward);
+          std::vector<posture_detail::PairRecord>().swap(out.backward);
+        }
         out.tile_seconds = posture_detail::seconds_since(tile_t0);
       },
       options.cancel, options.progress);
@@ -62,6 +72,10 @@ Status validate_posture_input(std::span<const CanonicalMotion> clips,
   if (options.tile_anchors < 16 || options.tile_anchors > 4096) {
     return Error{"posture analysis: tile size must be in [16, 4096] anchors, got " +
                  std::to_string(options.tile_anchors)};
+  }
+  if (options.candidates_per_frame < 0 || options.candidates_per_frame > 4096) {
+    return Error{"posture analysis: the candidates per frame must be in [0, 4096], got " +
+                 std::to_string(options.candidates_per_frame)};
   }
   if (options.isa && !cpu_supports(*options.isa)) {
     return Error{"posture analysis: this CPU cannot run the " +
@@ -95,8 +109,11 @@ Result<PostureAnalysis> analyze_posture(std::span<const CanonicalMotion> clips,
       posture_detail::upper_tiles(static_cast<int64_t>(lib.blocks.size()));
   ThreadPool& pool = options.pool != nullptr ? *options.pool : shared_thread_pool();
   std::vector<TileOutput> outputs(tiles.size());
+  std::optional<posture_detail::FrameBudget> budget;
+  if (options.candidates_per_frame > 0) budget.emplace(lib, options.candidates_per_frame);
   t0 = std::chrono::steady_clock::now();
-  const bool complete = run_tiles(lib, tiles, options, result.stats.isa, pool, outputs);
+  const bool complete =
+      run_tiles(lib, tiles, options, result.stats.isa, pool, outputs, budget ? &*budget : nullptr);
   result.stats.tiles_seconds = seconds_since(t0);
   if (!complete) return cancelled_analysis();
 
@@ -106,8 +123,12 @@ Result<PostureAnalysis> analyze_posture(std::span<const CanonicalMotion> clips,
     result.stats.merge_seconds = seconds_since(t0);
     return result;
   }
-  if (!posture_detail::merge_minima(lib, outputs, result.distance_min, result.distance_max, options,
-                                    pool, result.candidates)) {
+  const bool merged =
+      budget ? posture_detail::merge_budget(lib, *budget, result.distance_min, result.distance_max,
+                                            options, pool, result.candidates)
+             : posture_detail::merge_minima(lib, outputs, result.distance_min, result.distance_max,
+                                            options, pool, result.candidates);
+  if (!merged) {
     return cancelled_analysis();
   }
   if (options.keep_every_pair) {

@@ -35,6 +35,9 @@ struct PostureOptions {
   /// Anchors per tile side. Results depend on it only through float rounding; 256–1024 perform
   /// alike. Must be in [16, 4096].
   int tile_anchors = 512;
+  /// Candidate budget: each source frame keeps only its best this many local minima by P (before
+  /// the floor), so the table grows linearly with frames. 0 keeps every minimum. In [0, 4096].
+  int candidates_per_frame = 0;
   /// Also return every computed window pair, not only candidates. O(N²) memory: for tests and
   /// diagnostics on small libraries only.
   bool keep_every_pair = false;
@@ -71,8 +74,8 @@ struct PostureStats {
 
 /// Result of the library posture analysis.
 struct PostureAnalysis {
-  /// Local minima with P ≥ min_posture, sorted by (src clip, src frame, dst clip, dst frame);
-  /// style columns NaN. Empty when cancelled.
+  /// Local minima with P ≥ min_posture (at most candidates_per_frame per source frame), sorted by
+  /// (src clip, src frame, dst clip, dst frame); style columns NaN. Empty when cancelled.
   CandidateTable candidates;
   /// With keep_every_pair: every computed ordered window pair (same columns and order), else
   /// empty.

@@ -23,6 +23,7 @@ AnalysisRecipe make_recipe(const std::vector<std::string>& inputs,
   AnalysisRecipe r;
   r.inputs = inputs;
   r.min_posture = options.min_posture;
+  r.candidates_per_frame = options.candidates_per_frame;
   r.style = options.style;
   r.scale = options.load.scale;
   r.up = options.load.up;
@@ -34,6 +35,7 @@ AnalysisRecipe make_recipe(const std::vector<std::string>& inputs,
 LibraryAnalysisOptions recipe_options(const AnalysisRecipe& r) {
   LibraryAnalysisOptions o;
   o.min_posture = r.min_posture;
+  o.candidates_per_frame = r.candidates_per_frame;
   o.style = r.style;
   o.load.scale = r.scale;
   o.load.up = r.up;
@@ -71,6 +73,8 @@ uint64_t analysis_key(const AnalysisRecipe& recipe) {
   for (const auto& [role, joint] : recipe.overrides.joints)
     params << ' ' << role_name(role) << '=' << joint;
   if (recipe.mirror) params << " mirror";  // absent otherwise, so older keys stay as they were
+  if (recipe.candidates_per_frame != 0)
+    params << " candidates_per_frame=" << recipe.candidates_per_frame;  // likewise
   return hash_piece(params.str(), h);
 }
 
@@ -102,6 +106,7 @@ std::string encode_analysis(const LibraryAnalysis& a, const AnalysisRecipe& reci
     w.put_string(joint);
   }
   w.put<uint8_t>(recipe.mirror);
+  w.put<int32_t>(recipe.candidates_per_frame);
   w.put<uint64_t>(a.clips.size());
   for (const LibraryClip& c : a.clips) {
     w.put_string(c.path);
@@ -169,6 +174,7 @@ Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string
                  ", this program reads " + std::to_string(kOldestAnalysisCacheVersion) + " to " +
                  std::to_string(kAnalysisCacheVersion) + " (re-run the analysis)"};
   const bool has_mirror = version >= 3;  // mirrored copies came with version 3
+  const bool has_budget = version >= 4;  // and the candidate budget with version 4
   CachedAnalysis out;
   out.key = h.get<uint64_t>();
   const uint64_t size = h.get<uint64_t>();
@@ -197,6 +203,9 @@ Result<CachedAnalysis> decode_analysis(std::string_view bytes, const std::string
   }
   if (up != 0 && up != 1) return Error{name + ": corrupt analysis file (up axis)"};
   if (has_mirror) out.recipe.mirror = r.get<uint8_t>() != 0;
+  if (has_budget) out.recipe.candidates_per_frame = r.get<int32_t>();
+  if (out.recipe.candidates_per_frame < 0)
+    return Error{name + ": corrupt analysis file (candidates per frame)"};
   const uint64_t clips = r.get<uint64_t>();
   if (clips > r.remaining()) return Error{name + ": corrupt analysis file (clip count)"};
   for (uint64_t i = 0; i < clips && r.ok(); ++i) {

@@ -18,6 +18,8 @@ struct AnalysisRecipe {
   std::vector<std::string> inputs;
   /// Posture floor.
   double min_posture = 0.5;
+  /// Candidates kept per source frame (0: every local minimum).
+  int candidates_per_frame = 0;
   /// Whether the style stage ran.
   bool style = true;
   /// Metres per file unit, 0 for automatic.
@@ -62,8 +64,8 @@ struct CachedAnalysis {
 inline constexpr int64_t kMaxLibraryFrames = 10'000'000;
 
 /// Version of the file layout written; bump it when the layout changes. Version 2 files (before
-/// mirrored copies) are still read.
-inline constexpr uint32_t kAnalysisCacheVersion = 3;
+/// mirrored copies) and version 3 files (before the candidate budget) are still read.
+inline constexpr uint32_t kAnalysisCacheVersion = 4;
 /// The oldest layout still read.
 inline constexpr uint32_t kOldestAnalysisCacheVersion = 2;
 /// Version of the analysis maths, hashed into every key: bump it when the analysis computes

@@ -152,6 +152,9 @@ TEST_CASE("the key follows the inputs' contents and every parameter, stale cache
   r.mirror = true;
   CHECK(analysis_key(r) != k1);
   r = base;
+  r.candidates_per_frame = 16;
+  CHECK(analysis_key(r) != k1);
+  r = base;
   r.inputs.push_back((dir / "missing").string());  // a missing input changes the key too
   CHECK(analysis_key(r) != k1);
 
@@ -205,6 +208,18 @@ TEST_CASE("a mirrored library's cache says which entries mirror which file") {
   CHECK(r->clips[1].name == "01_01 (mirror)");
   CHECK(r->clips[1].frames == r->clips[0].frames);
   CHECK(r->candidates.size() == a->candidates.size());
+}
+
+TEST_CASE("the candidate budget is part of the recipe a cache keeps") {
+  KS_REQUIRE_CMU();
+  LibraryAnalysisOptions options;
+  options.candidates_per_frame = 7;
+  const AnalysisRecipe recipe = make_recipe({test::cmu_bvh("01_01.bvh")}, options);
+  CHECK(recipe.candidates_per_frame == 7);
+  CHECK(recipe_options(recipe).candidates_per_frame == 7);
+  Result<CachedAnalysis> r = decode_analysis(encode_analysis(cmu_analysis(), recipe, 5), "k.ksa");
+  REQUIRE_MESSAGE(r.ok(), (r.ok() ? "" : r.error().message));
+  CHECK(r->recipe.candidates_per_frame == 7);
 }
 
 TEST_CASE("a version 2 cache, from before mirrored copies, is still read") {
