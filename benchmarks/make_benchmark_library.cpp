@@ -141,7 +141,8 @@ int main(int argc, char** argv) {
       const ks::LoadedClip& from = v.mirror ? mirrors[c] : originals[c];
       ks::Clip clip = warp(from.clip, v);
       if (clip.frame_count < kWindowFrames) continue;
-      const std::string name = variant_tag(v) + "_" + fs::path(originals[c].clip.path).stem().string() + ".bvh";
+      const std::string name =
+          variant_tag(v) + "_" + fs::path(originals[c].clip.path).stem().string() + ".bvh";
       ks::BvhWriteOptions w;
       w.units_per_metre = 1.0 / from.clip.source_scale;
       if (ks::Status s = ks::save_bvh(clip, (out / "clips" / name).string(), w); !s) {

@@ -18,7 +18,8 @@ struct AnalysisRecipe {
   std::vector<std::string> inputs;
   /// Posture floor.
   double min_posture = 0.5;
-  /// Candidates kept per source frame (0: every local minimum).
+  /// Candidates kept per source frame (0: every local minimum, as in caches made before the
+  /// budget).
   int candidates_per_frame = 0;
   /// Whether the style stage ran.
   bool style = true;

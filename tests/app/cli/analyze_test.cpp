@@ -2,8 +2,10 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,11 @@ TEST_CASE("usage errors exit 2, unreadable libraries exit 1") {
   CHECK(test::run_cli({"analyze", KS_CMU_BVH}).exit_code == 2);  // no -o
   CHECK(test::run_cli({"analyze", KS_CMU_BVH, "-o", "x.ksa", "--threads", "0"}).exit_code == 2);
   CHECK(test::run_cli({"analyze", KS_CMU_BVH, "-o", "x.ksa", "--min-posture", "2"}).exit_code == 2);
+  for (const char* k : {"-1", "4097", "2.5"}) {
+    CAPTURE(k);
+    CHECK(test::run_cli({"analyze", KS_CMU_BVH, "-o", "x.ksa", "--candidates-per-frame", k})
+              .exit_code == 2);
+  }
   const std::string out = test::temp_path("bad.ksa");
   test::CommandResult r = test::run_cli({"analyze", test::test_data("bad"), "-o", out});
   CHECK(r.exit_code == 1);
@@ -116,4 +123,31 @@ TEST_CASE("analyze --json names the posture kernels that ran, and KS_ISA chooses
   CHECK(r.err ==
         "kinesphere-cli: KS_ISA=sse9: unknown instruction set (baseline, avx2 or avx512)\n");
   std::filesystem::remove(ksa);
+}
+
+TEST_CASE("analyze --candidates-per-frame K keeps at most K candidates per source frame") {
+  KS_REQUIRE_CMU();
+  const std::string ksa = test::temp_path("cmu_k2.ksa");
+  const std::string csv = test::temp_path("cmu_k2.csv");
+  test::CommandResult r = test::run_cli(
+      {"analyze", KS_CMU_BVH, "-o", ksa, "--json", "--no-style", "--candidates-per-frame", "2"});
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  CHECK(j["candidates_per_frame"] == 2);
+  REQUIRE(test::run_cli({"candidates", ksa, "-o", csv}).exit_code == 0);
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::map<std::string, int> per_source;  // "clip,frame" -> rows
+  int rows = 0, most = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    const size_t second_comma = line.find(',', line.find(',') + 1);
+    most = std::max(most, ++per_source[line.substr(0, second_comma)]);
+  }
+  CHECK(rows == j["candidates"]);
+  CHECK(rows > 0);
+  CHECK(most == 2);
+  std::filesystem::remove(ksa);
+  std::filesystem::remove(csv);
 }
