@@ -33,9 +33,10 @@ struct LibraryAnalysisOptions {
   /// Local minima with P below this floor are not kept (T_MG can later go down to it).
   double min_posture = 0.5;
   /// Candidate budget: each source frame keeps its best this many local minima by P, so memory
-  /// and rebuild time grow linearly with the library's frames (0 keeps every minimum). 32 keeps
-  /// 93 % of Bandai-1's LMA MG edges with half its rows (docs/PERFORMANCE.md).
-  int candidates_per_frame = 32;
+  /// and rebuild time grow linearly with the library's frames (0 keeps every minimum, the
+  /// default while the evaluation's figures are those of full tables). 32 keeps 93 % of
+  /// Bandai-1's LMA MG edges with half its rows (docs/PERFORMANCE.md).
+  int candidates_per_frame = 0;
   /// Whether to run the style (LMA) stage; without it the s_* columns stay NaN.
   bool style = true;
   /// Whether to add, after the clips, a left/right mirrored copy of each (core/motion/mirror.h).
