@@ -156,10 +156,10 @@ class DesktopApp final : public ClipViewport {
   std::string music_message_;       // why the track could not be read or composed to
   int music_generation_ = 0;        // the project music the panel was last given
   ui::MusicStripView music_strip_;  // what the timeline shows of the music this frame
-  std::optional<SoakRun> soak_;         // --soak, once the first graphs are ready
-  double soak_start_ = 0.0;             // glfwGetTime() when the soak began
-  double soak_last_frame_ = 0.0;        // glfwGetTime() of the frame before
-  bool soak_done_ = false;              // the soak ran its time: the window closes
+  std::optional<SoakRun> soak_;     // --soak, once the first graphs are ready
+  double soak_start_ = 0.0;         // glfwGetTime() when the soak began
+  double soak_last_frame_ = 0.0;    // glfwGetTime() of the frame before
+  bool soak_done_ = false;          // the soak ran its time: the window closes
 
   // Comparing (compare_wiring.cpp).
   CompareMode compare_mode_ = CompareMode::off;
