@@ -33,17 +33,6 @@ using nlohmann::json;
 
 const fs::path kCompareCache = fs::path(KS_APP_TEST_DIR) / "compare_cache";
 
-// A fresh folder with p.json: a saved project of two CMU clips.
-fs::path compare_folder(const std::string& name) {
-  const fs::path folder = fs::path(KS_APP_TEST_DIR) / name;
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  ks::Project p;
-  p.library = {ks::test::cmu_bvh("01_01.bvh"), ks::test::cmu_bvh("01_03.bvh")};
-  REQUIRE(ks::save_project(p, (folder / "p.json").string()).ok());
-  return folder;
-}
-
 ks::test::XSessionOptions compare_options(const fs::path& folder,
                                           std::initializer_list<std::string> more) {
   ks::test::XSessionOptions o{
@@ -135,7 +124,7 @@ int main(int argc, char** argv) {
 
 TEST_CASE("compare: --compare mg,lmamg dumps two dancers and draws two coloured lanes") {
   KS_REQUIRE_CMU();
-  const fs::path folder = compare_folder("compare_shot");
+  const fs::path folder = ks::test::cmu_project_folder("compare_shot");
   const fs::path dump = folder / "dump.json", png = folder / "compare.png";
   XSession s(KS_DESKTOP_APP,
              compare_options(folder, {"--compare", "mg,lmamg", "--dump-state", dump.string(),
@@ -173,7 +162,7 @@ TEST_CASE("compare: --compare mg,lmamg dumps two dancers and draws two coloured 
 
 TEST_CASE("compare: F2 and the Compare menu leave and enter side by side") {
   KS_REQUIRE_CMU();
-  const fs::path folder = compare_folder("compare_keys");
+  const fs::path folder = ks::test::cmu_project_folder("compare_keys");
   XSession s(KS_DESKTOP_APP, compare_options(folder, {"--compare", "mg,lmamg"}));
   REQUIRE_MESSAGE(s.ok(), s.failure());
   REQUIRE(s.wait_for(
@@ -197,7 +186,7 @@ TEST_CASE("compare: F2 and the Compare menu leave and enter side by side") {
 
 TEST_CASE("compare: the blind ab study writes a clicked and a keyed answer to its file") {
   KS_REQUIRE_CMU();
-  const fs::path folder = compare_folder("compare_ab");
+  const fs::path folder = ks::test::cmu_project_folder("compare_ab");
   const fs::path results = folder / "answers.csv";
   XSession s(KS_DESKTOP_APP, compare_options(folder, {"--ab-study", results.string()}));
   REQUIRE_MESSAGE(s.ok(), s.failure());

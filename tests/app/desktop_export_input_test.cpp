@@ -46,12 +46,7 @@ void export_bvh(XSession& s, const std::string& name, const char* units) {
 
 TEST_CASE("export-bvh writes the source unit by default, metres when the dialog is told so") {
   KS_REQUIRE_CMU();
-  const fs::path folder = fs::path(KS_APP_TEST_DIR) / "input_export_units";
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  ks::Project p;
-  p.library = {ks::test::cmu_bvh("01_01.bvh"), ks::test::cmu_bvh("01_03.bvh")};
-  REQUIRE(ks::save_project(p, (folder / "p.json").string()).ok());
+  const fs::path folder = ks::test::cmu_project_folder("input_export_units");
   XSession s(KS_DESKTOP_APP, {{(folder / "p.json").string(), "--window", "1280x720"},
                               folder,
                               fs::path(KS_APP_TEST_DIR) / "input_cache"});

@@ -49,12 +49,7 @@ bool overlap(const Box& a, const Box& b) {
 void check_similarity_map_window(int width, int height) {
   KS_REQUIRE_CMU();
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
-  const fs::path folder = fs::path(KS_APP_TEST_DIR) / ("input_heatmap_" + size);
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  ks::Project p;
-  p.library = {ks::test::cmu_bvh("01_01.bvh"), ks::test::cmu_bvh("01_03.bvh")};
-  REQUIRE(ks::save_project(p, (folder / "p.json").string()).ok());
+  const fs::path folder = ks::test::cmu_project_folder("input_heatmap_" + size);
   XSession s(KS_DESKTOP_APP,
              {{(folder / "p.json").string(), "--window", size}, folder, kHeatmapCache});
   REQUIRE_MESSAGE(s.ok(), s.failure());

@@ -27,17 +27,6 @@ using nlohmann::json;
 // Saved analyses shared by the cases, so the CMU clips are analysed once.
 const fs::path kCache = fs::path(KS_APP_TEST_DIR) / "input_cache";
 
-// A fresh folder with p.json: a saved project of two CMU clips and no dance yet.
-fs::path project_folder(const std::string& name) {
-  const fs::path folder = fs::path(KS_APP_TEST_DIR) / name;
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  ks::Project p;
-  p.library = {ks::test::cmu_bvh("01_01.bvh"), ks::test::cmu_bvh("01_03.bvh")};
-  REQUIRE(ks::save_project(p, (folder / "p.json").string()).ok());
-  return folder;
-}
-
 ks::test::XSessionOptions session_options(const fs::path& folder, const std::string& autosave) {
   return {{(folder / "p.json").string(), "--window", "1280x720", "--autosave-seconds", autosave},
           folder,
@@ -84,7 +73,7 @@ TEST_CASE(
     "ctrl-s-with-all-weights-0 saves the dance, and the autosave banner goes with its cause") {
   // Issue 14, points 1 and 3.
   KS_REQUIRE_CMU();
-  const fs::path folder = project_folder("input_weights");
+  const fs::path folder = ks::test::cmu_project_folder("input_weights");
   XSession s(KS_DESKTOP_APP, session_options(folder, "0.5"));
   REQUIRE_MESSAGE(s.ok(), s.failure());
   REQUIRE(s.wait_for("the graphs and a first dance", has_dance, 25.0));
@@ -126,7 +115,7 @@ TEST_CASE(
 TEST_CASE("new-and-quit-ask-first: Cancel stays, Discard starts an empty project, autosaved") {
   // Issue 14, points 4 and 5.
   KS_REQUIRE_CMU();
-  const fs::path folder = project_folder("input_prompt");
+  const fs::path folder = ks::test::cmu_project_folder("input_prompt");
   // Only the steps that drop the session autosave within this test.
   XSession s(KS_DESKTOP_APP, session_options(folder, "600"));
   REQUIRE_MESSAGE(s.ok(), s.failure());
@@ -169,7 +158,7 @@ TEST_CASE("new-and-quit-ask-first: Cancel stays, Discard starts an empty project
 TEST_CASE("quit-then-save writes the dance made a moment ago before the program ends") {
   // Issue 14, point 4: File > Quit on a modified project.
   KS_REQUIRE_CMU();
-  const fs::path folder = project_folder("input_quit_save");
+  const fs::path folder = ks::test::cmu_project_folder("input_quit_save");
   XSession s(KS_DESKTOP_APP, session_options(folder, "600"));
   REQUIRE_MESSAGE(s.ok(), s.failure());
   REQUIRE(s.wait_for("the graphs and a first dance", has_dance, 25.0));
@@ -187,7 +176,7 @@ TEST_CASE("quit-then-save writes the dance made a moment ago before the program 
 TEST_CASE("plan-panel: a plan from --plan gains a target by mouse, composes, saves and dumps") {
   // Issue 13: the Plan panel, Ctrl+S and --dump-state with real input.
   KS_REQUIRE_CMU();
-  const fs::path folder = project_folder("input_plan");
+  const fs::path folder = ks::test::cmu_project_folder("input_plan");
   const fs::path plan = folder / "plan.json";
   {
     std::ofstream out(plan);
@@ -246,7 +235,7 @@ TEST_CASE(
     "live-slider: space pauses, a typed Style value recomposes the dance, Ctrl+Z takes both") {
   // Issue 13: live sliders with real input; the outcome read from --state-out.
   KS_REQUIRE_CMU();
-  const fs::path folder = project_folder("input_live");
+  const fs::path folder = ks::test::cmu_project_folder("input_live");
   XSession s(KS_DESKTOP_APP, session_options(folder, "600"));
   REQUIRE_MESSAGE(s.ok(), s.failure());
   REQUIRE(s.wait_for("the graphs and a first dance", has_dance, 25.0));

@@ -24,12 +24,8 @@ const fs::path kLayoutCache = fs::path(KS_APP_TEST_DIR) / "input_cache";
 // A fresh folder with p.json (two CMU clips) and, when given, ImGui's saved arrangement of the
 // four panels in the program's config folder (HOME is the folder).
 fs::path layout_folder(const std::string& name, const std::string& ini) {
-  const fs::path folder = fs::path(KS_APP_TEST_DIR) / name;
-  fs::remove_all(folder);
+  const fs::path folder = ks::test::cmu_project_folder(name);
   fs::create_directories(folder / ".config" / "kinesphere");
-  ks::Project p;
-  p.library = {ks::test::cmu_bvh("01_01.bvh"), ks::test::cmu_bvh("01_03.bvh")};
-  REQUIRE(ks::save_project(p, (folder / "p.json").string()).ok());
   if (!ini.empty()) std::ofstream(folder / ".config" / "kinesphere" / "imgui.ini") << ini;
   return folder;
 }

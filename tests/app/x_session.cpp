@@ -18,6 +18,9 @@
 #include <thread>
 #include <utility>
 
+#include "core/io/project_file.h"
+#include "tests/test_support.h"
+
 extern char** environ;
 
 namespace ks::test {
@@ -302,6 +305,16 @@ std::string XSession::log() const {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+fs::path cmu_project_folder(const std::string& name) {
+  const fs::path folder = fs::path(KS_APP_TEST_DIR) / name;
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  Project p;
+  p.library = {cmu_bvh("01_01.bvh"), cmu_bvh("01_03.bvh")};
+  REQUIRE(save_project(p, (folder / "p.json").string()).ok());
+  return folder;
 }
 
 }  // namespace ks::test

@@ -91,4 +91,8 @@ class XSession {
   std::string failure_;
 };
 
+/// A fresh folder `name` in the tests' binary folder (removed first if a run left it) holding
+/// p.json, a saved project of the CMU clips 01_01 and 01_03 and no dance yet.
+std::filesystem::path cmu_project_folder(const std::string& name);
+
 }  // namespace ks::test

@@ -17,12 +17,16 @@
 //   view                             the camera (yaw, pitch, distance, its point relative to
 //                                    the dancer) and the timeline's zoom and scroll
 //   export dialog                    the BVH units, the glTF mesh, the frame rate
+//   music panel                      the track (in the project's folder: relative), the
+//                                    section, cuts on bars, the meter, the downbeat, the fixed
+//                                    tempo, the warp
 //   kept from the opened file        the policy's intervals, the joint map for every clip,
 //                                    other compositions (the program does not edit them)
 // Kept in files of their own, not in the project: the panels' places (ImGui's imgui.ini, read
 // back at start: desktop_layout_input_test) and the recent list (recent_projects). Not kept at
-// all: the playhead, speed and loop, the ghost box, the similarity map's clips and mode, what
-// the search fields hold.
+// all: the playhead, speed and loop (its A-B marks too), the ghost box, the similarity map's
+// clips and mode, what the search fields hold, the Keep dance toggle, and comparing (a session
+// of its own, started by --compare or the Compare menu; the A/B study's answers are in its CSV).
 
 #include <doctest/doctest.h>
 
@@ -83,6 +87,20 @@ ks::ProjectExport moved_export() {
   return {false, false, 60};
 }
 
+// Music settings away from the defaults, its track in the project's `folder`.
+ks::ProjectMusic moved_music(const fs::path& folder) {
+  ks::ProjectMusic m;
+  m.track = (folder / "song.ogg").string();
+  m.section_start = 4.0;
+  m.section_end = 30.0;
+  m.cut_on_bars = true;
+  m.beats_per_bar = 3;
+  m.downbeat = 1.5;
+  m.bpm = 128.0;
+  m.warp = 0.05;
+  return m;
+}
+
 // Moves every control of the session away from its default (the dance is left to the caller).
 void set_everything(ks::test::Controllers& c, const fs::path& distances) {
   ks::ui::GraphSettings& g = c.dance.settings();
@@ -124,6 +142,7 @@ void make_and_save(ks::test::Controllers& a, const fs::path& first, const fs::pa
   a.dance.settings().transitions = 9;  // Cuts moved after the last Generate
   a.evaluation.refresh(a.library.library());
   a.project.set_view(moved_view(), moved_export());
+  a.project.set_music(moved_music(first.parent_path()));
   const ks::CompositionEditor& made = *a.dance.composer().editor();
   REQUIRE(made.composition().transitions.size() == 5);
   REQUIRE_FALSE(made.undo_history().empty());
@@ -161,6 +180,10 @@ void check_plan_view_and_kept(ks::test::Controllers& b, const fs::path& second) 
   REQUIRE(choices.has_value());
   CHECK(*choices == moved_export());
   CHECK(b.project.session_state().view == moved_view());
+  // The music panel's settings, the track stored relative to the project.
+  REQUIRE(b.project.music().has_value());
+  CHECK(*b.project.music() == moved_music(second.parent_path()));
+  CHECK(ks::test::contains(ks::test::read_text(second.string()), "\"track\": \"song.ogg\""));
 }
 
 }  // namespace
