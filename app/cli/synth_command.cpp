@@ -174,7 +174,9 @@ Status write_dance(const SynthOptions& o, const AnalysedLibrary& lib, const Synt
     }
     if (Status s = write_file_atomically(*o.output, text + "\n"); !s) return s;
   } else if (o.output && on_music) {
-    if (Status s = save_music_dance(*on_music, *o.output, o.name, o.mesh, o.units_per_metre); !s) {
+    if (Status s =
+            save_music_dance(*on_music, *timing, *o.output, o.name, o.mesh, o.units_per_metre);
+        !s) {
       return s;
     }
   } else if (o.output) {

@@ -92,13 +92,14 @@ Result<MusicTiming> open_music(const MusicRequest& request) {
   return timing;
 }
 
-Status save_music_dance(const MusicDance& dance, const std::string& path, const std::string& name,
-                        bool mesh, double units_per_metre) {
+Status save_music_dance(const MusicDance& dance, const MusicTiming& timing, const std::string& path,
+                        const std::string& name, bool mesh, double units_per_metre) {
   Clip played = played_dance(dance);
   played.name = name;
   ClipExportOptions out;
   out.mesh = mesh;
   out.units_per_metre = units_per_metre;
+  out.start_seconds = timing.start;
   return save_clip_file(played, path, out);
 }
 

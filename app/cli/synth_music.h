@@ -38,9 +38,10 @@ Result<MusicTiming> open_music(const MusicRequest& request);
 /// seconds), and per cut its dance time (played), its time at the dance's own speed, its track
 /// time and whether it is on a beat (within one frame); the dance's BAS as played and at its own
 /// timing, with σ and the frame rate, and its share of cuts on a beat.
-/// Writes the dance as it is played (warped) as .glb or .bvh, named `name`.
-Status save_music_dance(const MusicDance& dance, const std::string& path, const std::string& name,
-                        bool mesh, double units_per_metre);
+/// Writes the dance as it is played (warped) as .glb or .bvh, named `name`; a .glb's animation
+/// starts at the track time `timing`'s section starts at, so it lines up with the whole track.
+Status save_music_dance(const MusicDance& dance, const MusicTiming& timing, const std::string& path,
+                        const std::string& name, bool mesh, double units_per_metre);
 
 nlohmann::ordered_json music_synth_json(const MusicRequest& request, const MusicTiming& timing,
                                         const MusicDance& dance, const MusicScores& scores);

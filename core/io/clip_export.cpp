@@ -34,6 +34,7 @@ Status save_clip_file(const Clip& clip, const std::string& path, const ClipExpor
   if (format == ClipFileFormat::glb) {
     GltfExportOptions gltf;
     gltf.mesh = options.mesh;
+    gltf.start_seconds = options.start_seconds;
     return save_glb(*selected, path, gltf);
   }
   const double units =

@@ -23,6 +23,8 @@ struct ClipExportOptions {
   FrameSelection frames;
   /// For .glb: write the skinned bone mesh.
   bool mesh = true;
+  /// For .glb: time of the first key, seconds (GltfExportOptions::start_seconds).
+  double start_seconds = 0.0;
   /// For .bvh: file units per metre; 0 writes the clip's source unit (source_units_per_metre).
   double units_per_metre = 1.0;
 };

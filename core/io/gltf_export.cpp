@@ -1,5 +1,6 @@
 #include "core/io/gltf_export.h"
 
+#include <cmath>
 #include <sstream>
 
 #include "core/base/atomic_file.h"
@@ -117,12 +118,12 @@ void add_channel(tinygltf::Animation& animation, gltf::BufferBuilder& buffer, in
 }
 
 Status add_animation(tinygltf::Model& model, gltf::BufferBuilder& buffer, const Clip& clip,
-                     const std::vector<bool>& moving, const std::string& name,
+                     const std::vector<bool>& moving, const std::string& name, double start,
                      const std::string& what) {
   const int frames = clip.frame_count, joints = clip.joint_count();
   std::vector<float> times(frames);
   for (int k = 0; k < frames; ++k) {
-    times[k] = static_cast<float>(k / clip.fps);
+    times[k] = static_cast<float>(start + k / clip.fps);
     if (k > 0 && !(times[k] > times[k - 1]))
       return Error{what + ": " + std::to_string(frames) + " frames at " + std::to_string(clip.fps) +
                    " fps do not give increasing float32 key times"};
@@ -153,6 +154,8 @@ Status add_animation(tinygltf::Model& model, gltf::BufferBuilder& buffer, const 
 
 Result<std::string> export_named(const Clip& source, const GltfExportOptions& options,
                                  const std::string& what) {
+  if (!(std::isfinite(options.start_seconds) && options.start_seconds >= 0.0))
+    return Error{what + ": the animation's start time must be a finite number of seconds >= 0"};
   Result<Clip> selected = select_frames(source, options.frames, what);
   if (!selected) return selected.error();
   const Clip& clip = *selected;
@@ -170,7 +173,8 @@ Result<std::string> export_named(const Clip& source, const GltfExportOptions& op
   const std::string name = !options.animation_name.empty() ? options.animation_name
                            : !clip.name.empty()            ? clip.name
                                                            : "motion";
-  if (Status s = add_animation(model, buffer, clip, moving, name, what); !s) return s.error();
+  if (Status s = add_animation(model, buffer, clip, moving, name, options.start_seconds, what); !s)
+    return s.error();
 
   tinygltf::Scene scene;
   scene.name = name;

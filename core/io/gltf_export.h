@@ -9,7 +9,8 @@
 //   the identity and every local translation is the joint's translation at the first exported
 //   frame (its OFFSET unless a position channel overrides it). The inverse bind matrices are
 //   the inverses of those world transforms.
-// - One animation, LINEAR, one key per frame, t_k = k / fps from t = 0; every channel uses the
+// - One animation, LINEAR, one key per frame, t_k = start + k / fps, from start = 0 unless a
+//   dance to music starts at its section's offset in the track; every channel uses the
 //   same time accessor. Rotations on every joint (unit x y z w, each key in the hemisphere of
 //   the one before); translations on the root and on every joint whose translation moves by
 //   more than a micrometre (the others keep their constant translation in the node).
@@ -32,6 +33,9 @@ struct GltfExportOptions {
   FrameSelection frames;
   /// Name of the animation; empty uses the clip's name (or "motion" when it has none).
   std::string animation_name;
+  /// Time of the first key, seconds (finite, ≥ 0): 0, or for a dance to music the track time
+  /// its section starts at, so that the animation lines up with the track played from its start.
+  double start_seconds = 0.0;
 };
 
 /// Exports a clip (metres, y up) to the bytes of a .glb file. Errors (an empty or inconsistent

@@ -5,6 +5,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -134,4 +136,24 @@ TEST_CASE("synth --music: a .bvh export holds the dance as played") {
   REQUIRE(at != std::string::npos);
   const long frames = std::stol(text.substr(at + 7));
   CHECK(frames == std::lround(j["music"]["seconds"].get<double>() * 30.0));
+}
+
+TEST_CASE("synth --music: a .glb's animation starts where its section starts in the track") {
+  KS_REQUIRE_CMU();
+  const std::string glb = test::remove_at_exit(test::temp_path("synth_music_section.glb"));
+  const test::CommandResult r =
+      test::run_cli({"synth", test::cmu_library(), "--music", click_track_120(), "--music-section",
+                     "4:14", "--no-mesh", "-o", glb});
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  // The glTF JSON chunk (after the 12-byte header and the chunk's length and type): the time
+  // accessor's bounds, the first key at track second 4 and the last about 10 s later.
+  const std::string bytes = test::read_text(glb);
+  REQUIRE(bytes.size() > 20);
+  std::uint32_t length = 0;
+  std::memcpy(&length, bytes.data() + 12, 4);
+  const nlohmann::json g = nlohmann::json::parse(bytes.substr(20, length));
+  const int input = g["animations"][0]["samplers"][0]["input"];
+  const nlohmann::json& times = g["accessors"][input];
+  CHECK(times["min"][0].get<double>() == doctest::Approx(4.0).epsilon(1e-6));
+  CHECK(times["max"][0].get<double>() == doctest::Approx(14.0).epsilon(0.01));
 }

@@ -240,6 +240,28 @@ TEST_CASE("one animation: LINEAR keys on one time accessor from t = 0, unit quat
   }
 }
 
+TEST_CASE("a start time shifts every key, and its bounds, by that many seconds") {
+  GltfExportOptions options;
+  options.start_seconds = 4.0;
+  const Result<std::string> bytes = export_glb(hand_made_clip(), options);
+  REQUIRE(bytes.ok());
+  const Glb glb = parse_glb(*bytes);
+  const int input = glb.gltf["animations"][0]["samplers"][0]["input"];
+  const json& times = glb.gltf["accessors"][input];
+  CHECK(times["min"][0].get<double>() == 4.0);
+  CHECK(times["max"][0].get<double>() == static_cast<double>(static_cast<float>(4.0 + 3.0 / 30)));
+  const std::vector<float> t = glb.floats(input);
+  for (int k = 0; k < 4; ++k) CHECK(t[k] == static_cast<float>(4.0 + k / 30.0));
+  for (const double bad :
+       {-1.0, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+    options.start_seconds = bad;
+    const Result<std::string> refused = export_glb(hand_made_clip(), options);
+    REQUIRE_FALSE(refused.ok());
+    CHECK(refused.error().message ==
+          "hand: the animation's start time must be a finite number of seconds >= 0");
+  }
+}
+
 TEST_CASE("buffer views are 4-byte aligned, bounds are exact, the mesh can be left out") {
   const Result<std::string> bytes = export_glb(hand_made_clip());
   REQUIRE(bytes.ok());
