@@ -70,6 +70,52 @@ int64_t tile_index(int64_t i, int64_t j, int64_t block_count) {
   return i * block_count - i * (i - 1) / 2 + (j - i);
 }
 
+// Whether a minimum at distance `d` is kept: P ≥ the floor, i.e. D ≤ D_min + (1 − floor)(D_max −
+// D_min), tested on P itself so that the table never holds a row whose stored P is below it.
+auto above_floor(double d_min, double d_max, double floor) {
+  const double range = d_max - d_min;
+  return [=](double d) {
+    const double p = range > 0.0 ? 1.0 - (d - d_min) / range : 1.0;
+    return p >= floor;
+  };
+}
+
+// Fills `table` per source block, in parallel: `for_each_source(s, f)` calls f on every kept
+// minimum whose source lies in block s. Each block sorts its own (by source, then destination)
+// and writes them at its offset, so the table is the same for any thread count. (Counted first
+// so that the table is the only large allocation: fresh pages are costly.)
+template <class ForEachSource>
+bool fill_by_source_block(const PostureLibrary& lib, double d_min, double d_max,
+                          const PostureOptions& options, ThreadPool& pool, CandidateTable& table,
+                          ForEachSource for_each_source) {
+  const int64_t nb = static_cast<int64_t>(lib.blocks.size());
+  std::vector<size_t> offset(static_cast<size_t>(nb) + 1, 0);
+  const bool counted = pool.parallel_for(
+      nb,
+      [&](int64_t s, int) {
+        size_t count = 0;
+        for_each_source(s, [&](const PairRecord&) { ++count; });
+        offset[s + 1] = count;
+      },
+      options.cancel);
+  if (!counted) return false;
+  for (int64_t s = 0; s < nb; ++s) offset[s + 1] += offset[s];
+  size_table(table, offset.back(), pool);
+  std::vector<std::vector<PairRecord>> block_scratch(static_cast<size_t>(pool.thread_count()));
+  return pool.parallel_for(
+      nb,
+      [&](int64_t s, int worker) {
+        std::vector<PairRecord>& mine = block_scratch[static_cast<size_t>(worker)];
+        mine.clear();
+        for_each_source(s, [&](const PairRecord& r) { mine.push_back(r); });
+        std::sort(mine.begin(), mine.end(), [](const PairRecord& x, const PairRecord& y) {
+          return x.src != y.src ? x.src < y.src : x.dst < y.dst;
+        });
+        fill_rows(mine, lib, d_min, d_max, table, offset[s]);
+      },
+      options.cancel);
+}
+
 }  // namespace
 
 std::vector<TileBlocks> upper_tiles(int64_t block_count) {
@@ -112,17 +158,9 @@ bool merge_minima(const PostureLibrary& lib, std::span<const TileOutput> outputs
                   double d_max, const PostureOptions& options, ThreadPool& pool,
                   CandidateTable& table) {
   const int64_t nb = static_cast<int64_t>(lib.blocks.size());
-  // Keep minima with P ≥ floor, i.e. D ≤ D_min + (1 − floor)(D_max − D_min), tested on P itself
-  // so that the table never holds a row whose stored P is below the floor.
-  const double range = d_max - d_min;
-  auto keep = [&](double d) {
-    const double p = range > 0.0 ? 1.0 - (d - d_min) / range : 1.0;
-    return p >= options.min_posture;
-  };
-  // Per source block, in parallel: the minima whose source lies in the block come from the
-  // forward lists of the block's tile row and the backward lists of its tile column. Each block
-  // sorts its own and writes them at its offset, so the table is the same for any thread count.
-  // (Counted first so that the table is the only large allocation: fresh pages are costly.)
+  const auto keep = above_floor(d_min, d_max, options.min_posture);
+  // The minima whose source lies in block s come from the forward lists of the block's tile row
+  // and the backward lists of its tile column.
   auto for_each_source = [&](int64_t s, auto&& f) {
     for (int64_t j = s; j < nb; ++j)
       for (const PairRecord& r : outputs[tile_index(s, j, nb)].forward)
@@ -131,76 +169,20 @@ bool merge_minima(const PostureLibrary& lib, std::span<const TileOutput> outputs
       for (const PairRecord& r : outputs[tile_index(i, s, nb)].backward)
         if (keep(r.distance)) f(r);
   };
-  std::vector<size_t> offset(static_cast<size_t>(nb) + 1, 0);
-  const bool counted = pool.parallel_for(
-      nb,
-      [&](int64_t s, int) {
-        size_t count = 0;
-        for_each_source(s, [&](const PairRecord&) { ++count; });
-        offset[s + 1] = count;
-      },
-      options.cancel);
-  if (!counted) return false;
-  for (int64_t s = 0; s < nb; ++s) offset[s + 1] += offset[s];
-  size_table(table, offset.back(), pool);
-  std::vector<std::vector<PairRecord>> block_scratch(static_cast<size_t>(pool.thread_count()));
-  return pool.parallel_for(
-      nb,
-      [&](int64_t s, int worker) {
-        std::vector<PairRecord>& mine = block_scratch[static_cast<size_t>(worker)];
-        mine.clear();
-        for_each_source(s, [&](const PairRecord& r) { mine.push_back(r); });
-        std::sort(mine.begin(), mine.end(), [](const PairRecord& x, const PairRecord& y) {
-          return x.src != y.src ? x.src < y.src : x.dst < y.dst;
-        });
-        fill_rows(mine, lib, d_min, d_max, table, offset[s]);
-      },
-      options.cancel);
+  return fill_by_source_block(lib, d_min, d_max, options, pool, table, for_each_source);
 }
 
 bool merge_budget(const PostureLibrary& lib, const FrameBudget& budget, double d_min, double d_max,
                   const PostureOptions& options, ThreadPool& pool, CandidateTable& table) {
-  const int64_t nb = static_cast<int64_t>(lib.blocks.size());
-  const double range = d_max - d_min;
-  auto keep = [&](double d) {
-    const double p = range > 0.0 ? 1.0 - (d - d_min) / range : 1.0;
-    return p >= options.min_posture;
-  };
-  auto frames_of = [&](int64_t s) {
+  const auto keep = above_floor(d_min, d_max, options.min_posture);
+  // The minima of block s are those kept for each of its frames.
+  auto for_each_source = [&](int64_t s, auto&& f) {
     const PostureBlock& b = lib.blocks[static_cast<size_t>(s)];
-    return std::pair<int64_t, int64_t>(b.anchor_begin, b.anchor_end);
+    for (int64_t frame = b.anchor_begin; frame < b.anchor_end; ++frame)
+      for (const PairRecord& r : budget.kept(frame))
+        if (keep(r.distance)) f(r);
   };
-  std::vector<size_t> offset(static_cast<size_t>(nb) + 1, 0);
-  const bool counted = pool.parallel_for(
-      nb,
-      [&](int64_t s, int) {
-        size_t count = 0;
-        const auto [begin, end] = frames_of(s);
-        for (int64_t f = begin; f < end; ++f)
-          for (const PairRecord& r : budget.kept(f)) count += keep(r.distance) ? 1 : 0;
-        offset[s + 1] = count;
-      },
-      options.cancel);
-  if (!counted) return false;
-  for (int64_t s = 0; s < nb; ++s) offset[s + 1] += offset[s];
-  size_table(table, offset.back(), pool);
-  std::vector<std::vector<PairRecord>> block_scratch(static_cast<size_t>(pool.thread_count()));
-  return pool.parallel_for(
-      nb,
-      [&](int64_t s, int worker) {
-        std::vector<PairRecord>& mine = block_scratch[static_cast<size_t>(worker)];
-        mine.clear();
-        const auto [begin, end] = frames_of(s);
-        for (int64_t f = begin; f < end; ++f) {
-          const size_t first = mine.size();
-          for (const PairRecord& r : budget.kept(f))
-            if (keep(r.distance)) mine.push_back(r);
-          std::sort(mine.begin() + static_cast<std::ptrdiff_t>(first), mine.end(),
-                    [](const PairRecord& x, const PairRecord& y) { return x.dst < y.dst; });
-        }
-        fill_rows(mine, lib, d_min, d_max, table, offset[s]);
-      },
-      options.cancel);
+  return fill_by_source_block(lib, d_min, d_max, options, pool, table, for_each_source);
 }
 
 void merge_every_pair(const PostureLibrary& lib, std::span<const TileOutput> outputs, double d_min,

@@ -6,64 +6,34 @@
 if(KS_SANITIZE)
   return()
 endif()
-# Xvfb servers started by parallel tests race for display numbers, hence the resource lock.
-add_executable(desktop_screenshot_test desktop_screenshot_test.cpp)
-target_link_libraries(desktop_screenshot_test PRIVATE kinesphere_ui doctest::doctest ks_flags)
-target_compile_definitions(desktop_screenshot_test PRIVATE
-  KS_DESKTOP_APP="$<TARGET_FILE:kinesphere>"
-  KS_CLI="$<TARGET_FILE:kinesphere-cli>"
-  KS_APP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}"
-  KS_BAD_BVH="${PROJECT_SOURCE_DIR}/tests/data/bad"
-  ${KS_TEST_PATHS})
-add_dependencies(desktop_screenshot_test kinesphere kinesphere-cli)
+# A program that runs the kinesphere program under Xvfb, as the CTest test NAME (its program
+# NAME_test, from the sources given), under the resource lock every drawing test shares:
+# xvfb-run's servers race for display numbers, and one drawing program at a time keeps the two
+# cores for it. Exit code 77: Xvfb (or xdotool) is not installed, and the test says so.
+function(ks_gl_test name timeout)
+  add_executable(${name}_test ${ARGN})
+  target_link_libraries(${name}_test PRIVATE kinesphere_ui doctest::doctest ks_flags)
+  target_include_directories(${name}_test PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name}_test PRIVATE
+    KS_DESKTOP_APP="$<TARGET_FILE:kinesphere>"
+    KS_CLI="$<TARGET_FILE:kinesphere-cli>"
+    KS_APP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+    KS_BAD_BVH="${PROJECT_SOURCE_DIR}/tests/data/bad"
+    ${KS_TEST_PATHS})
+  add_dependencies(${name}_test kinesphere kinesphere-cli)
+  add_test(NAME ${name} COMMAND ${name}_test)
+  set_tests_properties(${name} PROPERTIES
+    RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77 TIMEOUT ${timeout})
+endfunction()
 
-add_test(NAME desktop_screenshot COMMAND desktop_screenshot_test)
-# 77: xvfb-run is not installed, so nothing could be drawn (the test says so).
-set_tests_properties(desktop_screenshot PROPERTIES
-  RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77 TIMEOUT 300)
-
+# Screenshots of the program, read back by a checker.
+ks_gl_test(desktop_screenshot 300 desktop_screenshot_test.cpp)
 # Real X input: the program on its own Xvfb server, driven by xdotool (tests/app/x_session.h).
-add_executable(desktop_input_test desktop_input_test.cpp desktop_layout_input_test.cpp
+# Nine sessions of the program: 300 s leaves room for a loaded machine (120 s ran out at a load
+# average of 20).
+ks_gl_test(desktop_input 300 desktop_input_test.cpp desktop_layout_input_test.cpp
   desktop_export_input_test.cpp desktop_heatmap_input_test.cpp x_session.cpp)
-target_link_libraries(desktop_input_test PRIVATE kinesphere_core doctest::doctest ks_flags)
-target_include_directories(desktop_input_test PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(desktop_input_test PRIVATE
-  KS_DESKTOP_APP="$<TARGET_FILE:kinesphere>"
-  KS_CLI="$<TARGET_FILE:kinesphere-cli>"
-  KS_APP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}"
-  ${KS_TEST_PATHS})
-add_dependencies(desktop_input_test kinesphere)
-add_test(NAME desktop_input COMMAND desktop_input_test)
-# 77: Xvfb or xdotool is not installed (the test says so). Nine sessions of the program: 300 s
-# leaves room for a loaded machine (120 s ran out at a load average of 20).
-set_tests_properties(desktop_input PROPERTIES
-  RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77 TIMEOUT 300)
-
 # Two dancers compared, side by side and in the blind A/B study, with real X input.
-add_executable(desktop_compare_input_test desktop_compare_input_test.cpp x_session.cpp)
-target_link_libraries(desktop_compare_input_test PRIVATE kinesphere_ui doctest::doctest ks_flags)
-target_include_directories(desktop_compare_input_test PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(desktop_compare_input_test PRIVATE
-  KS_DESKTOP_APP="$<TARGET_FILE:kinesphere>"
-  KS_CLI="$<TARGET_FILE:kinesphere-cli>"
-  KS_APP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}"
-  ${KS_TEST_PATHS})
-add_dependencies(desktop_compare_input_test kinesphere)
-add_test(NAME desktop_compare_input COMMAND desktop_compare_input_test)
-# 77: Xvfb or xdotool is not installed (the test says so).
-set_tests_properties(desktop_compare_input PROPERTIES
-  RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77 TIMEOUT 180)
-
+ks_gl_test(desktop_compare_input 180 desktop_compare_input_test.cpp x_session.cpp)
 # The dance played to a recorded track with no audio device (the silent clock).
-add_executable(desktop_music_test desktop_music_test.cpp)
-target_link_libraries(desktop_music_test PRIVATE kinesphere_ui doctest::doctest ks_flags)
-target_include_directories(desktop_music_test PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(desktop_music_test PRIVATE
-  KS_DESKTOP_APP="$<TARGET_FILE:kinesphere>"
-  KS_CLI="$<TARGET_FILE:kinesphere-cli>"
-  KS_APP_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}"
-  ${KS_TEST_PATHS})
-add_dependencies(desktop_music_test kinesphere)
-add_test(NAME desktop_music COMMAND desktop_music_test)
-set_tests_properties(desktop_music PROPERTIES
-  RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77 TIMEOUT 300)
+ks_gl_test(desktop_music 300 desktop_music_test.cpp)

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/app/desktop/analysed_files.h"
 #include "tests/test_support.h"
 
 namespace {
@@ -27,15 +28,7 @@ struct CompareFixture {
   CompareFixture() {
     const std::vector<std::string> files{std::string(KS_CMU_BVH) + "/01_01.bvh",
                                          std::string(KS_CMU_BVH) + "/01_03.bvh"};
-    auto result = ks::analyze_library(files);
-    REQUIRE_MESSAGE(result.ok(), (result.ok() ? "" : result.error().message));
-    auto cached = std::make_shared<ks::CachedAnalysis>();
-    cached->clips = result->clips;
-    cached->candidates = result->candidates;
-    cached->recipe = ks::make_recipe(files, {});
-    cached->style_stats = result->style_stats;
-    cached->distance_min = result->distance_min;
-    cached->distance_max = result->distance_max;
+    const ks::test::AnalysedFiles result = ks::test::analyse_files(files);
     std::vector<ks::Clip> clips;
     for (const std::string& file : files) {
       auto clip = ks::load_clip(file);
@@ -43,8 +36,8 @@ struct CompareFixture {
       clips.push_back(std::move(clip->clip));
     }
     composer = std::make_unique<ks::desktop::DanceComposer>();
-    REQUIRE(composer->set_library(cached, std::move(clips)).ok());
-    composer->set_motions(result->canonical);
+    REQUIRE(composer->set_library(result.analysis, std::move(clips)).ok());
+    composer->set_motions(result.canonical);
     ks::GraphParams p;
     p.t_mg = 0.7;
     p.t_lma = 0.5;

@@ -17,6 +17,7 @@
 #include "core/synthesis/transition_blend.h"
 #include "core/workflow/dance_duration.h"
 #include "core/workflow/library_view.h"
+#include "tests/app/desktop/analysed_files.h"
 #include "tests/app/desktop/controllers_fixture.h"
 #include "tests/test_support.h"
 
@@ -32,17 +33,9 @@ struct GuideFixture {
 
   GuideFixture() {
     paths = {ks::test::cmu_bvh("01_01.bvh"), ks::test::cmu_bvh("01_03.bvh")};
-    auto result = ks::analyze_library(paths);
-    REQUIRE_MESSAGE(result.ok(), (result.ok() ? "" : result.error().message));
-    auto cached = std::make_shared<ks::CachedAnalysis>();
-    cached->clips = result->clips;
-    cached->candidates = result->candidates;
-    cached->recipe = ks::make_recipe(paths, {});
-    cached->style_stats = result->style_stats;
-    cached->distance_min = result->distance_min;
-    cached->distance_max = result->distance_max;
-    canonical = result->canonical;
-    analysis = cached;
+    ks::test::AnalysedFiles result = ks::test::analyse_files(paths);
+    canonical = result.canonical;
+    analysis = result.analysis;
     for (const std::string& path : paths) {
       auto clip = ks::load_clip(path);
       REQUIRE(clip.ok());

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/app/desktop/analysed_files.h"
+
 namespace {
 
 using ks::desktop::DanceComposer;
@@ -26,17 +28,9 @@ struct ComposerFixture {
     // Loaded in the other order from the analysis, so matching by path is exercised.
     const std::vector<std::string> files{std::string(KS_CMU_BVH) + "/01_01.bvh",
                                          std::string(KS_CMU_BVH) + "/01_03.bvh"};
-    auto result = ks::analyze_library(files);
-    REQUIRE_MESSAGE(result.ok(), (result.ok() ? "" : result.error().message));
-    auto cached = std::make_shared<ks::CachedAnalysis>();
-    cached->clips = result->clips;
-    cached->candidates = result->candidates;
-    cached->recipe = ks::make_recipe(files, {});
-    cached->style_stats = result->style_stats;
-    cached->distance_min = result->distance_min;
-    cached->distance_max = result->distance_max;
-    canonical = result->canonical;
-    analysis = cached;
+    ks::test::AnalysedFiles result = ks::test::analyse_files(files);
+    canonical = result.canonical;
+    analysis = result.analysis;
     for (auto it = files.rbegin(); it != files.rend(); ++it) {
       auto clip = ks::load_clip(*it);
       REQUIRE(clip.ok());

@@ -19,6 +19,7 @@
 #include "core/eval/metrics.h"
 #include "core/motion/canonical_motion.h"
 #include "core/synthesis/style_guide.h"
+#include "tests/app/desktop/analysed_files.h"
 #include "tests/test_support.h"
 #include "tests/ui/headless_imgui.h"
 #include "ui/evaluation_panel.h"
@@ -38,15 +39,7 @@ struct EvaluationFixture {
   EvaluationFixture() {
     const std::vector<std::string> files{test::cmu_bvh("01_01.bvh"), test::cmu_bvh("01_03.bvh"),
                                          test::cmu_bvh("Boxing_Toes.bvh")};
-    Result<LibraryAnalysis> result = analyze_library(files);
-    REQUIRE_MESSAGE(result.ok(), (result.ok() ? "" : result.error().message));
-    auto cached = std::make_shared<CachedAnalysis>();
-    cached->clips = result->clips;
-    cached->candidates = result->candidates;
-    cached->style_stats = result->style_stats;
-    cached->distance_min = result->distance_min;
-    cached->distance_max = result->distance_max;
-    analysis = cached;
+    analysis = test::analyse_files(files).analysis;
     // Loaded in the other order from the analysis, so matching by path is exercised.
     for (auto it = files.rbegin(); it != files.rend(); ++it) {
       Result<LoadedClip> clip = load_clip(*it);
