@@ -338,13 +338,14 @@ TEST_CASE("a folder of broken BVH files beside a good clip: the analysis skips t
 TEST_CASE("closing the window while the analysis runs cancels it and exits at once") {
   if (!have_xvfb()) return;
   // A library that takes seconds to analyse: the licensed dance corpus when it is here (read in
-  // place), else the CMU samples four times over.
+  // place), else the CMU samples sixteen times over (four times over, 12 clips, were analysed
+  // and saved within the first frame on an idle machine: 1.3 s).
   const fs::path dance = fs::path(KS_SHARED_MOCAP) / "bandai1" / "data";
   std::string library;
   if (fs::is_directory(dance)) {
     library = quoted(dance.string());
   } else {
-    for (int i = 0; i < 4; ++i) library += quoted(KS_CMU_BVH) + " ";
+    for (int i = 0; i < 16; ++i) library += quoted(KS_CMU_BVH) + " ";
   }
   const fs::path cache = fs::path(KS_APP_TEST_DIR) / "cache_close";
   fs::remove_all(cache);
